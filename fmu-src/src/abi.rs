@@ -1,0 +1,654 @@
+//! The FMI 2.0 C functions, generic over the model. [`crate::export_fmi2!`] makes each of them an
+//! exported `extern "C"` symbol of the model's cdylib. Every function catches panics, checks
+//! pointers and the state machine, and reports through the master's logger.
+
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::ffi::*;
+use crate::instance::{allowed, guid, Allowed, CallResult, Fail, Instance, Snapshot, INSTANCE_MAGIC};
+use crate::model::Model;
+use crate::variables::{Value, VarType};
+
+const STATE_MAGIC: u64 = 0x464d_5553_5441_5445;
+
+struct StateBox<M> {
+    magic: u64,
+    snapshot: Snapshot<M>,
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_owned()
+    }
+}
+
+/// # Safety
+/// `c` is null or a pointer returned by [`instantiate`] for the same model.
+unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: non-null components come from `instantiate::<M>`; the magic guards against a
+    // freed or foreign pointer as far as that can be checked.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+}
+
+/// Runs one FMI call: instance lookup, state check, panic barrier, logging, error latch.
+fn call<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    allowed: Allowed,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult<fmi2Status>,
+) -> fmi2Status {
+    // SAFETY: per FMI 2.0 the master passes the component it got from fmi2Instantiate.
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
+        return fmi2Error;
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        inst.log_call(|| function.to_owned());
+        inst.check_state(function, allowed)?;
+        body(&mut *inst)
+    }));
+    let result = match outcome {
+        Ok(r) => r,
+        Err(p) => Err(Fail::Failed(format!(
+            "{function}: internal error ({}); the instance is now in the error state",
+            panic_message(&*p)
+        ))),
+    };
+    // Logging itself must not unwind into the host either.
+    let finish = catch_unwind(AssertUnwindSafe(|| match result {
+        Ok(status) => status,
+        Err(Fail::Refused(m)) => {
+            inst.log_error(&m);
+            fmi2Error
+        }
+        Err(Fail::Failed(m)) => {
+            inst.log_error(&m);
+            inst.latch_error();
+            fmi2Error
+        }
+    }));
+    finish.unwrap_or(fmi2Error)
+}
+
+/// # Safety
+/// `ptr` is null or points to `n` valid elements.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(Fail::Refused(format!("{what} is a null pointer")))
+    } else {
+        // SAFETY: the master promises n valid elements behind a non-null pointer.
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+/// # Safety
+/// `ptr` is null or points to `n` writable elements.
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(Fail::Refused(format!("{what} is a null pointer")))
+    } else {
+        // SAFETY: the master promises n writable elements behind a non-null pointer.
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+/// # Safety
+/// `s` is null or a NUL-terminated string.
+unsafe fn string<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        // SAFETY: FMI strings are NUL-terminated.
+        unsafe { CStr::from_ptr(s) }.to_str().ok()
+    }
+}
+
+fn ok(_: ()) -> fmi2Status {
+    fmi2OK
+}
+
+fn unsupported<M: Model>(c: fmi2Component, function: &'static str, why: &str) -> fmi2Status {
+    let why = why.to_owned();
+    call::<M>(c, function, allowed::ANY, move |_| {
+        Err(Fail::Refused(format!("{function} is not supported: {why}")))
+    })
+}
+
+// ---------------------------------------------------------------- common functions
+
+pub fn get_types_platform() -> fmi2String {
+    TYPES_PLATFORM.as_ptr()
+}
+
+pub fn get_version() -> fmi2String {
+    VERSION.as_ptr()
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2Instantiate`.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null, and the master keeps the struct valid during this call; we copy it.
+        let callbacks = unsafe { *functions };
+        // SAFETY: FMI strings are NUL-terminated or null.
+        let name = unsafe { string(instance_name) };
+        let inst = Instance::<M>::new(name.unwrap_or("?"), callbacks, logging_on != fmi2False);
+        let fail = |msg: String| {
+            inst.log_error(&format!("fmi2Instantiate: {msg}"));
+            std::ptr::null_mut()
+        };
+        match name {
+            None | Some("") => return fail("instanceName must be a non-empty string".into()),
+            Some(_) => {}
+        }
+        if fmu_type != fmi2CoSimulation {
+            return fail(format!(
+                "{} supports Co-Simulation only (fmuType {fmu_type} requested)",
+                M::INFO.model_identifier
+            ));
+        }
+        let expected = guid::<M>();
+        // SAFETY: as above.
+        match unsafe { string(fmu_guid) } {
+            Some(g) if g == expected => {}
+            g => {
+                return fail(format!(
+                    "GUID {g:?} does not match this binary's {expected}: the modelDescription.xml \
+                     belongs to another build"
+                ))
+            }
+        }
+        Box::into_raw(Box::new(inst)) as fmi2Component
+    }));
+    made.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` is null or a component from [`instantiate`].
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: see `instance`.
+        if let Some(inst) = unsafe { instance::<M>(c) } {
+            inst.log_call(|| "fmi2FreeInstance".to_owned());
+            inst.magic = 0;
+            // SAFETY: the pointer came from Box::into_raw in `instantiate` and is freed once:
+            // the magic is cleared above, so a second free is ignored.
+            drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+        }
+    }));
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2SetDebugLogging`.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call::<M>(c, "fmi2SetDebugLogging", allowed::ANY, |inst| {
+        // SAFETY: n category pointers, per FMI.
+        let cats = unsafe { slice(categories, n, "categories") }?;
+        let mut names = Vec::with_capacity(n);
+        for &p in cats {
+            // SAFETY: each is a NUL-terminated string.
+            match unsafe { string(p) } {
+                Some(s) => names.push(s.to_owned()),
+                None => return Err(Fail::Refused("a log category is null or not UTF-8".into())),
+            }
+        }
+        inst.set_debug_logging(logging_on != fmi2False, &names).map(ok)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    call::<M>(c, "fmi2SetupExperiment", allowed::SETUP, |inst| {
+        let stop = (stop_time_defined != fmi2False).then_some(stop_time);
+        inst.setup_experiment(start_time, stop).map(ok)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2EnterInitializationMode", allowed::SETUP, |inst| {
+        inst.enter_initialization_mode().map(ok)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2ExitInitializationMode", allowed::EXIT_INIT, |inst| {
+        inst.exit_initialization_mode().map(ok)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2Terminate", allowed::TERMINATE, |inst| inst.terminate().map(ok))
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2Reset", allowed::ANY, |inst| inst.reset().map(ok))
+}
+
+macro_rules! getter {
+    ($fn:ident, $name:literal, $t:ty, $ty:expr, $conv:expr) => {
+        /// # Safety
+        /// Arguments as in the FMI 2.0 function of this name.
+        pub unsafe fn $fn<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            call::<M>(c, $name, allowed::GET, |inst| {
+                // SAFETY: n elements each, per FMI.
+                let vrs = unsafe { slice(vr, n, "vr") }?;
+                // SAFETY: as above.
+                let out = unsafe { slice_mut(value, n, "value") }?;
+                inst.get($name, $ty, vrs, out, $conv).map(ok)
+            })
+        }
+    };
+}
+
+getter!(get_real, "fmi2GetReal", fmi2Real, VarType::Real, |v| match v {
+    Value::Real(x) => *x,
+    _ => f64::NAN,
+});
+getter!(get_integer, "fmi2GetInteger", fmi2Integer, VarType::Integer, |v| match v {
+    Value::Integer(x) => *x,
+    _ => 0,
+});
+getter!(get_boolean, "fmi2GetBoolean", fmi2Boolean, VarType::Boolean, |v| match v {
+    Value::Boolean(true) => fmi2True,
+    _ => fmi2False,
+});
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2GetString`.
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    call::<M>(c, F, allowed::GET, |inst| {
+        // SAFETY: n elements each, per FMI.
+        let vrs = unsafe { slice(vr, n, "vr") }?;
+        // SAFETY: as above.
+        let out = unsafe { slice_mut(value, n, "value") }?;
+        let mut strings = vec![String::new(); n];
+        inst.get(F, VarType::String, vrs, &mut strings, |v| match v {
+            Value::String(s) => s.clone(),
+            _ => String::new(),
+        })?;
+        inst.string_out = strings
+            .into_iter()
+            .map(|s| CString::new(s.replace('\0', "")).unwrap_or_default())
+            .collect();
+        for (o, s) in out.iter_mut().zip(&inst.string_out) {
+            *o = s.as_ptr();
+        }
+        Ok(fmi2OK)
+    })
+}
+
+macro_rules! setter {
+    ($fn:ident, $name:literal, $t:ty, $ty:expr, $conv:expr) => {
+        /// # Safety
+        /// Arguments as in the FMI 2.0 function of this name.
+        pub unsafe fn $fn<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            call::<M>(c, $name, allowed::SET, |inst| {
+                // SAFETY: n elements each, per FMI.
+                let vrs = unsafe { slice(vr, n, "vr") }?;
+                // SAFETY: as above.
+                let vals = unsafe { slice(value, n, "value") }?;
+                inst.set($name, $ty, vrs, |i| $conv(vals[i])).map(ok)
+            })
+        }
+    };
+}
+
+setter!(set_real, "fmi2SetReal", fmi2Real, VarType::Real, Value::Real);
+setter!(set_integer, "fmi2SetInteger", fmi2Integer, VarType::Integer, Value::Integer);
+setter!(set_boolean, "fmi2SetBoolean", fmi2Boolean, VarType::Boolean, |b| {
+    Value::Boolean(b != fmi2False)
+});
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2SetString`.
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    call::<M>(c, F, allowed::SET, |inst| {
+        // SAFETY: n elements each, per FMI.
+        let vrs = unsafe { slice(vr, n, "vr") }?;
+        // SAFETY: as above.
+        let ptrs = unsafe { slice(value, n, "value") }?;
+        let mut strings = Vec::with_capacity(n);
+        for &p in ptrs {
+            // SAFETY: NUL-terminated strings, per FMI.
+            match unsafe { string(p) } {
+                Some(s) => strings.push(s.to_owned()),
+                None => return Err(Fail::Refused(format!("{F}: a value is null or not UTF-8"))),
+            }
+        }
+        inst.set(F, VarType::String, vrs, |i| Value::String(strings[i].clone()))
+            .map(ok)
+    })
+}
+
+// ---------------------------------------------------------------- FMU state
+
+/// # Safety
+/// `p` is null or a state from this model's [`get_fmu_state`] / [`deserialize_fmu_state`].
+unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBox<M>> {
+    if p.is_null() {
+        return Err(Fail::Refused("FMUstate is a null pointer".into()));
+    }
+    // SAFETY: non-null states come from Box::into_raw of a StateBox<M>; the magic checks it.
+    let b = unsafe { &mut *(p as *mut StateBox<M>) };
+    if b.magic != STATE_MAGIC {
+        return Err(Fail::Refused("FMUstate was not made by this FMU, or was freed".into()));
+    }
+    Ok(b)
+}
+
+/// Stores a snapshot at `*out`, reusing the state already there if the pointer is not null.
+///
+/// # Safety
+/// `out` points to null or to a state of this model.
+unsafe fn put_state<M: Model>(out: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> CallResult {
+    if out.is_null() {
+        return Err(Fail::Refused("FMUstate is a null pointer".into()));
+    }
+    // SAFETY: checked non-null; the master provides a writable fmi2FMUstate.
+    let current = unsafe { *out };
+    if current.is_null() {
+        let b = Box::new(StateBox { magic: STATE_MAGIC, snapshot });
+        // SAFETY: as above.
+        unsafe { *out = Box::into_raw(b) as fmi2FMUstate };
+    } else {
+        // SAFETY: a non-null state given back to us must be one of ours.
+        unsafe { state_box::<M>(current) }?.snapshot = snapshot;
+    }
+    Ok(())
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2GetFMUstate`.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2GetFMUstate", allowed::ANY, |inst| {
+        // SAFETY: as documented.
+        unsafe { put_state(state, inst.snapshot()) }.map(ok)
+    })
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2SetFMUstate`.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2SetFMUstate", allowed::ANY, |inst| {
+        // SAFETY: as documented.
+        let b = unsafe { state_box::<M>(state) }?;
+        inst.restore(&b.snapshot).map(ok)
+    })
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2FreeFMUstate`.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
+        // SAFETY: checked for null before each dereference.
+        if state.is_null() || unsafe { *state }.is_null() {
+            return Ok(fmi2OK);
+        }
+        // SAFETY: as documented.
+        let p = unsafe { *state };
+        // SAFETY: checks the magic.
+        let b = unsafe { state_box::<M>(p) }?;
+        b.magic = 0;
+        // SAFETY: made by Box::into_raw in `put_state`; the cleared magic stops a double free.
+        drop(unsafe { Box::from_raw(p as *mut StateBox<M>) });
+        // SAFETY: checked non-null above.
+        unsafe { *state = std::ptr::null_mut() };
+        Ok(fmi2OK)
+    })
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2SerializedFMUstateSize`.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    call::<M>(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
+        // SAFETY: as documented.
+        let b = unsafe { state_box::<M>(state) }?;
+        let bytes = Instance::serialize(&b.snapshot)?;
+        // SAFETY: a single writable size_t.
+        let out = unsafe { slice_mut(size, 1, "size") }?;
+        out[0] = bytes.len();
+        Ok(fmi2OK)
+    })
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2SerializeFMUstate`.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    data: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    call::<M>(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
+        // SAFETY: as documented.
+        let b = unsafe { state_box::<M>(state) }?;
+        let bytes = Instance::serialize(&b.snapshot)?;
+        if size < bytes.len() {
+            return Err(Fail::Refused(format!(
+                "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
+                bytes.len()
+            )));
+        }
+        // SAFETY: `size` writable bytes, per FMI.
+        let out = unsafe { slice_mut(data as *mut u8, size, "serializedState") }?;
+        out[..bytes.len()].copy_from_slice(&bytes);
+        Ok(fmi2OK)
+    })
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2DeSerializeFMUstate`.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    data: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call::<M>(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
+        // SAFETY: `size` readable bytes, per FMI.
+        let bytes = unsafe { slice(data as *const u8, size, "serializedState") }?;
+        let snapshot = Instance::<M>::deserialize(bytes)?;
+        // SAFETY: as documented.
+        unsafe { put_state(state, snapshot) }.map(ok)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(
+        c,
+        "fmi2GetDirectionalDerivative",
+        "providesDirectionalDerivative is false",
+    )
+}
+
+// ---------------------------------------------------------------- co-simulation
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2SetRealInputDerivatives`.
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call::<M>(c, "fmi2SetRealInputDerivatives", allowed::SET, |inst| {
+        // SAFETY: n elements each, per FMI.
+        let (vrs, orders, vals) = unsafe {
+            (
+                slice(vr, n, "vr")?,
+                slice(order, n, "order")?,
+                slice(value, n, "value")?,
+            )
+        };
+        inst.set_input_derivatives(vrs, orders, vals).map(ok)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        "maxOutputDerivativeOrder is 0",
+    )
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    call::<M>(c, "fmi2DoStep", allowed::DO_STEP, |inst| inst.do_step(t, h).map(ok))
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(c, "fmi2CancelStep", "steps are synchronous, never pending")
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn get_status<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(c, "fmi2GetStatus", "steps are synchronous, never pending")
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2GetRealStatus`.
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call::<M>(c, "fmi2GetRealStatus", allowed::STATUS, |inst| {
+        if kind != fmi2LastSuccessfulTime {
+            return Err(Fail::Refused(format!(
+                "fmi2GetRealStatus: status kind {kind} has no Real value"
+            )));
+        }
+        // SAFETY: one writable value.
+        unsafe { slice_mut(value, 1, "value") }?[0] = inst.time();
+        Ok(fmi2OK)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(c, "fmi2GetIntegerStatus", "no status kind has an Integer value")
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2GetBooleanStatus`.
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call::<M>(c, "fmi2GetBooleanStatus", allowed::STATUS, |_| {
+        if kind != fmi2Terminated {
+            return Err(Fail::Refused(format!(
+                "fmi2GetBooleanStatus: status kind {kind} has no Boolean value"
+            )));
+        }
+        // The model never asks to end the simulation.
+        // SAFETY: one writable value.
+        unsafe { slice_mut(value, 1, "value") }?[0] = fmi2False;
+        Ok(fmi2OK)
+    })
+}
+
+/// # Safety
+/// `c` is a component from [`instantiate`].
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(c, "fmi2GetStringStatus", "steps are synchronous, never pending")
+}
+
+/// The modelDescription.xml of a model, as a C string (for packaging tools).
+pub fn model_description_cstring<M: Model>() -> CString {
+    CString::new(crate::xml::model_description::<M>()).unwrap_or_default()
+}
+
+/// The documentation page of a model, as a C string (for packaging tools).
+pub fn documentation_cstring<M: Model>() -> CString {
+    CString::new(crate::xml::documentation_html::<M>()).unwrap_or_default()
+}
+
+pub type CharPtr = *const c_char;

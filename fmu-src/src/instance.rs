@@ -1,0 +1,554 @@
+//! The generic instance: FMI 2.0 state machine, logger, time, error latch and FMU state,
+//! around a [`Model`]. Nothing here is unsafe; pointers are handled in [`crate::abi`].
+
+use std::ffi::CString;
+
+use serde::{Deserialize, Serialize};
+
+use crate::ffi::*;
+use crate::model::Model;
+use crate::variables::{Causality, Store, Value, VarType, Variability, Variable, Vr};
+
+/// The states of the FMI 2.0 co-simulation state machine that a synchronous slave can be in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    /// Latched after any fmi2Error other than an illegal call; left by reset or by restoring a state.
+    Error,
+}
+
+impl State {
+    const fn bit(self) -> u8 {
+        match self {
+            State::Instantiated => 1,
+            State::InitializationMode => 2,
+            State::StepComplete => 4,
+            State::Terminated => 8,
+            State::Error => 16,
+        }
+    }
+}
+
+/// A set of states in which a function may be called.
+#[derive(Debug, Clone, Copy)]
+pub struct Allowed(u8);
+
+impl Allowed {
+    const fn of(states: &[State]) -> Self {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < states.len() {
+            bits |= states[i].bit();
+            i += 1;
+        }
+        Allowed(bits)
+    }
+    pub const fn contains(self, s: State) -> bool {
+        self.0 & s.bit() != 0
+    }
+}
+
+use State::*;
+/// Allowed states per function (FMI 2.0, section 4.2.4), for a slave that never pends.
+pub mod allowed {
+    use super::*;
+    pub const ANY: Allowed = Allowed::of(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        Terminated,
+        Error,
+    ]);
+    pub const SETUP: Allowed = Allowed::of(&[Instantiated]);
+    pub const EXIT_INIT: Allowed = Allowed::of(&[InitializationMode]);
+    pub const TERMINATE: Allowed = Allowed::of(&[StepComplete]);
+    pub const GET: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
+    pub const SET: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
+    pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
+    pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
+}
+
+/// Log categories, in the order of the XML's `LogCategories`.
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
+    ("logStatusWarning", "Warnings"),
+    ("logStatusError", "Errors: illegal calls, bad values, failed steps"),
+    ("logCalls", "Every FMI call, for tracing (verbose)"),
+    ("logAll", "All of the above"),
+];
+const CAT_WARNING: usize = 0;
+const CAT_ERROR: usize = 1;
+const CAT_CALLS: usize = 2;
+
+/// Why a call returns fmi2Error.
+#[derive(Debug)]
+pub enum Fail {
+    /// An illegal call (wrong state, null pointer, unknown reference): nothing changed.
+    Refused(String),
+    /// Bad values or a failed computation: the instance latches the error state.
+    Failed(String),
+}
+
+pub type CallResult<T = ()> = Result<T, Fail>;
+
+fn refused<T>(msg: impl Into<String>) -> CallResult<T> {
+    Err(Fail::Refused(msg.into()))
+}
+fn failed<T>(msg: impl Into<String>) -> CallResult<T> {
+    Err(Fail::Failed(msg.into()))
+}
+
+/// Relative tolerance on the communication point a master passes to fmi2DoStep.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct Snapshot<M> {
+    pub(crate) guid_tag: u64,
+    state: State,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    init_pending: bool,
+    store: Store,
+    model: M,
+}
+
+const SNAPSHOT_MAGIC: &[u8; 8] = b"FMUSRC01";
+
+pub struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    name: CString,
+    callbacks: fmi2CallbackFunctions,
+    logging_on: bool,
+    categories: [bool; LOG_CATEGORIES.len()],
+    pub(crate) state: State,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// Parameters or inputs changed in initialization mode since the model last initialized.
+    init_pending: bool,
+    store: Store,
+    model: M,
+    /// Keeps the strings fmi2GetString returned alive until the next call.
+    pub(crate) string_out: Vec<CString>,
+}
+
+pub(crate) const INSTANCE_MAGIC: u64 = 0x5345_4154_5349_4d31;
+
+impl<M: Model> Instance<M> {
+    pub fn new(name: &str, callbacks: fmi2CallbackFunctions, logging_on: bool) -> Self {
+        let store = Store::from_table(M::variables());
+        let model = M::new(&store);
+        Instance {
+            magic: INSTANCE_MAGIC,
+            name: CString::new(name.replace('\0', "")).unwrap_or_default(),
+            callbacks,
+            logging_on,
+            categories: [logging_on; LOG_CATEGORIES.len()],
+            state: Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            init_pending: true,
+            store,
+            model,
+            string_out: Vec::new(),
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn store(&self) -> &Store {
+        &self.store
+    }
+
+    // ---- logging ----
+
+    /// Sends a message to the master's logger: errors and warnings always, the rest only when
+    /// debug logging is on for its category. `%` is escaped: the logger is printf-like.
+    pub fn log(&self, status: fmi2Status, category: usize, msg: &str) {
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        let always = status >= fmi2Warning;
+        if !always && !(self.logging_on && self.categories[category]) {
+            return;
+        }
+        let text = CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+        let cat = CString::new(LOG_CATEGORIES[category].0).unwrap_or_default();
+        // SAFETY: the master gave us this logger for this environment; all strings are valid,
+        // NUL-terminated and outlive the call, and the message has no format directives left.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                self.name.as_ptr(),
+                status,
+                cat.as_ptr(),
+                text.as_ptr(),
+            )
+        }
+    }
+
+    pub fn log_error(&self, msg: &str) {
+        self.log(fmi2Error, CAT_ERROR, msg);
+    }
+
+    pub fn log_warning(&self, msg: &str) {
+        self.log(fmi2Warning, CAT_WARNING, msg);
+    }
+
+    pub fn log_call(&self, msg: impl FnOnce() -> String) {
+        if self.logging_on && self.categories[CAT_CALLS] {
+            self.log(fmi2OK, CAT_CALLS, &msg());
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
+        if categories.is_empty() {
+            self.categories = [on; LOG_CATEGORIES.len()];
+        } else {
+            for c in categories {
+                let Some(i) = LOG_CATEGORIES.iter().position(|(n, _)| n == c) else {
+                    let known: Vec<_> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    return refused(format!(
+                        "unknown log category \"{c}\"; known: {}",
+                        known.join(", ")
+                    ));
+                };
+                if c == "logAll" {
+                    self.categories = [on; LOG_CATEGORIES.len()];
+                } else {
+                    self.categories[i] = on;
+                }
+            }
+        }
+        self.logging_on = on || self.categories.iter().any(|&b| b);
+        Ok(())
+    }
+
+    /// Applies the state machine: refuses a call in a state where it is not allowed.
+    pub fn check_state(&self, function: &str, allowed: Allowed) -> CallResult {
+        if allowed.contains(self.state) {
+            Ok(())
+        } else {
+            refused(format!(
+                "{function} may not be called in state {:?} (illegal call sequence)",
+                self.state
+            ))
+        }
+    }
+
+    pub fn latch_error(&mut self) {
+        self.state = Error;
+    }
+
+    // ---- life cycle ----
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
+        if !start.is_finite() {
+            return refused(format!("startTime {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return refused(format!("stopTime {stop} is not a finite time after startTime {start}"));
+            }
+        }
+        self.start_time = start;
+        self.time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.state = InitializationMode;
+        self.init_pending = true;
+        Ok(())
+    }
+
+    fn initialize_if_pending(&mut self) -> CallResult {
+        if self.init_pending {
+            self.model
+                .initialize(&mut self.store, self.start_time)
+                .or_else(|e| failed(format!("initialization failed: {e}")))?;
+            self.init_pending = false;
+        }
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.initialize_if_pending()?;
+        self.state = StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.state = Terminated;
+        Ok(())
+    }
+
+    /// Back to the freshly instantiated instance: start values, time zero. Logging settings stay.
+    pub fn reset(&mut self) -> CallResult {
+        self.store = Store::from_table(M::variables());
+        self.model = M::new(&self.store);
+        self.state = Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.init_pending = true;
+        Ok(())
+    }
+
+    // ---- get and set ----
+
+    fn variable(&self, function: &str, vr: u32, ty: VarType) -> CallResult<&'static Variable> {
+        match M::variables().get(vr as usize) {
+            Some(v) if v.ty == ty => Ok(v),
+            Some(v) => refused(format!(
+                "{function}: value reference {vr} is {} of type {}, not {}",
+                v.name,
+                v.ty.xml_name(),
+                ty.xml_name()
+            )),
+            None => refused(format!(
+                "{function}: unknown value reference {vr} (this model has 0..{})",
+                M::variables().len().saturating_sub(1)
+            )),
+        }
+    }
+
+    /// Reads values, initializing the model first where a set in initialization mode requires it.
+    pub fn get<T>(
+        &mut self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        convert: impl Fn(&Value) -> T,
+    ) -> CallResult {
+        if self.state == InitializationMode {
+            self.initialize_if_pending()?;
+        }
+        for &vr in vrs {
+            self.variable(function, vr, ty)?;
+        }
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = convert(self.store.value(Vr(vr)));
+        }
+        Ok(())
+    }
+
+    /// Checks every value first, then writes them all: a refused call changes nothing.
+    pub fn set(
+        &mut self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        value: impl Fn(usize) -> Value,
+    ) -> CallResult {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = self.variable(function, vr, ty)?;
+            let settable = match self.state {
+                Instantiated | InitializationMode => v.settable_before_init(),
+                StepComplete => v.settable_in_step(),
+                _ => false,
+            };
+            if !settable {
+                return refused(format!(
+                    "{function}: {} ({} {}) cannot be set in state {:?}",
+                    v.name,
+                    v.causality.xml_name(),
+                    v.variability.xml_name(),
+                    self.state
+                ));
+            }
+            check_value(function, v, &value(i))?;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = &M::variables()[vr as usize];
+            self.store.set_value(v.vr, value(i));
+            if v.causality == Causality::Input {
+                self.store.clear_input_derivatives(v.vr);
+            }
+            if self.state == InitializationMode || self.state == Instantiated {
+                self.init_pending = true;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = self.variable(F, vr, VarType::Real)?;
+            if v.causality != Causality::Input || v.variability != Variability::Continuous {
+                return refused(format!("{F}: {} is not a continuous input", v.name));
+            }
+            if !(1..=2).contains(&order) {
+                return refused(format!(
+                    "{F}: derivative order {order} of {} is not supported (1 or 2)",
+                    v.name
+                ));
+            }
+            if !x.is_finite() {
+                return failed(format!("{F}: derivative {order} of {} is {x}, not finite", v.name));
+            }
+        }
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            self.store.set_input_derivative(Vr(vr), order as usize, x);
+        }
+        Ok(())
+    }
+
+    // ---- stepping ----
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        if !(h > 0.0 && h.is_finite()) {
+            return refused(format!("fmi2DoStep: communicationStepSize {h} must be positive and finite"));
+        }
+        let tol = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return refused(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} differs from the instance's time {}",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + tol {
+                return refused(format!(
+                    "fmi2DoStep: a step to {} would pass the stopTime {stop} set in fmi2SetupExperiment",
+                    t + h
+                ));
+            }
+        }
+        self.model
+            .do_step(&mut self.store, t, h)
+            .or_else(|e| failed(format!("fmi2DoStep from t = {t} s over {h} s failed: {e}")))?;
+        for v in M::variables() {
+            if v.causality == Causality::Input && v.ty == VarType::Real {
+                self.store.clear_input_derivatives(v.vr);
+            }
+        }
+        self.time = t + h;
+        Ok(())
+    }
+
+    // ---- FMU state ----
+
+    pub(crate) fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            guid_tag: guid_tag::<M>(),
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            init_pending: self.init_pending,
+            store: self.store.clone(),
+            model: self.model.clone(),
+        }
+    }
+
+    pub(crate) fn restore(&mut self, s: &Snapshot<M>) -> CallResult {
+        if s.guid_tag != guid_tag::<M>() {
+            return refused("fmi2SetFMUstate: the state belongs to another model or version");
+        }
+        self.state = s.state;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.init_pending = s.init_pending;
+        self.store.clone_from(&s.store);
+        self.model.clone_from(&s.model);
+        Ok(())
+    }
+
+    pub(crate) fn serialize(s: &Snapshot<M>) -> CallResult<Vec<u8>> {
+        let mut bytes = SNAPSHOT_MAGIC.to_vec();
+        let body = postcard::to_stdvec(s).or_else(|e| failed(format!("serializing the state: {e}")))?;
+        bytes.extend_from_slice(&body);
+        Ok(bytes)
+    }
+
+    pub(crate) fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
+        let Some(body) = bytes.strip_prefix(SNAPSHOT_MAGIC) else {
+            return refused("fmi2DeSerializeFMUstate: not a serialized state of this FMU (bad header)");
+        };
+        let s: Snapshot<M> = postcard::from_bytes(body)
+            .or_else(|e| refused(format!("fmi2DeSerializeFMUstate: corrupt state: {e}")))?;
+        if s.guid_tag != guid_tag::<M>() {
+            return refused("fmi2DeSerializeFMUstate: the state belongs to another model or version");
+        }
+        Ok(s)
+    }
+}
+
+/// Rejects non-finite Reals and values outside `[min, max]`, naming the variable.
+fn check_value(function: &str, v: &Variable, value: &Value) -> CallResult {
+    let x = match *value {
+        Value::Real(x) => x,
+        Value::Integer(i) => i as f64,
+        _ => return Ok(()),
+    };
+    if !x.is_finite() {
+        return failed(format!("{function}: {} = {x} is not a finite number", v.name));
+    }
+    if let Some(min) = v.min {
+        if x < min {
+            return failed(format!("{function}: {} = {x} is below its minimum {min}", v.name));
+        }
+    }
+    if let Some(max) = v.max {
+        if x > max {
+            return failed(format!("{function}: {} = {x} is above its maximum {max}", v.name));
+        }
+    }
+    Ok(())
+}
+
+/// A 64-bit FNV-1a hash of the model's interface, the seed of its GUID.
+pub fn interface_hash<M: Model>(salt: u64) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ salt;
+    let mut eat = |bytes: &[u8]| {
+        for &b in bytes {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        h ^= 0xff;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    };
+    eat(M::INFO.model_identifier.as_bytes());
+    eat(M::INFO.version.as_bytes());
+    for v in M::variables() {
+        eat(v.name.as_bytes());
+        eat(&v.vr.0.to_le_bytes());
+        eat(v.ty.xml_name().as_bytes());
+        eat(v.causality.xml_name().as_bytes());
+        eat(v.variability.xml_name().as_bytes());
+        eat(v.unit.unwrap_or("").as_bytes());
+        eat(format!("{:?}{:?}{:?}", v.start, v.min, v.max).as_bytes());
+    }
+    h
+}
+
+fn guid_tag<M: Model>() -> u64 {
+    interface_hash::<M>(0)
+}
+
+/// The model's GUID: a function of its interface, so that it changes whenever the interface does.
+pub fn guid<M: Model>() -> String {
+    let a = interface_hash::<M>(0);
+    let b = interface_hash::<M>(0x9e37_79b9_7f4a_7c15);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}

@@ -1,0 +1,62 @@
+//! What a model author writes: a variable table and the physics behind this trait.
+
+use serde::{de::DeserializeOwned, Serialize};
+
+use crate::variables::{Store, Variable};
+
+/// A model's failure, reported by the API layer as fmi2Error. The message names the variable
+/// or the parameter combination at fault.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelError(pub String);
+
+impl<T: Into<String>> From<T> for ModelError {
+    fn from(s: T) -> Self {
+        ModelError(s.into())
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// The model's identity and the text of its documentation.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    pub model_identifier: &'static str,
+    pub model_name: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    /// HTML paragraphs for `documentation/index.html`, before the generated variable table.
+    pub documentation_html: &'static str,
+    pub default_experiment: DefaultExperiment,
+}
+
+/// A co-simulation model. The API layer owns the [`Store`] (variable values), time and the state
+/// machine; the model owns its continuous state and reads parameters and inputs from the store.
+pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    const INFO: ModelInfo;
+
+    fn variables() -> &'static [Variable];
+
+    /// A model before initialization; the store holds the start values.
+    fn new(store: &Store) -> Self;
+
+    /// Computes the initial state, calculated parameters and initial outputs from the parameters
+    /// and inputs in the store. Called in initialization mode before any get that follows a set,
+    /// and on exit from it. Bad parameter combinations are errors that name the parameters.
+    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError>;
+
+    /// Advances from `t` to `t + h` and writes the outputs at `t + h` into the store. The inputs
+    /// in the store are those at `t`, with the derivatives the master set, if any.
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError>;
+}

@@ -1,0 +1,202 @@
+//! What the master reads of a `modelDescription.xml`: enough to drive any FMI 2.0 CS FMU.
+
+use serde::Deserialize;
+
+use crate::Error;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub causality: String,
+    pub variability: String,
+    pub initial: Option<String>,
+    pub ty: VarType,
+    pub start: Option<String>,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub model_identifier: String,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub can_interpolate_inputs: bool,
+    pub variables: Vec<ScalarVariable>,
+    pub default_experiment: Option<DefaultExperiment>,
+}
+
+impl ModelDescription {
+    pub fn parse(xml: &str) -> Result<Self, Error> {
+        let raw: RawMd =
+            quick_xml::de::from_str(xml).map_err(|e| Error::Description(e.to_string()))?;
+        if raw.fmi_version != "2.0" {
+            return Err(Error::Description(format!(
+                "fmiVersion is {}, this master drives FMI 2.0",
+                raw.fmi_version
+            )));
+        }
+        let cs = raw.co_simulation.ok_or_else(|| {
+            Error::Description("no <CoSimulation> element: not a co-simulation FMU".into())
+        })?;
+        let variables = raw
+            .model_variables
+            .map(|m| m.variables)
+            .unwrap_or_default()
+            .into_iter()
+            .map(|v| {
+                let (ty, t) = if let Some(t) = v.real {
+                    (VarType::Real, t)
+                } else if let Some(t) = v.integer {
+                    (VarType::Integer, t)
+                } else if let Some(t) = v.boolean {
+                    (VarType::Boolean, t)
+                } else if let Some(t) = v.string {
+                    (VarType::String, t)
+                } else if let Some(t) = v.enumeration {
+                    (VarType::Enumeration, t)
+                } else {
+                    return Err(Error::Description(format!("variable {} has no type", v.name)));
+                };
+                Ok(ScalarVariable {
+                    name: v.name,
+                    value_reference: v.value_reference,
+                    causality: v.causality.unwrap_or_else(|| "local".into()),
+                    variability: v.variability.unwrap_or_else(|| "continuous".into()),
+                    initial: v.initial,
+                    ty,
+                    start: t.start,
+                    unit: t.unit,
+                    description: v.description,
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(ModelDescription {
+            fmi_version: raw.fmi_version,
+            model_name: raw.model_name,
+            guid: raw.guid,
+            model_identifier: cs.model_identifier,
+            can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),
+            can_serialize_fmu_state: cs.can_serialize_fmu_state.unwrap_or(false),
+            can_interpolate_inputs: cs.can_interpolate_inputs.unwrap_or(false),
+            variables,
+            default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
+                start_time: d.start_time,
+                stop_time: d.stop_time,
+                step_size: d.step_size,
+            }),
+        })
+    }
+
+    pub fn variable(&self, name: &str) -> Result<&ScalarVariable, Error> {
+        self.variables
+            .iter()
+            .find(|v| v.name == name)
+            .ok_or_else(|| Error::UnknownVariable {
+                model: self.model_identifier.clone(),
+                name: name.to_owned(),
+            })
+    }
+
+    pub fn outputs(&self) -> impl Iterator<Item = &ScalarVariable> {
+        self.variables.iter().filter(|v| v.causality == "output")
+    }
+}
+
+#[derive(Deserialize)]
+struct RawMd {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: String,
+    #[serde(rename = "@modelName")]
+    model_name: String,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: Option<RawCs>,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: Option<RawDefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    model_variables: Option<RawVariables>,
+}
+
+#[derive(Deserialize)]
+struct RawCs {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    can_get_and_set_fmu_state: Option<bool>,
+    #[serde(rename = "@canSerializeFMUstate")]
+    can_serialize_fmu_state: Option<bool>,
+    #[serde(rename = "@canInterpolateInputs")]
+    can_interpolate_inputs: Option<bool>,
+}
+
+#[derive(Deserialize)]
+struct RawDefaultExperiment {
+    #[serde(rename = "@startTime")]
+    start_time: Option<f64>,
+    #[serde(rename = "@stopTime")]
+    stop_time: Option<f64>,
+    #[serde(rename = "@stepSize")]
+    step_size: Option<f64>,
+}
+
+#[derive(Deserialize)]
+struct RawVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    variables: Vec<RawVariable>,
+}
+
+#[derive(Deserialize)]
+struct RawVariable {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@description")]
+    description: Option<String>,
+    #[serde(rename = "@causality")]
+    causality: Option<String>,
+    #[serde(rename = "@variability")]
+    variability: Option<String>,
+    #[serde(rename = "@initial")]
+    initial: Option<String>,
+    #[serde(rename = "Real")]
+    real: Option<RawType>,
+    #[serde(rename = "Integer")]
+    integer: Option<RawType>,
+    #[serde(rename = "Boolean")]
+    boolean: Option<RawType>,
+    #[serde(rename = "String")]
+    string: Option<RawType>,
+    #[serde(rename = "Enumeration")]
+    enumeration: Option<RawType>,
+}
+
+#[derive(Deserialize)]
+struct RawType {
+    #[serde(rename = "@start")]
+    start: Option<String>,
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
+}

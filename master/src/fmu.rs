@@ -1,0 +1,537 @@
+//! Loading an FMU and calling it: the unpacked archive, the resolved FMI 2.0 functions, and a
+//! safe instance type whose calls return `Result`.
+
+use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use crate::description::ModelDescription;
+use crate::Error;
+
+pub type Component = *mut c_void;
+pub type FmuStatePtr = *mut c_void;
+type Vr = c_uint;
+type Bool = c_int;
+type Str = *const c_char;
+type Status = c_int;
+
+pub const OK: Status = 0;
+pub const WARNING: Status = 1;
+pub const DISCARD: Status = 2;
+pub const ERROR: Status = 3;
+pub const FATAL: Status = 4;
+pub const PENDING: Status = 5;
+
+pub fn status_name(s: Status) -> &'static str {
+    match s {
+        OK => "fmi2OK",
+        WARNING => "fmi2Warning",
+        DISCARD => "fmi2Discard",
+        ERROR => "fmi2Error",
+        FATAL => "fmi2Fatal",
+        PENDING => "fmi2Pending",
+        _ => "unknown status",
+    }
+}
+
+#[repr(C)]
+pub struct CallbackFunctions {
+    pub logger: unsafe extern "C" fn(*mut c_void, Str, Status, Str, Str, ...),
+    pub allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
+    pub free_memory: unsafe extern "C" fn(*mut c_void),
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
+    pub component_environment: *mut c_void,
+}
+
+extern "C" {
+    /// The variadic logger, in logger.c.
+    fn fmi_master_logger(env: *mut c_void, instance: Str, status: Status, cat: Str, msg: Str, ...);
+}
+
+macro_rules! api {
+    ($( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ; )*) => {
+        /// Every FMI 2.0 common and co-simulation function, resolved from the binary.
+        #[allow(non_snake_case)]
+        pub struct Api {
+            $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )*
+            _lib: libloading::Library,
+        }
+
+        impl Api {
+            /// Resolves all functions; names every one that is missing.
+            fn load(path: &Path) -> Result<Api, Error> {
+                // SAFETY: loading an FMU binary runs its initializers; that is what importing
+                // an FMU means, and the archive was chosen by the caller.
+                let lib = unsafe { libloading::Library::new(path) }
+                    .map_err(|e| Error::Library(format!("{}: {e}", path.display())))?;
+                let mut missing = Vec::new();
+                $(
+                    // SAFETY: the symbol has the FMI 2.0 signature declared here.
+                    let $field = unsafe {
+                        lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($sym.as_bytes())
+                    }
+                    .map(|s| *s)
+                    .map_err(|_| missing.push($sym.to_string()))
+                    .ok();
+                )*
+                if !missing.is_empty() {
+                    return Err(Error::MissingFunctions(missing));
+                }
+                Ok(Api { $( $field: $field.expect("checked above"), )* _lib: lib })
+            }
+        }
+    };
+}
+
+api! {
+    get_types_platform: "fmi2GetTypesPlatform" => fn() -> Str;
+    get_version: "fmi2GetVersion" => fn() -> Str;
+    set_debug_logging: "fmi2SetDebugLogging" => fn(Component, Bool, usize, *const Str) -> Status;
+    instantiate: "fmi2Instantiate" => fn(Str, c_int, Str, Str, *const CallbackFunctions, Bool, Bool) -> Component;
+    free_instance: "fmi2FreeInstance" => fn(Component);
+    setup_experiment: "fmi2SetupExperiment" => fn(Component, Bool, f64, f64, Bool, f64) -> Status;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Component) -> Status;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Component) -> Status;
+    terminate: "fmi2Terminate" => fn(Component) -> Status;
+    reset: "fmi2Reset" => fn(Component) -> Status;
+    get_real: "fmi2GetReal" => fn(Component, *const Vr, usize, *mut f64) -> Status;
+    get_integer: "fmi2GetInteger" => fn(Component, *const Vr, usize, *mut c_int) -> Status;
+    get_boolean: "fmi2GetBoolean" => fn(Component, *const Vr, usize, *mut Bool) -> Status;
+    get_string: "fmi2GetString" => fn(Component, *const Vr, usize, *mut Str) -> Status;
+    set_real: "fmi2SetReal" => fn(Component, *const Vr, usize, *const f64) -> Status;
+    set_integer: "fmi2SetInteger" => fn(Component, *const Vr, usize, *const c_int) -> Status;
+    set_boolean: "fmi2SetBoolean" => fn(Component, *const Vr, usize, *const Bool) -> Status;
+    set_string: "fmi2SetString" => fn(Component, *const Vr, usize, *const Str) -> Status;
+    get_fmu_state: "fmi2GetFMUstate" => fn(Component, *mut FmuStatePtr) -> Status;
+    set_fmu_state: "fmi2SetFMUstate" => fn(Component, FmuStatePtr) -> Status;
+    free_fmu_state: "fmi2FreeFMUstate" => fn(Component, *mut FmuStatePtr) -> Status;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Component, FmuStatePtr, *mut usize) -> Status;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Component, FmuStatePtr, *mut c_char, usize) -> Status;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Component, *const c_char, usize, *mut FmuStatePtr) -> Status;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Component, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> Status;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status;
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status;
+    do_step: "fmi2DoStep" => fn(Component, f64, f64, Bool) -> Status;
+    cancel_step: "fmi2CancelStep" => fn(Component) -> Status;
+    get_status: "fmi2GetStatus" => fn(Component, c_int, *mut Status) -> Status;
+    get_real_status: "fmi2GetRealStatus" => fn(Component, c_int, *mut f64) -> Status;
+    get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> Status;
+    get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut Bool) -> Status;
+    get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut Str) -> Status;
+}
+
+/// An unpacked FMU with its binary loaded.
+pub struct Fmu {
+    pub description: ModelDescription,
+    pub api: Api,
+    dir: tempfile::TempDir,
+}
+
+impl Fmu {
+    /// Unpacks `path` into a temporary directory, reads its model description and resolves all
+    /// FMI functions from `binaries/<platform>/<modelIdentifier>.so`.
+    pub fn open(path: impl AsRef<Path>) -> Result<Arc<Fmu>, Error> {
+        let path = path.as_ref();
+        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+        let mut zip = zip::ZipArchive::new(file)
+            .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
+        let dir = tempfile::Builder::new()
+            .prefix("fmi-master-")
+            .tempdir()
+            .map_err(|e| Error::io(Path::new("temporary directory"), e))?;
+        zip.extract(dir.path())
+            .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
+        let md_path = dir.path().join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&md_path).map_err(|e| Error::io(&md_path, e))?;
+        let description = ModelDescription::parse(&xml)?;
+        let lib = dir
+            .path()
+            .join("binaries")
+            .join(platform_folder())
+            .join(format!("{}{}", description.model_identifier, std::env::consts::DLL_SUFFIX));
+        if !lib.exists() {
+            return Err(Error::Archive(format!(
+                "{} has no binary for this platform ({} expected)",
+                path.display(),
+                lib.strip_prefix(dir.path()).unwrap_or(&lib).display()
+            )));
+        }
+        let api = Api::load(&lib)?;
+        Ok(Arc::new(Fmu { description, api, dir }))
+    }
+
+    pub fn resource_uri(&self) -> String {
+        format!("file://{}/resources", self.dir.path().display())
+    }
+
+    pub fn unpacked_dir(&self) -> PathBuf {
+        self.dir.path().to_owned()
+    }
+}
+
+fn platform_folder() -> &'static str {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("windows", "x86") => "win32",
+        ("windows", _) => "win64",
+        ("macos", _) => "darwin64",
+        ("linux", "x86") => "linux32",
+        _ => "linux64",
+    }
+}
+
+/// One message an FMU logged.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LogMessage {
+    pub instance: String,
+    pub status: i32,
+    pub category: String,
+    pub message: String,
+}
+
+/// Collects an instance's messages and forwards them to the `log` crate.
+#[derive(Default)]
+struct LogSink {
+    messages: Mutex<Vec<LogMessage>>,
+}
+
+/// # Safety
+/// Called by logger.c with the environment pointer we registered and valid C strings.
+#[no_mangle]
+unsafe extern "C" fn fmi_master_log(env: *mut c_void, instance: Str, status: Status, cat: Str, msg: Str) {
+    let _ = std::panic::catch_unwind(|| {
+        let text = |p: Str| {
+            if p.is_null() {
+                String::new()
+            } else {
+                // SAFETY: the FMU passes NUL-terminated strings.
+                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            }
+        };
+        let m = LogMessage {
+            instance: text(instance),
+            status,
+            category: text(cat),
+            message: text(msg),
+        };
+        let level = match status {
+            OK => log::Level::Info,
+            WARNING | DISCARD => log::Level::Warn,
+            _ => log::Level::Error,
+        };
+        log::log!(target: "fmu", level, "[{}] {} {}: {}", m.instance, status_name(status), m.category, m.message);
+        if !env.is_null() {
+            // SAFETY: env is the LogSink owned by the Instance, alive as long as the component.
+            let sink = unsafe { &*(env as *const LogSink) };
+            if let Ok(mut v) = sink.messages.lock() {
+                v.push(m);
+            }
+        }
+    });
+}
+
+unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
+    // SAFETY: calloc with any sizes is sound; it returns null on failure.
+    unsafe { libc::calloc(n, size) }
+}
+
+unsafe extern "C" fn release(p: *mut c_void) {
+    // SAFETY: only pointers from `allocate` are passed back by the FMU.
+    unsafe { libc::free(p) }
+}
+
+/// A handle to an FMU state held by an instance; free it with [`Instance::free_state`].
+#[derive(Debug)]
+pub struct FmuState(FmuStatePtr);
+
+/// A value for [`Instance::set_by_name`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// A co-simulation instance. Its methods check the status of every call: fmi2OK and fmi2Warning
+/// are `Ok`, anything else an [`Error::Call`] with the messages the FMU logged during the call.
+pub struct Instance {
+    fmu: Arc<Fmu>,
+    c: Component,
+    sink: Box<LogSink>,
+    _callbacks: Box<CallbackFunctions>,
+    pub name: String,
+}
+
+// SAFETY: an FMI instance may be used from any one thread at a time; `Instance` is not Sync.
+unsafe impl Send for Instance {}
+
+impl Instance {
+    /// Instantiates a co-simulation slave with the GUID of the model description.
+    pub fn new(fmu: &Arc<Fmu>, name: &str, logging_on: bool) -> Result<Instance, Error> {
+        let guid = fmu.description.guid.clone();
+        Self::with_guid(fmu, name, &guid, logging_on)
+    }
+
+    /// Instantiates with an explicit GUID (a wrong one must make the FMU refuse).
+    pub fn with_guid(fmu: &Arc<Fmu>, name: &str, guid: &str, logging_on: bool) -> Result<Instance, Error> {
+        let sink = Box::new(LogSink::default());
+        let callbacks = Box::new(CallbackFunctions {
+            logger: fmi_master_logger,
+            allocate_memory: allocate,
+            free_memory: release,
+            step_finished: None,
+            component_environment: &*sink as *const LogSink as *mut c_void,
+        });
+        let cname = cstring(name)?;
+        let cguid = cstring(guid)?;
+        let uri = cstring(&fmu.resource_uri())?;
+        // SAFETY: all strings are valid for the call; the callbacks and sink are boxed and live
+        // as long as the instance.
+        let c = unsafe {
+            (fmu.api.instantiate)(cname.as_ptr(), 1, cguid.as_ptr(), uri.as_ptr(), &*callbacks, 0, logging_on as Bool)
+        };
+        if c.is_null() {
+            let messages = sink.messages.lock().map(|m| m.clone()).unwrap_or_default();
+            return Err(Error::Instantiate {
+                model: fmu.description.model_identifier.clone(),
+                messages: messages.into_iter().map(|m| m.message).collect(),
+            });
+        }
+        Ok(Instance {
+            fmu: fmu.clone(),
+            c,
+            sink,
+            _callbacks: callbacks,
+            name: name.to_owned(),
+        })
+    }
+
+    pub fn fmu(&self) -> &Arc<Fmu> {
+        &self.fmu
+    }
+
+    pub fn description(&self) -> &ModelDescription {
+        &self.fmu.description
+    }
+
+    /// The raw component and functions, for calls this type does not wrap (e.g. to test an FMU's
+    /// handling of illegal calls).
+    pub fn raw(&self) -> (&Api, Component) {
+        (&self.fmu.api, self.c)
+    }
+
+    /// Every message logged so far.
+    pub fn messages(&self) -> Vec<LogMessage> {
+        self.sink.messages.lock().map(|m| m.clone()).unwrap_or_default()
+    }
+
+    fn message_count(&self) -> usize {
+        self.sink.messages.lock().map(|m| m.len()).unwrap_or(0)
+    }
+
+    /// Turns a status into a Result, with the messages logged since `mark`.
+    pub fn check(&self, function: &str, status: Status, mark: usize) -> Result<(), Error> {
+        if status == OK || status == WARNING {
+            return Ok(());
+        }
+        let messages = self.sink.messages.lock().map(|m| m[mark.min(m.len())..].to_vec()).unwrap_or_default();
+        Err(Error::Call {
+            instance: self.name.clone(),
+            function: function.to_owned(),
+            status,
+            messages: messages.into_iter().map(|m| m.message).collect(),
+        })
+    }
+
+    fn call(&self, function: &str, f: impl FnOnce(&Api, Component) -> Status) -> Result<(), Error> {
+        let mark = self.message_count();
+        let status = f(&self.fmu.api, self.c);
+        self.check(function, status, mark)
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
+        let cats: Vec<CString> = categories.iter().map(|c| cstring(c)).collect::<Result<_, _>>()?;
+        let ptrs: Vec<Str> = cats.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: `ptrs` holds `len` valid strings for the duration of the call.
+        self.call("fmi2SetDebugLogging", |a, c| unsafe { (a.set_debug_logging)(c, on as Bool, ptrs.len(), ptrs.as_ptr()) })
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        // SAFETY: a live component.
+        self.call("fmi2SetupExperiment", |a, c| unsafe {
+            (a.setup_experiment)(c, 0, 0.0, start, stop.is_some() as Bool, stop.unwrap_or(0.0))
+        })
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        // SAFETY: a live component.
+        self.call("fmi2EnterInitializationMode", |a, c| unsafe { (a.enter_initialization_mode)(c) })
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        // SAFETY: a live component.
+        self.call("fmi2ExitInitializationMode", |a, c| unsafe { (a.exit_initialization_mode)(c) })
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Error> {
+        // SAFETY: a live component.
+        self.call("fmi2Terminate", |a, c| unsafe { (a.terminate)(c) })
+    }
+
+    pub fn reset(&mut self) -> Result<(), Error> {
+        // SAFETY: a live component.
+        self.call("fmi2Reset", |a, c| unsafe { (a.reset)(c) })
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        // SAFETY: a live component.
+        self.call("fmi2DoStep", |a, c| unsafe { (a.do_step)(c, t, h, 1) })
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: both slices hold `len` elements.
+        self.call("fmi2GetReal", |a, c| unsafe { (a.get_real)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: both slices hold `len` elements.
+        self.call("fmi2SetReal", |a, c| unsafe { (a.set_real)(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: both slices hold `len` elements.
+        self.call("fmi2GetInteger", |a, c| unsafe { (a.get_integer)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: both slices hold `len` elements.
+        self.call("fmi2SetInteger", |a, c| unsafe { (a.set_integer)(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), Error> {
+        let mut raw = vec![0 as Bool; vrs.len()];
+        // SAFETY: both buffers hold `len` elements.
+        self.call("fmi2GetBoolean", |a, c| unsafe { (a.get_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr()) })?;
+        for (o, r) in out.iter_mut().zip(raw) {
+            *o = r != 0;
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+        let raw: Vec<Bool> = values.iter().map(|&b| b as Bool).collect();
+        // SAFETY: both buffers hold `len` elements.
+        self.call("fmi2SetBoolean", |a, c| unsafe { (a.set_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr()) })
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Error> {
+        let mut raw: Vec<Str> = vec![std::ptr::null(); vrs.len()];
+        // SAFETY: both buffers hold `len` elements.
+        self.call("fmi2GetString", |a, c| unsafe { (a.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr()) })?;
+        Ok(raw
+            .into_iter()
+            .map(|p| if p.is_null() { String::new() } else {
+                // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
+                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            })
+            .collect())
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
+        let owned: Vec<CString> = values.iter().map(|s| cstring(s)).collect::<Result<_, _>>()?;
+        let ptrs: Vec<Str> = owned.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: both buffers hold `len` elements; the strings outlive the call.
+        self.call("fmi2SetString", |a, c| unsafe { (a.set_string)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) })
+    }
+
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), Error> {
+        assert!(vrs.len() == orders.len() && vrs.len() == values.len());
+        // SAFETY: all slices hold `len` elements.
+        self.call("fmi2SetRealInputDerivatives", |a, c| unsafe {
+            (a.set_real_input_derivatives)(c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), values.as_ptr())
+        })
+    }
+
+    /// Sets one variable by name, converting to its declared type.
+    pub fn set_by_name(&mut self, name: &str, value: &Value) -> Result<(), Error> {
+        let var = self.fmu.description.variable(name)?.clone();
+        let vr = [var.value_reference];
+        use crate::description::VarType as T;
+        match (var.ty, value) {
+            (T::Real, Value::Real(x)) => self.set_real(&vr, &[*x]),
+            (T::Real, Value::Integer(i)) => self.set_real(&vr, &[*i as f64]),
+            (T::Integer | T::Enumeration, Value::Integer(i)) => self.set_integer(&vr, &[*i]),
+            (T::Integer | T::Enumeration, Value::Real(x)) if x.fract() == 0.0 => self.set_integer(&vr, &[*x as i32]),
+            (T::Boolean, Value::Boolean(b)) => self.set_boolean(&vr, &[*b]),
+            (T::String, Value::String(s)) => self.set_string(&vr, &[s]),
+            (ty, v) => Err(Error::Type { name: name.to_owned(), expected: format!("{ty:?}"), got: format!("{v:?}") }),
+        }
+    }
+
+    /// Reads one Real by name.
+    pub fn real_by_name(&mut self, name: &str) -> Result<f64, Error> {
+        let vr = self.fmu.description.variable(name)?.value_reference;
+        let mut out = [0.0];
+        self.get_real(&[vr], &mut out)?;
+        Ok(out[0])
+    }
+
+    pub fn get_state(&mut self) -> Result<FmuState, Error> {
+        let mut s: FmuStatePtr = std::ptr::null_mut();
+        // SAFETY: a live component and a writable state pointer.
+        self.call("fmi2GetFMUstate", |a, c| unsafe { (a.get_fmu_state)(c, &mut s) })?;
+        Ok(FmuState(s))
+    }
+
+    /// Overwrites an existing state with the current one.
+    pub fn update_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
+        // SAFETY: a live component and a state it made.
+        self.call("fmi2GetFMUstate", |a, c| unsafe { (a.get_fmu_state)(c, &mut state.0) })
+    }
+
+    pub fn set_state(&mut self, state: &FmuState) -> Result<(), Error> {
+        // SAFETY: a live component and a state it made.
+        self.call("fmi2SetFMUstate", |a, c| unsafe { (a.set_fmu_state)(c, state.0) })
+    }
+
+    pub fn free_state(&mut self, mut state: FmuState) -> Result<(), Error> {
+        // SAFETY: a live component and a state it made.
+        self.call("fmi2FreeFMUstate", |a, c| unsafe { (a.free_fmu_state)(c, &mut state.0) })
+    }
+
+    pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
+        let mut size = 0usize;
+        // SAFETY: a live component and a state it made.
+        self.call("fmi2SerializedFMUstateSize", |a, c| unsafe { (a.serialized_fmu_state_size)(c, state.0, &mut size) })?;
+        let mut bytes = vec![0u8; size];
+        // SAFETY: the buffer holds `size` bytes.
+        self.call("fmi2SerializeFMUstate", |a, c| unsafe {
+            (a.serialize_fmu_state)(c, state.0, bytes.as_mut_ptr() as *mut c_char, size)
+        })?;
+        Ok(bytes)
+    }
+
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, Error> {
+        let mut s: FmuStatePtr = std::ptr::null_mut();
+        // SAFETY: the buffer holds `len` bytes.
+        self.call("fmi2DeSerializeFMUstate", |a, c| unsafe {
+            (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s)
+        })?;
+        Ok(FmuState(s))
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: the component is live and freed exactly once, here.
+        unsafe { (self.fmu.api.free_instance)(self.c) }
+    }
+}
+
+fn cstring(s: &str) -> Result<CString, Error> {
+    CString::new(s).map_err(|_| Error::Type { name: s.to_owned(), expected: "a string without NUL".into(), got: "NUL byte".into() })
+}

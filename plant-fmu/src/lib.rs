@@ -1,0 +1,292 @@
+//! `SeatPlant`: the seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with
+//! an air spring, a hydraulic damper, linkage friction and end-stop buffers (MODEL.md 1, 2, 7).
+//!
+//! The physics is in [`physics`]; this file declares the variables and wraps the physics as an
+//! FMI 2.0 co-simulation model.
+
+pub mod physics;
+
+use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use serde::{Deserialize, Serialize};
+
+use physics::{BodyCoefficients, Floor, Plant, State, Suspension, N_MASS, N_STATE};
+
+/// The variables of SeatPlant: names, units and defaults as in MODEL.md.
+#[allow(non_upper_case_globals)]
+pub mod vars {
+    use fmu_src::{Variable, Vr};
+
+    // Knowns the static pressure depends on.
+    const P0_DEPS: &[Vr] = &[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0];
+    const P_DEPS: &[Vr] = &[
+        bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly,
+        r_0,
+    ];
+    const F_DEPS: &[Vr] = &[
+        bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly,
+        r_0, r_free, k_es,
+    ];
+    const E_DEPS: &[Vr] = &[
+        v_s, bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res,
+        n_poly, r_0, r_free, k_es,
+    ];
+    const NONE: &[Vr] = &[];
+
+    const D: [f64; 4] = super::BodyCoefficients::DEFAULT.d;
+    const C: [f64; 4] = super::BodyCoefficients::DEFAULT.c;
+    const M: [f64; 4] = super::BodyCoefficients::DEFAULT.m;
+    const S: super::Suspension = super::Suspension::DEFAULT;
+
+    fmu_src::variables! {
+        // ---- inputs
+        q_s = Variable::real_input(0.0, "Cabin floor (suspension base) displacement").unit("m");
+        v_s = Variable::real_input(0.0, "Cabin floor velocity").unit("m/s");
+        u_mr = Variable::real_input(0.0, "MR damper control voltage (semi-active seat; the passive seat ignores it)").unit("V");
+        u_I = Variable::real_input(0.0, "Inlet valve control voltage (active seat; the passive seat ignores it)").unit("V");
+        u_E = Variable::real_input(0.0, "Exhaust valve control voltage (active seat; the passive seat ignores it)").unit("V");
+
+        // ---- outputs: functions of the state only, so no direct feedthrough
+        a_1 = Variable::real_output("Seat acceleration (the seat accelerometer)").unit("m/s2").depends_on(NONE).initially_depends_on(F_DEPS);
+        v_1 = Variable::real_output("Seat velocity").unit("m/s").depends_on(NONE).initially_depends_on(&[v_s]);
+        q_1 = Variable::real_output("Seat displacement").unit("m").depends_on(NONE).initially_depends_on(&[q_s, r_0]);
+        r = Variable::real_output("Suspension deflection q_1 - q_s (0 at ride height)").unit("m").depends_on(NONE).initially_depends_on(&[r_0]);
+        r_dot = Variable::real_output("Suspension deflection rate").unit("m/s").depends_on(NONE).initially_depends_on(NONE);
+        p_as = Variable::real_output("Air spring absolute pressure").unit("Pa").depends_on(NONE).initially_depends_on(P_DEPS);
+        F_s = Variable::real_output("Air spring element force over its static value, A_ef (p_as - p_as0)").unit("N").depends_on(NONE).initially_depends_on(P_DEPS);
+        i_mr = Variable::real_output("MR damper current (0 for the passive seat)").unit("A").depends_on(NONE).initially_depends_on(NONE);
+        a_2 = Variable::real_output("Pelvis and thighs acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
+        a_3 = Variable::real_output("Viscera acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
+        a_4 = Variable::real_output("Upper torso acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
+        a_5 = Variable::real_output("Head and neck acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
+        F_d = Variable::real_output("Damper element force").unit("N").depends_on(NONE).initially_depends_on(NONE);
+        F_sz = Variable::real_output("Total suspension force on the seat (spring, damper, friction, end-stops)").unit("N").depends_on(NONE).initially_depends_on(F_DEPS);
+        E_mech = Variable::real_output("Mechanical energy of seat and body (kinetic, links, air spring, buffers); with the floor at rest it can only decrease").unit("J").depends_on(NONE).initially_depends_on(E_DEPS);
+
+        // ---- seat kind and operator
+        suspension = Variable::integer_parameter(1, "Seat kind: 1 passive (2 semi-active and 3 active follow)").range(1.0, 1.0);
+        bodyMass = Variable::real_parameter(75.0, "Operator body mass; every body coefficient is scaled by bodyMass / bodyMassRef").unit("kg").range(0.0, 250.0);
+        bodyMassRef = Variable::real_parameter(75.0, "Body mass that m_2..m_5, c_ij, d_ij describe").unit("kg").range(1.0, 250.0);
+        m_1 = Variable::real_parameter(20.0, "Suspended seat mass (frame, cushion base)").unit("kg").range(0.1, 500.0);
+
+        // ---- body (ISO 5982 type), at bodyMassRef
+        m_2 = Variable::real_parameter(M[0], "Pelvis and thighs mass").unit("kg").min(0.0);
+        m_3 = Variable::real_parameter(M[1], "Viscera mass").unit("kg").min(0.0);
+        m_4 = Variable::real_parameter(M[2], "Upper torso mass").unit("kg").min(0.0);
+        m_5 = Variable::real_parameter(M[3], "Head and neck mass").unit("kg").min(0.0);
+        c_12 = Variable::real_parameter(C[0], "Cushion / buttocks stiffness").unit("N/m").min(0.0);
+        c_23 = Variable::real_parameter(C[1], "Pelvis-viscera stiffness").unit("N/m").min(0.0);
+        c_24 = Variable::real_parameter(C[2], "Pelvis-torso stiffness").unit("N/m").min(0.0);
+        c_45 = Variable::real_parameter(C[3], "Torso-head stiffness").unit("N/m").min(0.0);
+        d_12 = Variable::real_parameter(D[0], "Cushion / buttocks damping").unit("N.s/m").min(0.0);
+        d_23 = Variable::real_parameter(D[1], "Pelvis-viscera damping").unit("N.s/m").min(0.0);
+        d_24 = Variable::real_parameter(D[2], "Pelvis-torso damping").unit("N.s/m").min(0.0);
+        d_45 = Variable::real_parameter(D[3], "Torso-head damping").unit("N.s/m").min(0.0);
+
+        // ---- air spring
+        g = Variable::real_parameter(9.81, "Gravitational acceleration").unit("m/s2").range(0.0, 100.0);
+        A_ef = Variable::real_parameter(S.a_ef, "Air spring effective area").unit("m2").range(1e-5, 1.0);
+        delta_s = Variable::real_parameter(S.delta_s, "Spring leverage: the spring moves delta_s r").range(0.01, 10.0);
+        l_s0 = Variable::real_parameter(S.l_s0, "Air spring length at ride height").unit("m").range(1e-3, 10.0);
+        V_res = Variable::real_parameter(S.v_res, "Additional fixed reservoir volume").unit("m3").range(0.0, 1.0);
+        p_0 = Variable::real_parameter(S.p_0, "Atmospheric pressure").unit("Pa").range(0.0, 1e7);
+        n_poly = Variable::real_parameter(S.n_poly, "Polytropic exponent of the air (1 isothermal, 1.4 adiabatic)").range(1.0, 1.67);
+
+        // ---- damper, friction, end-stops
+        c_d = Variable::real_parameter(S.c_d, "Hydraulic damper coefficient at the element, compression").unit("N.s/m").min(0.0);
+        c_d_rebound = Variable::real_parameter(S.c_d_rebound, "Hydraulic damper coefficient at the element, rebound").unit("N.s/m").min(0.0);
+        delta_d = Variable::real_parameter(S.delta_d, "Damper leverage: the damper moves delta_d r").range(0.01, 10.0);
+        F_c = Variable::real_parameter(S.f_c, "Linkage Coulomb friction force").unit("N").min(0.0);
+        v_eps = Variable::real_parameter(S.v_eps, "Velocity that regularizes sgn as tanh(v / v_eps)").unit("m/s").range(1e-6, 1.0);
+        r_free = Variable::real_parameter(S.r_free, "Free travel either side of ride height before the buffers").unit("m").range(0.0, 1.0);
+        k_es = Variable::real_parameter(S.k_es, "End-stop buffer stiffness").unit("N/m").min(0.0);
+        d_es = Variable::real_parameter(S.d_es, "End-stop buffer damping").unit("N.s/m").min(0.0);
+
+        // ---- simulation
+        r_0 = Variable::real_parameter(0.0, "Initial deflection from ride height (free-decay tests)").unit("m").range(-0.2, 0.2);
+        internalStep = Variable::real_parameter(1e-4, "Largest internal RK4 step; each communication step is split evenly").unit("s").range(1e-7, 0.01);
+
+        // ---- calculated
+        p_as0 = Variable::real_calculated_parameter("Static air spring pressure carrying seat and operator at ride height").unit("Pa").initially_depends_on(P0_DEPS);
+        m_supported = Variable::real_calculated_parameter("Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_2, m_3, m_4, m_5]);
+        f_n = Variable::real_calculated_parameter("Linearized natural frequency of the seat with the body as a rigid load").unit("Hz").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly]);
+    }
+}
+
+use vars as v;
+
+const DOCUMENTATION: &str = "<p>The seated operator is the ISO 5982-type four-mass body of the \
+paper (eq. 2-5): pelvis and thighs on the cushion, viscera hung on the pelvis, upper torso on the \
+pelvis, head on the torso. Its default coefficients describe a 75 kg person of whom 55 kg rest on \
+the seat; <code>bodyMass</code> scales every mass, stiffness and damping. The seat mass \
+<code>m_1</code> rides on a scissor linkage whose air spring and damper act through the leverages \
+<code>delta_s</code> and <code>delta_d</code>.</p>\n<p>The closed air chamber holds a fixed air \
+mass (p V<sup>n</sup> constant); its static pressure <code>p_as0</code> is computed at \
+initialization so that the seat rests at ride height under the load, as a levelling valve does. \
+Friction is F<sub>c</sub> tanh(r'/v<sub>eps</sub>); rubber buffers act beyond \
+<code>r_free</code> and never pull.</p>\n<p>Displacements are measured from static equilibrium. \
+Inputs are the floor displacement and velocity; an FMI master may give their time derivatives \
+(fmi2SetRealInputDerivatives, order 1 and 2), which the plant then follows within the step; \
+otherwise they are held. Each communication step is split into equal RK4 steps no longer than \
+<code>internalStep</code>. Outputs depend on the state only (no direct feedthrough), so plant and \
+controller never form an algebraic loop.</p>";
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SeatPlant {
+    plant: Option<Plant>,
+    x: State,
+    internal_step: f64,
+}
+
+fn read_plant(store: &Store) -> Plant {
+    let body = BodyCoefficients {
+        m: [store.real(v::m_2), store.real(v::m_3), store.real(v::m_4), store.real(v::m_5)],
+        c: [store.real(v::c_12), store.real(v::c_23), store.real(v::c_24), store.real(v::c_45)],
+        d: [store.real(v::d_12), store.real(v::d_23), store.real(v::d_24), store.real(v::d_45)],
+        reference_mass: store.real(v::bodyMassRef),
+    };
+    let susp = Suspension {
+        a_ef: store.real(v::A_ef),
+        delta_s: store.real(v::delta_s),
+        l_s0: store.real(v::l_s0),
+        v_res: store.real(v::V_res),
+        p_0: store.real(v::p_0),
+        n_poly: store.real(v::n_poly),
+        c_d: store.real(v::c_d),
+        c_d_rebound: store.real(v::c_d_rebound),
+        delta_d: store.real(v::delta_d),
+        f_c: store.real(v::F_c),
+        v_eps: store.real(v::v_eps),
+        r_free: store.real(v::r_free),
+        k_es: store.real(v::k_es),
+        d_es: store.real(v::d_es),
+    };
+    Plant::new(susp, body.scaled(store.real(v::bodyMass)), store.real(v::m_1), store.real(v::g))
+}
+
+/// The floor within the current communication step, `tau` seconds after its start.
+fn floor_at(store: &Store, tau: f64) -> Floor {
+    Floor {
+        q_s: store.input_at(v::q_s, tau),
+        v_s: store.input_at(v::v_s, tau),
+    }
+}
+
+impl SeatPlant {
+    fn write_outputs(&self, plant: &Plant, store: &mut Store, floor: Floor) {
+        let x = &self.x;
+        let (dx, f) = plant.rhs(x, floor);
+        let outputs = [
+            (v::a_1, dx[N_MASS]),
+            (v::v_1, x[N_MASS]),
+            (v::q_1, x[0]),
+            (v::r, x[0] - floor.q_s),
+            (v::r_dot, x[N_MASS] - floor.v_s),
+            (v::p_as, f.p_as),
+            (v::F_s, f.f_s),
+            (v::i_mr, 0.0),
+            (v::a_2, dx[N_MASS + 1]),
+            (v::a_3, dx[N_MASS + 2]),
+            (v::a_4, dx[N_MASS + 3]),
+            (v::a_5, dx[N_MASS + 4]),
+            (v::F_d, f.f_d),
+            (v::F_sz, f.f_sz),
+            (v::E_mech, plant.energy(x, floor)),
+        ];
+        for (vr, value) in outputs {
+            store.set_real(vr, value);
+        }
+    }
+}
+
+impl Model for SeatPlant {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "SeatPlant",
+        model_name: "SeatPlant",
+        description: "Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with \
+                      air spring, damper, friction and end-stops",
+        author: "seat-vibration-fmu contributors",
+        version: env!("CARGO_PKG_VERSION"),
+        documentation_html: DOCUMENTATION,
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_size: 1e-3,
+        },
+    };
+
+    fn variables() -> &'static [Variable] {
+        v::VARIABLES
+    }
+
+    fn new(store: &Store) -> Self {
+        SeatPlant {
+            plant: None,
+            x: [0.0; N_STATE],
+            internal_step: store.real(v::internalStep),
+        }
+    }
+
+    fn initialize(&mut self, store: &mut Store, _start_time: f64) -> Result<(), ModelError> {
+        let plant = read_plant(store);
+        let r_0 = store.real(v::r_0);
+        if plant.susp.volume(r_0) <= 0.0 {
+            return Err(format!(
+                "r_0 = {r_0} m compresses the air spring to nothing (l_s0 + delta_s r_0 <= 0)"
+            )
+            .into());
+        }
+        let floor = floor_at(store, 0.0);
+        self.x = plant.equilibrium(floor, r_0);
+        self.internal_step = store.real(v::internalStep);
+        store.set_real(v::p_as0, plant.p_as0);
+        store.set_real(v::m_supported, plant.body.supported_mass());
+        store.set_real(v::f_n, plant.rigid_load_natural_frequency());
+        self.write_outputs(&plant, store, floor);
+        self.plant = Some(plant);
+        Ok(())
+    }
+
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        let Some(plant) = self.plant.take() else {
+            return Err("the plant was not initialized".into());
+        };
+        let n = (h / self.internal_step - 1e-9).ceil().max(1.0) as usize;
+        let dt = h / n as f64;
+        for k in 0..n {
+            plant.rk4_step(&mut self.x, k as f64 * dt, dt, |tau| floor_at(store, tau));
+        }
+        let floor = floor_at(store, h);
+        let r = self.x[0] - floor.q_s;
+        let result = if !self.x.iter().all(|x| x.is_finite()) {
+            Err(ModelError(format!(
+                "the state became non-finite by t = {}; internalStep = {} s may be too long for \
+                 these stiffness and friction parameters",
+                t + h,
+                self.internal_step
+            )))
+        } else if plant.susp.volume(r) <= 0.0 {
+            Err(ModelError(format!(
+                "the air spring was compressed to nothing at t = {} (deflection r = {r} m); \
+                 the end-stops (k_es, r_free) cannot hold this load",
+                t + h
+            )))
+        } else {
+            self.write_outputs(&plant, store, floor);
+            Ok(())
+        };
+        self.plant = Some(plant);
+        result
+    }
+}
+
+fmu_src::export_fmi2!(crate::SeatPlant);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variable_table_is_well_formed() {
+        fmu_src::check_table(SeatPlant::variables()).unwrap();
+    }
+}

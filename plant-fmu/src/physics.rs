@@ -1,0 +1,462 @@
+//! Physics of the seated operator on the scissor-linkage seat (MODEL.md sections 1 and 2).
+//! Plain, allocation-free functions of the state; the FMU wraps them.
+//!
+//! Displacements are measured from static equilibrium, positive up; gravity is carried by the
+//! static air-spring pressure and the static preload of the body links.
+
+use nalgebra::{Complex, SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+/// Masses: seat (1) and the four body masses (2 pelvis, 3 viscera, 4 torso, 5 head).
+pub const N_MASS: usize = 5;
+/// State: q_1..q_5, v_1..v_5.
+pub const N_STATE: usize = 2 * N_MASS;
+
+pub type Mat5 = SMatrix<f64, N_MASS, N_MASS>;
+pub type Vec5 = SVector<f64, N_MASS>;
+pub type State = [f64; N_STATE];
+
+/// The ISO 5982-type body coefficients for the reference body mass (MODEL.md 1.1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BodyCoefficients {
+    /// m_2 .. m_5 [kg]
+    pub m: [f64; 4],
+    /// c_12, c_23, c_24, c_45 [N/m]
+    pub c: [f64; 4],
+    /// d_12, d_23, d_24, d_45 [N s/m]
+    pub d: [f64; 4],
+    /// The body mass these coefficients describe [kg].
+    pub reference_mass: f64,
+}
+
+impl BodyCoefficients {
+    pub const DEFAULT: BodyCoefficients = BodyCoefficients {
+        m: [27.0, 6.0, 17.0, 5.0],
+        c: [100_000.0, 60_000.0, 30_000.0, 90_000.0],
+        d: [1_500.0, 700.0, 1_200.0, 400.0],
+        reference_mass: 75.0,
+    };
+
+    /// Every mass, stiffness and damping scaled by `body_mass / reference_mass`, which keeps
+    /// the resonance frequencies.
+    pub fn scaled(&self, body_mass: f64) -> BodyCoefficients {
+        let s = body_mass / self.reference_mass;
+        BodyCoefficients {
+            m: self.m.map(|x| x * s),
+            c: self.c.map(|x| x * s),
+            d: self.d.map(|x| x * s),
+            reference_mass: body_mass,
+        }
+    }
+
+    pub fn supported_mass(&self) -> f64 {
+        self.m.iter().sum()
+    }
+
+    /// The link matrix of eq. 4-5 for link coefficients k = (k_12, k_23, k_24, k_45).
+    pub fn link_matrix(k: [f64; 4]) -> Mat5 {
+        let [k12, k23, k24, k45] = k;
+        let mut a = Mat5::zeros();
+        let mut link = |i: usize, j: usize, k: f64| {
+            a[(i, i)] += k;
+            a[(j, j)] += k;
+            a[(i, j)] -= k;
+            a[(j, i)] -= k;
+        };
+        link(0, 1, k12);
+        link(1, 2, k23);
+        link(1, 3, k24);
+        link(3, 4, k45);
+        a
+    }
+
+    /// Apparent mass of the body on a rigid seat moving harmonically at `f` Hz: the force the
+    /// seat exerts on the body over the seat acceleration, from the same matrices the plant uses.
+    pub fn apparent_mass(&self, f: f64) -> Complex<f64> {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let c = Self::link_matrix(self.c);
+        let d = Self::link_matrix(self.d);
+        let m = [0.0, self.m[0], self.m[1], self.m[2], self.m[3]];
+        // Dynamic stiffness of the five DOFs; the seat (0) is prescribed with unit displacement.
+        let kd = |i: usize, j: usize| {
+            Complex::new(c[(i, j)] - if i == j { w * w * m[i] } else { 0.0 }, w * d[(i, j)])
+        };
+        let kbb = SMatrix::<Complex<f64>, 4, 4>::from_fn(|i, j| kd(i + 1, j + 1));
+        let kb1 = SVector::<Complex<f64>, 4>::from_fn(|i, _| kd(i + 1, 0));
+        let xb = kbb.lu().solve(&(-kb1)).expect("body dynamic stiffness is regular");
+        // Force on the body through link 1-2 = minus the link force on the seat.
+        let f_on_seat = kd(0, 0) + kd(0, 1) * xb[0];
+        -f_on_seat / Complex::new(-w * w, 0.0)
+    }
+}
+
+/// The passive suspension: closed air spring, hydraulic damper, friction, end-stops.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Suspension {
+    /// Effective area A_ef [m2]
+    pub a_ef: f64,
+    /// Spring leverage delta_s [1]
+    pub delta_s: f64,
+    /// Spring length at ride height l_s0 [m]
+    pub l_s0: f64,
+    /// Extra fixed reservoir volume [m3]
+    pub v_res: f64,
+    /// Atmospheric pressure p_0 [Pa]
+    pub p_0: f64,
+    /// Polytropic exponent (1 = isothermal, the paper's assumption)
+    pub n_poly: f64,
+    /// Damper coefficient in compression and in rebound, at the element [N s/m]
+    pub c_d: f64,
+    pub c_d_rebound: f64,
+    /// Damper leverage delta_d [1]
+    pub delta_d: f64,
+    /// Linkage Coulomb friction F_c [N] and the tanh regularization velocity v_eps [m/s]
+    pub f_c: f64,
+    pub v_eps: f64,
+    /// End-stop free travel r_free [m], stiffness k_es [N/m], damping d_es [N s/m]
+    pub r_free: f64,
+    pub k_es: f64,
+    pub d_es: f64,
+}
+
+impl Suspension {
+    pub const DEFAULT: Suspension = Suspension {
+        a_ef: 0.0065,
+        delta_s: 0.5,
+        l_s0: 0.115,
+        v_res: 0.0,
+        p_0: 101_325.0,
+        n_poly: 1.0,
+        c_d: 1_400.0,
+        c_d_rebound: 1_400.0,
+        delta_d: 0.5,
+        f_c: 40.0,
+        v_eps: 0.005,
+        r_free: 0.04,
+        k_es: 50_000.0,
+        d_es: 500.0,
+    };
+
+    /// Chamber volume at ride height.
+    pub fn v0(&self) -> f64 {
+        self.a_ef * self.l_s0 + self.v_res
+    }
+
+    pub fn volume(&self, r: f64) -> f64 {
+        self.a_ef * (self.l_s0 + self.delta_s * r) + self.v_res
+    }
+
+    /// Static absolute pressure that carries `load_mass` at ride height:
+    /// A_ef (p_as0 - p_0) delta_s = g m.
+    pub fn static_pressure(&self, load_mass: f64, g: f64) -> f64 {
+        self.p_0 + g * load_mass / (self.a_ef * self.delta_s)
+    }
+
+    /// Closed chamber, fixed air mass: p V^n = p_as0 V0^n.
+    pub fn closed_pressure(&self, p_as0: f64, r: f64) -> f64 {
+        let ratio = self.v0() / self.volume(r);
+        if self.n_poly == 1.0 {
+            p_as0 * ratio
+        } else {
+            p_as0 * ratio.powf(self.n_poly)
+        }
+    }
+
+    /// Linearized stiffness of the air spring at the seat, at ride height [N/m].
+    pub fn linear_stiffness(&self, p_as0: f64) -> f64 {
+        self.delta_s.powi(2) * self.a_ef.powi(2) * self.n_poly * p_as0 / self.v0()
+    }
+
+    /// Hydraulic damper force at the element, F_d = -c_d l_d'.
+    pub fn damper_force(&self, l_d_dot: f64) -> f64 {
+        let c = if l_d_dot > 0.0 { self.c_d_rebound } else { self.c_d };
+        -c * l_d_dot
+    }
+
+    pub fn friction_force(&self, r_dot: f64) -> f64 {
+        -self.f_c * (r_dot / self.v_eps).tanh()
+    }
+
+    /// End-stop buffer force on the seat. A rubber buffer only pushes: its damping never pulls
+    /// the seat back into the stop.
+    pub fn end_stop_force(&self, r: f64, r_dot: f64) -> f64 {
+        let pen = r.abs() - self.r_free;
+        if pen <= 0.0 {
+            return 0.0;
+        }
+        let f = -self.k_es * pen * r.signum() - self.d_es * r_dot;
+        if r > 0.0 {
+            f.min(0.0)
+        } else {
+            f.max(0.0)
+        }
+    }
+
+    /// Elastic energy of the air spring (with the static load) and the end-stops at deflection r.
+    pub fn potential_energy(&self, p_as0: f64, r: f64) -> f64 {
+        let (v0, v) = (self.v0(), self.volume(r));
+        let n = self.n_poly;
+        // ∫ p dV from V0 to V for p V^n = p_as0 V0^n
+        let work = if n == 1.0 {
+            p_as0 * v0 * (v / v0).ln()
+        } else {
+            p_as0 * v0.powf(n) * (v.powf(1.0 - n) - v0.powf(1.0 - n)) / (1.0 - n)
+        };
+        let pen = (r.abs() - self.r_free).max(0.0);
+        p_as0 * (v - v0) - work + 0.5 * self.k_es * pen * pen
+    }
+}
+
+/// Floor motion at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Floor {
+    pub q_s: f64,
+    pub v_s: f64,
+}
+
+/// Forces and derived quantities at one instant, for outputs.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Forces {
+    pub p_as: f64,
+    /// Air-spring element force over its static value, A_ef (p_as - p_as0) [N]
+    pub f_s: f64,
+    /// Damper element force [N]
+    pub f_d: f64,
+    pub f_fr: f64,
+    pub f_es: f64,
+    /// Total suspension force on the seat [N]
+    pub f_sz: f64,
+}
+
+/// Everything the right-hand side needs, fixed after initialization.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plant {
+    pub susp: Suspension,
+    pub body: BodyCoefficients,
+    pub m_1: f64,
+    pub p_as0: f64,
+    inv_mass: [f64; N_MASS],
+    c: Mat5,
+    d: Mat5,
+}
+
+impl Plant {
+    /// A plant for `body` already scaled to the operator, on seat mass `m_1`.
+    pub fn new(susp: Suspension, body: BodyCoefficients, m_1: f64, g: f64) -> Plant {
+        let masses = [m_1, body.m[0], body.m[1], body.m[2], body.m[3]];
+        // A massless body DOF (body mass 0) carries no link either; it is frozen.
+        let inv_mass = masses.map(|m| if m > 0.0 { 1.0 / m } else { 0.0 });
+        Plant {
+            susp,
+            body,
+            m_1,
+            p_as0: susp.static_pressure(m_1 + body.supported_mass(), g),
+            inv_mass,
+            c: BodyCoefficients::link_matrix(body.c),
+            d: BodyCoefficients::link_matrix(body.d),
+        }
+    }
+
+    pub fn masses(&self) -> [f64; N_MASS] {
+        [self.m_1, self.body.m[0], self.body.m[1], self.body.m[2], self.body.m[3]]
+    }
+
+    /// State at static equilibrium on a floor at `floor`, the seat `r_0` off ride height, the
+    /// body resting on it and everything moving with the floor.
+    pub fn equilibrium(&self, floor: Floor, r_0: f64) -> State {
+        let mut x = [0.0; N_STATE];
+        for i in 0..N_MASS {
+            x[i] = floor.q_s + r_0;
+            x[N_MASS + i] = floor.v_s;
+        }
+        x
+    }
+
+    pub fn forces(&self, x: &State, floor: Floor) -> Forces {
+        let s = &self.susp;
+        let r = x[0] - floor.q_s;
+        let r_dot = x[N_MASS] - floor.v_s;
+        let p_as = s.closed_pressure(self.p_as0, r);
+        let f_s = s.a_ef * (p_as - self.p_as0);
+        let f_d = s.damper_force(s.delta_d * r_dot);
+        let f_fr = s.friction_force(r_dot);
+        let f_es = s.end_stop_force(r, r_dot);
+        Forces {
+            p_as,
+            f_s,
+            f_d,
+            f_fr,
+            f_es,
+            f_sz: s.delta_s * f_s + s.delta_d * f_d + f_fr + f_es,
+        }
+    }
+
+    /// dx/dt of eq. 2: M q'' + D q' + C q = F_sz.
+    pub fn rhs(&self, x: &State, floor: Floor) -> (State, Forces) {
+        let forces = self.forces(x, floor);
+        let q = Vec5::from_fn(|i, _| x[i]);
+        let v = Vec5::from_fn(|i, _| x[N_MASS + i]);
+        let mut f = -(self.d * v) - self.c * q;
+        f[0] += forces.f_sz;
+        let mut dx = [0.0; N_STATE];
+        for i in 0..N_MASS {
+            dx[i] = x[N_MASS + i];
+            dx[N_MASS + i] = f[i] * self.inv_mass[i];
+        }
+        (dx, forces)
+    }
+
+    /// Mechanical energy relative to the ground frame: kinetic, body links, air spring, buffers.
+    /// With the floor at rest it can only decrease.
+    pub fn energy(&self, x: &State, floor: Floor) -> f64 {
+        let q = Vec5::from_fn(|i, _| x[i]);
+        let m = self.masses();
+        let kinetic: f64 = (0..N_MASS).map(|i| 0.5 * m[i] * x[N_MASS + i].powi(2)).sum();
+        let links = 0.5 * q.dot(&(self.c * q));
+        kinetic + links + self.susp.potential_energy(self.p_as0, x[0] - floor.q_s)
+    }
+
+    /// One classical Runge-Kutta step of `dt` from local time `tau`; `floor(tau)` gives the
+    /// floor motion within the communication step.
+    pub fn rk4_step(&self, x: &mut State, tau: f64, dt: f64, floor: impl Fn(f64) -> Floor) {
+        let add = |x: &State, k: &State, h: f64| {
+            let mut y = *x;
+            for i in 0..N_STATE {
+                y[i] += h * k[i];
+            }
+            y
+        };
+        let f_mid = floor(tau + 0.5 * dt);
+        let (k1, _) = self.rhs(x, floor(tau));
+        let (k2, _) = self.rhs(&add(x, &k1, 0.5 * dt), f_mid);
+        let (k3, _) = self.rhs(&add(x, &k2, 0.5 * dt), f_mid);
+        let (k4, _) = self.rhs(&add(x, &k3, dt), floor(tau + dt));
+        for i in 0..N_STATE {
+            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+
+    /// Linearized natural frequency of the seat with the body taken as a rigid load [Hz].
+    pub fn rigid_load_natural_frequency(&self) -> f64 {
+        let k = self.susp.linear_stiffness(self.p_as0);
+        (k / (self.m_1 + self.body.supported_mass())).sqrt() / (2.0 * std::f64::consts::PI)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const G: f64 = 9.81;
+
+    fn plant(body_mass: f64) -> Plant {
+        Plant::new(
+            Suspension::DEFAULT,
+            BodyCoefficients::DEFAULT.scaled(body_mass),
+            20.0,
+            G,
+        )
+    }
+
+    #[test]
+    fn static_pressure_and_frequency_match_model_md() {
+        let p55 = plant(55.0);
+        let p98 = plant(98.0);
+        assert!((p55.p_as0 / 1e6 - 0.28).abs() < 0.01, "{}", p55.p_as0);
+        assert!((p98.p_as0 / 1e6 - 0.38).abs() < 0.01, "{}", p98.p_as0);
+        assert!((p55.rigid_load_natural_frequency() - 1.3).abs() < 0.05);
+        assert!((p98.rigid_load_natural_frequency() - 1.2).abs() < 0.05);
+    }
+
+    #[test]
+    fn equilibrium_is_a_fixed_point() {
+        let p = plant(75.0);
+        let x = p.equilibrium(Floor::default(), 0.0);
+        let (dx, f) = p.rhs(&x, Floor::default());
+        assert!(dx.iter().all(|&d| d == 0.0), "{dx:?}");
+        assert_eq!(f.p_as, p.p_as0);
+    }
+
+    #[test]
+    fn apparent_mass_matches_model_md() {
+        let body = BodyCoefficients::DEFAULT;
+        let m0 = body.apparent_mass(0.01).norm();
+        assert!((m0 - 55.0).abs() < 0.01, "static apparent mass {m0}");
+        let (mut f_peak, mut m_peak) = (0.0, 0.0);
+        for k in 1..=4000 {
+            let f = k as f64 * 0.005;
+            let m = body.apparent_mass(f).norm();
+            if m > m_peak {
+                (f_peak, m_peak) = (f, m);
+            }
+        }
+        let ratio = m_peak / m0;
+        assert!((ratio - 1.63).abs() < 0.03, "peak ratio {ratio}");
+        assert!((f_peak - 4.85).abs() < 0.15, "peak frequency {f_peak}");
+        let r10 = body.apparent_mass(10.0).norm() / m0;
+        assert!((r10 - 0.64).abs() < 0.02, "ratio at 10 Hz {r10}");
+        // Scaling keeps the shape and the resonance.
+        let heavy = body.scaled(98.0);
+        let s = 98.0 / 75.0;
+        assert!((heavy.apparent_mass(f_peak).norm() / (s * m_peak) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn apparent_mass_agrees_with_time_domain_rhs() {
+        // Drive the seat DOF of the plant's own rhs harmonically and measure the body's force;
+        // a near-infinite seat mass keeps the seat on its prescribed path within each step.
+        let p = Plant::new(Suspension::DEFAULT, BodyCoefficients::DEFAULT, 1e9, G);
+        let f = 4.0;
+        let w = 2.0 * std::f64::consts::PI * f;
+        let amp = 1e-3;
+        let dt = 1e-4;
+        let mut x = [0.0; N_STATE];
+        x[N_MASS] = amp * w;
+        for i in 1..N_MASS {
+            x[N_MASS + i] = amp * w;
+        }
+        let (mut re, mut im, mut n) = (0.0, 0.0, 0);
+        let steps = (12.0 / f / dt) as usize;
+        for k in 0..steps {
+            let t = k as f64 * dt;
+            // Prescribe the seat; integrate the body with the same link matrices.
+            x[0] = amp * (w * t).sin();
+            x[N_MASS] = amp * w * (w * t).cos();
+            let floor = Floor { q_s: x[0], v_s: x[N_MASS] };
+            p.rk4_step(&mut x, 0.0, dt, |_| floor);
+            if t > 6.0 / f {
+                let t1 = t + dt;
+                // Force of the body on the seat through link 1-2.
+                let fz = p.c[(0, 1)] * x[1] + p.d[(0, 1)] * x[N_MASS + 1]
+                    + p.c[(0, 0)] * amp * (w * t1).sin()
+                    + p.d[(0, 0)] * amp * w * (w * t1).cos();
+                re += -fz * (w * t1).sin();
+                im += -fz * (w * t1).cos();
+                n += 1;
+            }
+        }
+        let force_amp = 2.0 * (re * re + im * im).sqrt() / n as f64;
+        let measured = force_amp / (amp * w * w);
+        let analytic = BodyCoefficients::DEFAULT.apparent_mass(f).norm();
+        assert!(
+            (measured / analytic - 1.0).abs() < 0.01,
+            "time domain {measured} vs frequency domain {analytic}"
+        );
+    }
+
+    #[test]
+    fn potential_energy_is_the_work_of_the_spring_force() {
+        let p = plant(75.0);
+        let s = p.susp;
+        for &r in &[-0.045, -0.02, 0.01, 0.03, 0.048] {
+            let h = 1e-6;
+            let du = (s.potential_energy(p.p_as0, r + h) - s.potential_energy(p.p_as0, r - h)) / (2.0 * h);
+            let fl = Floor::default();
+            let mut x = p.equilibrium(fl, 0.0);
+            x[0] = r;
+            let f = p.forces(&x, fl);
+            let elastic = s.delta_s * f.f_s + f.f_es;
+            assert!((du + elastic).abs() < 1e-4 * elastic.abs().max(1.0), "r {r}: {du} vs {elastic}");
+        }
+    }
+}

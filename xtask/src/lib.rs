@@ -1,0 +1,144 @@
+//! Packaging: builds each FMU crate as a release cdylib and zips it with the
+//! `modelDescription.xml` and documentation the binary itself generates from its variable table.
+
+use std::ffi::{c_char, CStr};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// An FMU of the workspace: its cargo package, library name and modelIdentifier.
+#[derive(Debug, Clone, Copy)]
+pub struct FmuCrate {
+    pub package: &'static str,
+    pub lib_name: &'static str,
+    pub model_identifier: &'static str,
+}
+
+pub const FMUS: &[FmuCrate] = &[FmuCrate {
+    package: "seat-plant",
+    lib_name: "seat_plant",
+    model_identifier: "SeatPlant",
+}];
+
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_owned()
+}
+
+/// Where packaging builds (apart from `target/`, so that it can run inside `cargo test`).
+pub fn default_build_dir() -> PathBuf {
+    workspace_root().join("target").join("fmu-build")
+}
+
+pub fn default_out_dir() -> PathBuf {
+    workspace_root().join("target").join("fmu")
+}
+
+pub fn committed_description(id: &str) -> PathBuf {
+    workspace_root().join("modelDescription").join(format!("{id}.xml"))
+}
+
+/// Builds every FMU crate in release mode.
+pub fn build(build_dir: &Path) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.current_dir(workspace_root())
+        .args(["build", "--release", "--lib"])
+        .arg("--target-dir")
+        .arg(build_dir);
+    for f in FMUS {
+        cmd.args(["-p", f.package]);
+    }
+    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build of the FMU crates failed ({status})"));
+    }
+    Ok(())
+}
+
+pub fn library_path(build_dir: &Path, f: &FmuCrate) -> PathBuf {
+    build_dir.join("release").join(format!(
+        "{}{}{}",
+        std::env::consts::DLL_PREFIX,
+        f.lib_name,
+        std::env::consts::DLL_SUFFIX
+    ))
+}
+
+/// The model description and documentation that the binary generates.
+pub fn generated_texts(lib: &Path) -> Result<(String, String), String> {
+    // SAFETY: our own FMU binary; loading it runs no code beyond Rust's static initializers.
+    let lib = unsafe { libloading::Library::new(lib) }.map_err(|e| format!("{}: {e}", lib.display()))?;
+    let text = |sym: &[u8]| -> Result<String, String> {
+        // SAFETY: fmu-src exports these with this signature.
+        let f = unsafe { lib.get::<unsafe extern "C" fn() -> *const c_char>(sym) }
+            .map_err(|e| format!("{e}"))?;
+        // SAFETY: returns a static NUL-terminated string, or null on failure.
+        let p = unsafe { f() };
+        if p.is_null() {
+            return Err("the FMU returned no text".into());
+        }
+        // SAFETY: non-null, NUL-terminated, static.
+        Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    };
+    Ok((text(b"fmuSrcModelDescription")?, text(b"fmuSrcDocumentation")?))
+}
+
+fn platform_folder() -> &'static str {
+    match std::env::consts::OS {
+        "windows" => "win64",
+        "macos" => "darwin64",
+        _ => "linux64",
+    }
+}
+
+/// Writes `<out_dir>/<id>.fmu` (atomically: readers never see a half-written archive).
+pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<PathBuf, String> {
+    let lib = library_path(build_dir, f);
+    let (xml, html) = generated_texts(&lib)?;
+    let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let path = out_dir.join(format!("{}.fmu", f.model_identifier));
+    let tmp = out_dir.join(format!(".{}.fmu.{}", f.model_identifier, std::process::id()));
+    let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), xml.as_bytes()),
+        (
+            format!("binaries/{}/{}{}", platform_folder(), f.model_identifier, std::env::consts::DLL_SUFFIX),
+            &binary,
+        ),
+        ("documentation/index.html".into(), html.as_bytes()),
+    ];
+    for (name, data) in entries {
+        zip.start_file(name.as_str(), opts).map_err(|e| format!("{name}: {e}"))?;
+        zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
+    }
+    zip.finish().map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+/// Builds and packages every FMU; returns the archive paths.
+pub fn package(build_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    build(build_dir)?;
+    FMUS.iter().map(|f| package_one(build_dir, out_dir, f)).collect()
+}
+
+/// Rewrites the committed `modelDescription/<id>.xml` files from freshly built binaries.
+pub fn update_descriptions(build_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    build(build_dir)?;
+    let mut written = Vec::new();
+    for f in FMUS {
+        let (xml, _) = generated_texts(&library_path(build_dir, f))?;
+        let path = committed_description(f.model_identifier);
+        std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+        written.push(path);
+    }
+    Ok(written)
+}

@@ -1,0 +1,40 @@
+//! `cargo xtask fmu` packages every FMU into target/fmu/;
+//! `cargo xtask model-descriptions` rewrites modelDescription/*.xml from the code.
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let build_dir = xtask::default_build_dir();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => xtask::package(&build_dir, &xtask::default_out_dir()).map(|paths| {
+            for p in &paths {
+                println!("wrote {}", p.display());
+            }
+            for f in xtask::FMUS {
+                let committed = std::fs::read_to_string(xtask::committed_description(f.model_identifier)).ok();
+                let (generated, _) = xtask::generated_texts(&xtask::library_path(&build_dir, f))
+                    .unwrap_or_default();
+                if committed.as_deref() != Some(generated.as_str()) {
+                    eprintln!(
+                        "warning: modelDescription/{}.xml differs from the code; run `cargo xtask model-descriptions` and commit it",
+                        f.model_identifier
+                    );
+                }
+            }
+        }),
+        Some("model-descriptions") => xtask::update_descriptions(&build_dir).map(|paths| {
+            for p in &paths {
+                println!("wrote {}", p.display());
+            }
+        }),
+        _ => Err("usage: cargo xtask fmu | cargo xtask model-descriptions".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
