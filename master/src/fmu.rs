@@ -274,6 +274,17 @@ impl Instance {
 
     /// Instantiates with an explicit GUID (a wrong one must make the FMU refuse).
     pub fn with_guid(fmu: &Arc<Fmu>, name: &str, guid: &str, logging_on: bool) -> Result<Instance, Error> {
+        Self::instantiate_as(fmu, name, guid, 1, logging_on)
+    }
+
+    /// Instantiates with an explicit GUID and fmuType (0 model exchange, 1 co-simulation).
+    pub fn instantiate_as(
+        fmu: &Arc<Fmu>,
+        name: &str,
+        guid: &str,
+        fmu_type: i32,
+        logging_on: bool,
+    ) -> Result<Instance, Error> {
         let sink = Box::new(LogSink::default());
         let callbacks = Box::new(CallbackFunctions {
             logger: fmi_master_logger,
@@ -288,7 +299,7 @@ impl Instance {
         // SAFETY: all strings are valid for the call; the callbacks and sink are boxed and live
         // as long as the instance.
         let c = unsafe {
-            (fmu.api.instantiate)(cname.as_ptr(), 1, cguid.as_ptr(), uri.as_ptr(), &*callbacks, 0, logging_on as Bool)
+            (fmu.api.instantiate)(cname.as_ptr(), fmu_type, cguid.as_ptr(), uri.as_ptr(), &*callbacks, 0, logging_on as Bool)
         };
         if c.is_null() {
             let messages = sink.messages.lock().map(|m| m.clone()).unwrap_or_default();

@@ -1,0 +1,106 @@
+//! Shared helpers of the integration tests: the packaged FMUs (built once per test process from
+//! the current source), floor signals and statistics.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+use fmi_master::{Experiment, Fmu, Instance, Recording};
+
+/// Builds and packages every FMU once per process; returns `target/fmu/<id>.fmu`.
+pub fn fmu_path(model_identifier: &str) -> PathBuf {
+    static PACKAGED: OnceLock<Result<(), String>> = OnceLock::new();
+    let result = PACKAGED.get_or_init(|| {
+        xtask::package(&xtask::default_build_dir(), &xtask::default_out_dir()).map(|_| ())
+    });
+    if let Err(e) = result {
+        panic!("packaging the FMUs failed: {e}");
+    }
+    xtask::default_out_dir().join(format!("{model_identifier}.fmu"))
+}
+
+pub fn open(model_identifier: &str) -> std::sync::Arc<Fmu> {
+    Fmu::open(fmu_path(model_identifier)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn instance(fmu: &std::sync::Arc<Fmu>, name: &str) -> Instance {
+    Instance::new(fmu, name, false).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A sinusoidal floor displacement of amplitude `amp` [m] at `f` [Hz], with its derivatives.
+#[derive(Debug, Clone, Copy)]
+pub struct SineFloor {
+    pub amp: f64,
+    pub f: f64,
+}
+
+impl SineFloor {
+    pub fn w(&self) -> f64 {
+        2.0 * std::f64::consts::PI * self.f
+    }
+    pub fn q(&self, t: f64) -> f64 {
+        self.amp * (self.w() * t).sin()
+    }
+    pub fn v(&self, t: f64) -> f64 {
+        self.amp * self.w() * (self.w() * t).cos()
+    }
+    pub fn a(&self, t: f64) -> f64 {
+        -self.amp * self.w() * self.w() * (self.w() * t).sin()
+    }
+    /// Input function for [`Experiment::run`] with inputs `q_s, v_s`.
+    pub fn input(self) -> impl FnMut(f64, &mut [f64], &mut [f64]) {
+        move |t, u, du| {
+            u[0] = self.q(t);
+            u[1] = self.v(t);
+            du[0] = self.v(t);
+            du[1] = self.a(t);
+        }
+    }
+}
+
+/// Runs SeatPlant on a sine floor and records the named outputs.
+pub fn run_plant_sine(
+    fmu: &std::sync::Arc<Fmu>,
+    exp: Experiment,
+    floor: SineFloor,
+) -> Recording {
+    let mut inst = instance(fmu, "sine");
+    exp.inputs(&["q_s", "v_s"])
+        .run(&mut inst, floor.input())
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn rms(x: &[f64]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// The Python interpreter that has fmpy (`PYTHON`, else `python3`).
+pub fn python() -> String {
+    std::env::var("PYTHON").unwrap_or_else(|_| "python3".into())
+}
+
+pub fn python_script(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("python").join(name)
+}
+
+/// Runs a command, failing the test with its output if it fails (never skipping).
+pub fn run_command(cmd: &mut Command) -> String {
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e} (is fmpy installed? pip install fmpy)"));
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\n{stdout}\n{stderr}",
+        out.status
+    );
+    stdout
+}
+
+/// A scratch directory under target/ for test outputs.
+pub fn scratch_dir(name: &str) -> PathBuf {
+    let dir = xtask::workspace_root().join("target").join("test-output").join(name);
+    std::fs::create_dir_all(&dir).expect("create scratch dir");
+    dir
+}

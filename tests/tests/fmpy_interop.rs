@@ -1,0 +1,79 @@
+//! fmpy, the reference Python master, validates and simulates the packaged FMUs. These tests
+//! need fmpy (`pip install fmpy`); CI installs it. They fail, never skip, without it.
+
+use std::process::Command;
+
+use fmi_master::Experiment;
+use integration_tests::{fmu_path, open, python, python_script, run_command, scratch_dir, SineFloor};
+
+#[test]
+fn fmpy_validate_finds_no_problems() {
+    let path = fmu_path("SeatPlant");
+    let out = run_command(Command::new("fmpy").arg("validate").arg(&path));
+    assert!(out.contains("No problems found"), "fmpy validate said:\n{out}");
+}
+
+fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let names: Vec<String> = lines.next().unwrap().split(',').map(|s| s.trim().to_owned()).collect();
+    let mut cols = vec![Vec::new(); names.len()];
+    for line in lines {
+        for (c, v) in cols.iter_mut().zip(line.split(',')) {
+            c.push(v.trim().parse::<f64>().unwrap());
+        }
+    }
+    (names, cols)
+}
+
+#[test]
+fn fmpy_simulation_matches_the_rust_master() {
+    let fmu = open("SeatPlant");
+    let floor = SineFloor { amp: 0.01, f: 1.5 };
+    let (stop, step) = (3.0, 1e-3);
+    let exp = Experiment::new(stop, step).real("bodyMass", 98.0);
+    let n = exp.steps();
+    let dir = scratch_dir("fmpy_plant");
+    // The same input samples for both masters, written with round-trip precision.
+    let input = dir.join("input.csv");
+    let mut csv = String::from("time,q_s,v_s\n");
+    for k in 0..=n {
+        let t = exp.time(k);
+        csv.push_str(&format!("{t:e},{:e},{:e}\n", floor.q(t), floor.v(t)));
+    }
+    std::fs::write(&input, csv).unwrap();
+    let output = dir.join("fmpy.csv");
+    run_command(
+        Command::new(python())
+            .arg(python_script("fmpy_simulate.py"))
+            .arg(fmu_path("SeatPlant"))
+            .arg(&input)
+            .arg(&output)
+            .arg(stop.to_string())
+            .arg(step.to_string())
+            .arg("a_1,r,p_as")
+            .arg("bodyMass=98.0"),
+    );
+    let (names, cols) = read_csv(&output);
+    let col = |name: &str| &cols[names.iter().position(|n| n == name).unwrap()];
+
+    let mut inst = integration_tests::instance(&fmu, "master");
+    let ours = exp
+        .inputs(&["q_s", "v_s"])
+        .outputs(&["a_1", "r", "p_as"])
+        .run(&mut inst, floor.input())
+        .unwrap();
+    assert_eq!(col("time").len(), ours.time.len(), "number of samples");
+    for (a, b) in col("time").iter().zip(&ours.time) {
+        assert!((a - b).abs() < 1e-9, "time {a} vs {b}");
+    }
+    for name in ["a_1", "r", "p_as"] {
+        let theirs = col(name);
+        let mine = ours.column(name).unwrap();
+        let scale = mine.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let worst = theirs.iter().zip(mine).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        println!("{name}: largest difference fmpy - master {worst:e} (scale {scale:e})");
+        assert!(worst <= 1e-9 * scale, "{name} differs by {worst} (scale {scale})");
+    }
+    assert!(ours.column("a_1").unwrap().iter().any(|a| a.abs() > 0.1), "the seat moved");
+}

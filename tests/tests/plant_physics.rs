@@ -1,0 +1,160 @@
+//! Physics of the packaged SeatPlant FMU, driven through the Rust master.
+
+use fmi_master::Experiment;
+use integration_tests::{open, rms, run_plant_sine, SineFloor};
+
+const STILL: SineFloor = SineFloor { amp: 0.0, f: 1.0 };
+
+#[test]
+fn zero_floor_motion_keeps_the_seat_at_rest_at_ride_height() {
+    let fmu = open("SeatPlant");
+    for body_mass in [55.0, 75.0, 98.0] {
+        let exp = Experiment::new(5.0, 1e-3)
+            .real("bodyMass", body_mass)
+            .outputs(&["r", "a_1", "a_5", "p_as", "p_as0", "F_sz"]);
+        let rec = run_plant_sine(&fmu, exp, STILL);
+        let p_as0 = rec.column("p_as0").unwrap()[0];
+        // A_ef (p_as0 - p_0) delta_s = g (m_1 + supported mass)
+        let supported = 55.0 * body_mass / 75.0;
+        let expected = 101_325.0 + 9.81 * (20.0 + supported) / (0.0065 * 0.5);
+        assert!((p_as0 / expected - 1.0).abs() < 1e-12, "p_as0 {p_as0} vs {expected}");
+        for name in ["r", "a_1", "a_5", "F_sz"] {
+            let max = rec.column(name).unwrap().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(max < 1e-12, "{name} moved at rest: {max}");
+        }
+        for &p in rec.column("p_as").unwrap() {
+            assert_eq!(p, p_as0, "the pressure left its static value");
+        }
+    }
+}
+
+/// Period of an oscillation from its upward zero crossings, linearly interpolated.
+fn frequency(t: &[f64], x: &[f64]) -> f64 {
+    let mut crossings = Vec::new();
+    for i in 1..x.len() {
+        if x[i - 1] < 0.0 && x[i] >= 0.0 {
+            let s = x[i - 1] / (x[i - 1] - x[i]);
+            crossings.push(t[i - 1] + s * (t[i] - t[i - 1]));
+        }
+    }
+    assert!(crossings.len() >= 3, "too few oscillations");
+    let n = crossings.len() - 1;
+    n as f64 / (crossings[n] - crossings[0])
+}
+
+#[test]
+fn rigid_load_natural_frequency_matches_the_linearized_analytic_value() {
+    let fmu = open("SeatPlant");
+    // The 75 kg operator's supported 55 kg as a rigid load on the 20 kg seat; no damping.
+    let load = 20.0 + 55.0;
+    let exp = Experiment::new(10.0, 1e-3)
+        .real("bodyMass", 0.0)
+        .real("m_1", load)
+        .real("c_d", 0.0)
+        .real("c_d_rebound", 0.0)
+        .real("F_c", 0.0)
+        .real("r_0", 0.002)
+        .outputs(&["r", "f_n"]);
+    let rec = run_plant_sine(&fmu, exp, STILL);
+    let f_sim = frequency(&rec.time, rec.column("r").unwrap());
+    // k = delta_s^2 A_ef^2 p_as0 / V0 (isothermal), p_as0 from the static balance.
+    let (a, d, l, g) = (0.0065, 0.5, 0.115, 9.81);
+    let p_as0 = 101_325.0 + g * load / (a * d);
+    let k = d * d * a * a * p_as0 / (a * l);
+    let f_analytic = (k / load).sqrt() / (2.0 * std::f64::consts::PI);
+    let err = (f_sim / f_analytic - 1.0).abs();
+    assert!(err < 0.02, "simulated {f_sim} Hz vs analytic {f_analytic} Hz ({err})");
+    let f_n = rec.column("f_n").unwrap()[0];
+    assert!((f_n / f_analytic - 1.0).abs() < 1e-12, "f_n {f_n}");
+    println!("natural frequency: simulated {f_sim:.5} Hz, analytic {f_analytic:.5} Hz, error {:.3} %", 100.0 * err);
+}
+
+#[test]
+fn free_decay_loses_energy_monotonically() {
+    let fmu = open("SeatPlant");
+    // 30 mm stays within the free travel; 48 mm starts on the end-stop buffer.
+    for r_0 in [0.03, -0.03, 0.048] {
+        let exp = Experiment::new(5.0, 1e-3).real("r_0", r_0).outputs(&["E_mech", "r"]);
+        let rec = run_plant_sine(&fmu, exp, STILL);
+        let e = rec.column("E_mech").unwrap();
+        assert!(e[0] > 1.0, "initial energy {}", e[0]);
+        for k in 1..e.len() {
+            assert!(
+                e[k] <= e[k - 1] + 1e-9 * e[0],
+                "energy rose at t = {}: {} -> {}",
+                rec.time[k],
+                e[k - 1],
+                e[k]
+            );
+        }
+        assert!(e[e.len() - 1] < 0.05 * e[0], "little was dissipated: {} of {}", e[e.len() - 1], e[0]);
+    }
+}
+
+fn steady_rms(rec: &fmi_master::Recording, name: &str, from: f64) -> f64 {
+    let i0 = rec.time.iter().position(|&t| t >= from).unwrap();
+    rms(&rec.column(name).unwrap()[i0..])
+}
+
+#[test]
+fn halving_the_communication_step_changes_rms_seat_acceleration_by_under_half_a_percent() {
+    let fmu = open("SeatPlant");
+    let floor = SineFloor { amp: 0.005, f: 2.0 };
+    let run = |h: f64, derivatives: bool| {
+        let mut exp = Experiment::new(10.0, h).outputs(&["a_1"]);
+        exp.input_derivatives = derivatives;
+        steady_rms(&run_plant_sine(&fmu, exp, floor), "a_1", 5.0)
+    };
+    // With the floor's derivatives (canInterpolateInputs), as our master drives the plant.
+    let (a1, a05) = (run(1e-3, true), run(5e-4, true));
+    let change = (a1 / a05 - 1.0).abs();
+    println!("rms a_1 with input derivatives: {a1} (1 ms), {a05} (0.5 ms), change {:.5} %", 100.0 * change);
+    assert!(change < 0.005, "rms changed by {change}");
+    // Held inputs (fmpy's default) converge at first order: the held floor velocity makes a
+    // saw-tooth in the friction force. Measured, not hidden: at 1 ms the bias is about 0.8 %.
+    let held: Vec<f64> = [1e-3, 5e-4, 2.5e-4].iter().map(|&h| run(h, false)).collect();
+    let c1 = (held[0] / held[1] - 1.0).abs();
+    let c2 = (held[1] / held[2] - 1.0).abs();
+    println!("rms a_1 with held inputs: {held:?}, changes {:.3} % then {:.3} %", 100.0 * c1, 100.0 * c2);
+    assert!(c2 < 0.005, "held inputs: halving 0.5 ms changed rms by {c2}");
+    assert!((c1 / c2 - 2.0).abs() < 0.5, "held inputs should converge at first order: {c1} then {c2}");
+}
+
+#[test]
+fn internal_integrator_converges_at_fourth_order() {
+    let fmu = open("SeatPlant");
+    let floor = SineFloor { amp: 0.005, f: 2.0 };
+    let run = |dt: f64| {
+        let exp = Experiment::new(2.0, 1e-3)
+            .real("internalStep", dt)
+            .real("r_0", 0.01)
+            .outputs(&["a_1", "q_1"]);
+        run_plant_sine(&fmu, exp, floor)
+    };
+    let reference = run(1.25e-4);
+    let error = |dt: f64| {
+        let rec = run(dt);
+        let (a, b) = (rec.column("q_1").unwrap(), reference.column("q_1").unwrap());
+        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    };
+    let (e1, e2) = (error(1e-3), error(5e-4));
+    let order = (e1 / e2).log2();
+    println!("internal step 1 ms: {e1:.3e} m, 0.5 ms: {e2:.3e} m, observed order {order:.2}");
+    assert!(e1 > 0.0 && order > 3.5, "observed order {order} (errors {e1}, {e2})");
+}
+
+#[test]
+fn input_derivatives_make_the_floor_follow_within_long_steps() {
+    let fmu = open("SeatPlant");
+    let floor = SineFloor { amp: 0.005, f: 2.0 };
+    let rms_with = |h: f64, derivatives: bool| {
+        let mut exp = Experiment::new(6.0, h).outputs(&["a_1"]);
+        exp.input_derivatives = derivatives;
+        steady_rms(&run_plant_sine(&fmu, exp, floor), "a_1", 3.0)
+    };
+    let reference = rms_with(2.5e-4, true);
+    let held = (rms_with(0.02, false) / reference - 1.0).abs();
+    let interpolated = (rms_with(0.02, true) / reference - 1.0).abs();
+    println!("20 ms steps: held inputs {held:.4e}, with derivatives {interpolated:.4e}");
+    assert!(interpolated < held / 5.0, "derivatives did not help: {interpolated} vs {held}");
+}
