@@ -2,5 +2,8 @@
 // with vsnprintf and hands it to Rust.
 fn main() {
     println!("cargo:rerun-if-changed=src/logger.c");
-    cc::Build::new().file("src/logger.c").warnings(true).compile("fmi_master_logger");
+    cc::Build::new()
+        .file("src/logger.c")
+        .warnings(true)
+        .compile("fmi_master_logger");
 }

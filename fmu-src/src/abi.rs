@@ -6,7 +6,9 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::ffi::*;
-use crate::instance::{allowed, guid, Allowed, CallResult, Fail, Instance, Snapshot, INSTANCE_MAGIC};
+use crate::instance::{
+    allowed, guid, Allowed, CallResult, Fail, Instance, Snapshot, INSTANCE_MAGIC,
+};
 use crate::model::Model;
 use crate::variables::{Value, VarType};
 
@@ -220,7 +222,8 @@ pub unsafe fn set_debug_logging<M: Model>(
                 None => return Err(Fail::Refused("a log category is null or not UTF-8".into())),
             }
         }
-        inst.set_debug_logging(logging_on != fmi2False, &names).map(ok)
+        inst.set_debug_logging(logging_on != fmi2False, &names)
+            .map(ok)
     })
 }
 
@@ -251,15 +254,20 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2ExitInitializationMode", allowed::EXIT_INIT, |inst| {
-        inst.exit_initialization_mode().map(ok)
-    })
+    call::<M>(
+        c,
+        "fmi2ExitInitializationMode",
+        allowed::EXIT_INIT,
+        |inst| inst.exit_initialization_mode().map(ok),
+    )
 }
 
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2Terminate", allowed::TERMINATE, |inst| inst.terminate().map(ok))
+    call::<M>(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
+        inst.terminate().map(ok)
+    })
 }
 
 /// # Safety
@@ -289,18 +297,36 @@ macro_rules! getter {
     };
 }
 
-getter!(get_real, "fmi2GetReal", fmi2Real, VarType::Real, |v| match v {
-    Value::Real(x) => *x,
-    _ => f64::NAN,
-});
-getter!(get_integer, "fmi2GetInteger", fmi2Integer, VarType::Integer, |v| match v {
-    Value::Integer(x) => *x,
-    _ => 0,
-});
-getter!(get_boolean, "fmi2GetBoolean", fmi2Boolean, VarType::Boolean, |v| match v {
-    Value::Boolean(true) => fmi2True,
-    _ => fmi2False,
-});
+getter!(
+    get_real,
+    "fmi2GetReal",
+    fmi2Real,
+    VarType::Real,
+    |v| match v {
+        Value::Real(x) => *x,
+        _ => f64::NAN,
+    }
+);
+getter!(
+    get_integer,
+    "fmi2GetInteger",
+    fmi2Integer,
+    VarType::Integer,
+    |v| match v {
+        Value::Integer(x) => *x,
+        _ => 0,
+    }
+);
+getter!(
+    get_boolean,
+    "fmi2GetBoolean",
+    fmi2Boolean,
+    VarType::Boolean,
+    |v| match v {
+        Value::Boolean(true) => fmi2True,
+        _ => fmi2False,
+    }
+);
 
 /// # Safety
 /// Arguments as in FMI 2.0 `fmi2GetString`.
@@ -353,11 +379,27 @@ macro_rules! setter {
     };
 }
 
-setter!(set_real, "fmi2SetReal", fmi2Real, VarType::Real, Value::Real);
-setter!(set_integer, "fmi2SetInteger", fmi2Integer, VarType::Integer, Value::Integer);
-setter!(set_boolean, "fmi2SetBoolean", fmi2Boolean, VarType::Boolean, |b| {
-    Value::Boolean(b != fmi2False)
-});
+setter!(
+    set_real,
+    "fmi2SetReal",
+    fmi2Real,
+    VarType::Real,
+    Value::Real
+);
+setter!(
+    set_integer,
+    "fmi2SetInteger",
+    fmi2Integer,
+    VarType::Integer,
+    Value::Integer
+);
+setter!(
+    set_boolean,
+    "fmi2SetBoolean",
+    fmi2Boolean,
+    VarType::Boolean,
+    |b| { Value::Boolean(b != fmi2False) }
+);
 
 /// # Safety
 /// Arguments as in FMI 2.0 `fmi2SetString`.
@@ -381,8 +423,10 @@ pub unsafe fn set_string<M: Model>(
                 None => return Err(Fail::Refused(format!("{F}: a value is null or not UTF-8"))),
             }
         }
-        inst.set(F, VarType::String, vrs, |i| Value::String(strings[i].clone()))
-            .map(ok)
+        inst.set(F, VarType::String, vrs, |i| {
+            Value::String(strings[i].clone())
+        })
+        .map(ok)
     })
 }
 
@@ -397,7 +441,9 @@ unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBo
     // SAFETY: non-null states come from Box::into_raw of a StateBox<M>; the magic checks it.
     let b = unsafe { &mut *(p as *mut StateBox<M>) };
     if b.magic != STATE_MAGIC {
-        return Err(Fail::Refused("FMUstate was not made by this FMU, or was freed".into()));
+        return Err(Fail::Refused(
+            "FMUstate was not made by this FMU, or was freed".into(),
+        ));
     }
     Ok(b)
 }
@@ -413,7 +459,10 @@ unsafe fn put_state<M: Model>(out: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> 
     // SAFETY: checked non-null; the master provides a writable fmi2FMUstate.
     let current = unsafe { *out };
     if current.is_null() {
-        let b = Box::new(StateBox { magic: STATE_MAGIC, snapshot });
+        let b = Box::new(StateBox {
+            magic: STATE_MAGIC,
+            snapshot,
+        });
         // SAFETY: as above.
         unsafe { *out = Box::into_raw(b) as fmi2FMUstate };
     } else {
@@ -575,7 +624,9 @@ pub unsafe fn do_step<M: Model>(
     h: fmi2Real,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2DoStep", allowed::DO_STEP, |inst| inst.do_step(t, h).map(ok))
+    call::<M>(c, "fmi2DoStep", allowed::DO_STEP, |inst| {
+        inst.do_step(t, h).map(ok)
+    })
 }
 
 /// # Safety
@@ -612,7 +663,11 @@ pub unsafe fn get_real_status<M: Model>(
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn get_integer_status<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(c, "fmi2GetIntegerStatus", "no status kind has an Integer value")
+    unsupported::<M>(
+        c,
+        "fmi2GetIntegerStatus",
+        "no status kind has an Integer value",
+    )
 }
 
 /// # Safety
@@ -638,7 +693,11 @@ pub unsafe fn get_boolean_status<M: Model>(
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn get_string_status<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(c, "fmi2GetStringStatus", "steps are synchronous, never pending")
+    unsupported::<M>(
+        c,
+        "fmi2GetStringStatus",
+        "steps are synchronous, never pending",
+    )
 }
 
 /// The modelDescription.xml of a model, as a C string (for packaging tools).

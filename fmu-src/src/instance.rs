@@ -74,7 +74,10 @@ pub mod allowed {
 /// Log categories, in the order of the XML's `LogCategories`.
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ("logStatusWarning", "Warnings"),
-    ("logStatusError", "Errors: illegal calls, bad values, failed steps"),
+    (
+        "logStatusError",
+        "Errors: illegal calls, bad values, failed steps",
+    ),
     ("logCalls", "Every FMI call, for tracing (verbose)"),
     ("logAll", "All of the above"),
 ];
@@ -177,7 +180,7 @@ impl<M: Model> Instance<M> {
             return;
         };
         let always = status >= fmi2Warning;
-        if !always && !(self.logging_on && self.categories[category]) {
+        if !(always || self.logging_on && self.categories[category]) {
             return;
         }
         let text = CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
@@ -256,7 +259,9 @@ impl<M: Model> Instance<M> {
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return refused(format!("stopTime {stop} is not a finite time after startTime {start}"));
+                return refused(format!(
+                    "stopTime {stop} is not a finite time after startTime {start}"
+                ));
             }
         }
         self.start_time = start;
@@ -382,7 +387,12 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
         const F: &str = "fmi2SetRealInputDerivatives";
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             let v = self.variable(F, vr, VarType::Real)?;
@@ -396,7 +406,10 @@ impl<M: Model> Instance<M> {
                 ));
             }
             if !x.is_finite() {
-                return failed(format!("{F}: derivative {order} of {} is {x}, not finite", v.name));
+                return failed(format!(
+                    "{F}: derivative {order} of {} is {x}, not finite",
+                    v.name
+                ));
             }
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
@@ -409,7 +422,9 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !(h > 0.0 && h.is_finite()) {
-            return refused(format!("fmi2DoStep: communicationStepSize {h} must be positive and finite"));
+            return refused(format!(
+                "fmi2DoStep: communicationStepSize {h} must be positive and finite"
+            ));
         }
         let tol = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tol {
@@ -469,19 +484,24 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn serialize(s: &Snapshot<M>) -> CallResult<Vec<u8>> {
         let mut bytes = SNAPSHOT_MAGIC.to_vec();
-        let body = postcard::to_stdvec(s).or_else(|e| failed(format!("serializing the state: {e}")))?;
+        let body =
+            postcard::to_stdvec(s).or_else(|e| failed(format!("serializing the state: {e}")))?;
         bytes.extend_from_slice(&body);
         Ok(bytes)
     }
 
     pub(crate) fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
         let Some(body) = bytes.strip_prefix(SNAPSHOT_MAGIC) else {
-            return refused("fmi2DeSerializeFMUstate: not a serialized state of this FMU (bad header)");
+            return refused(
+                "fmi2DeSerializeFMUstate: not a serialized state of this FMU (bad header)",
+            );
         };
         let s: Snapshot<M> = postcard::from_bytes(body)
             .or_else(|e| refused(format!("fmi2DeSerializeFMUstate: corrupt state: {e}")))?;
         if s.guid_tag != guid_tag::<M>() {
-            return refused("fmi2DeSerializeFMUstate: the state belongs to another model or version");
+            return refused(
+                "fmi2DeSerializeFMUstate: the state belongs to another model or version",
+            );
         }
         Ok(s)
     }
@@ -495,16 +515,25 @@ fn check_value(function: &str, v: &Variable, value: &Value) -> CallResult {
         _ => return Ok(()),
     };
     if !x.is_finite() {
-        return failed(format!("{function}: {} = {x} is not a finite number", v.name));
+        return failed(format!(
+            "{function}: {} = {x} is not a finite number",
+            v.name
+        ));
     }
     if let Some(min) = v.min {
         if x < min {
-            return failed(format!("{function}: {} = {x} is below its minimum {min}", v.name));
+            return failed(format!(
+                "{function}: {} = {x} is below its minimum {min}",
+                v.name
+            ));
         }
     }
     if let Some(max) = v.max {
         if x > max {
-            return failed(format!("{function}: {} = {x} is above its maximum {max}", v.name));
+            return failed(format!(
+                "{function}: {} = {x} is above its maximum {max}",
+                v.name
+            ));
         }
     }
     Ok(())

@@ -78,7 +78,9 @@ macro_rules! export_fmi2 {
                 stop: fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: as above.
-                unsafe { abi::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+                unsafe {
+                    abi::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
@@ -189,7 +191,10 @@ macro_rules! export_fmi2 {
                 unsafe { abi::get_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
                 // SAFETY: as above.
                 unsafe { abi::set_fmu_state::<M>(c, s) }
             }
@@ -341,7 +346,9 @@ macro_rules! export_fmi2 {
             /// The generated documentation/index.html (not part of FMI; for packaging).
             #[no_mangle]
             pub extern "C" fn fmuSrcDocumentation() -> *const std::ffi::c_char {
-                DOCUMENTATION.get_or_init(abi::documentation_cstring::<M>).as_ptr()
+                DOCUMENTATION
+                    .get_or_init(abi::documentation_cstring::<M>)
+                    .as_ptr()
             }
         }
     };

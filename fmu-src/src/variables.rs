@@ -226,11 +226,13 @@ impl Variable {
     pub fn is_initial_unknown(&self) -> bool {
         matches!(
             (self.causality, self.initial),
-            (Causality::Output, Some(Initial::Approx | Initial::Calculated))
-                | (
-                    Causality::CalculatedParameter,
-                    Some(Initial::Approx | Initial::Calculated)
-                )
+            (
+                Causality::Output,
+                Some(Initial::Approx | Initial::Calculated)
+            ) | (
+                Causality::CalculatedParameter,
+                Some(Initial::Approx | Initial::Calculated)
+            )
         )
     }
 
@@ -273,10 +275,16 @@ pub fn check_table(table: &[Variable]) -> Result<(), String> {
         let needs_start = v.causality == Causality::Input
             || matches!(v.initial, Some(Initial::Exact | Initial::Approx));
         if needs_start == matches!(v.start, Start::None) {
-            return Err(format!("{}: start value given where none belongs, or missing", v.name));
+            return Err(format!(
+                "{}: start value given where none belongs, or missing",
+                v.name
+            ));
         }
         if v.causality == Causality::Output && v.dependencies.is_none() {
-            return Err(format!("{}: an output must declare its dependencies", v.name));
+            return Err(format!(
+                "{}: an output must declare its dependencies",
+                v.name
+            ));
         }
         for d in v.dependencies.unwrap_or(&[]) {
             match table.get(d.index()) {
@@ -287,7 +295,8 @@ pub fn check_table(table: &[Variable]) -> Result<(), String> {
         for d in v.initial_dependencies.unwrap_or(&[]) {
             let known = table.get(d.index()).is_some_and(|dep| {
                 dep.causality == Causality::Input
-                    || (dep.causality == Causality::Parameter && dep.initial == Some(Initial::Exact))
+                    || (dep.causality == Causality::Parameter
+                        && dep.initial == Some(Initial::Exact))
             });
             if !known {
                 return Err(format!(
@@ -297,11 +306,17 @@ pub fn check_table(table: &[Variable]) -> Result<(), String> {
             }
         }
         if v.is_initial_unknown() && v.initial_dependencies.is_none() {
-            return Err(format!("{}: an initial unknown must declare its initial dependencies", v.name));
+            return Err(format!(
+                "{}: an initial unknown must declare its initial dependencies",
+                v.name
+            ));
         }
         if let Some(u) = v.unit {
             if crate::xml::unit_exponents(u).is_none() {
-                return Err(format!("{}: unit {u} is not in fmu_src::xml::UNITS", v.name));
+                return Err(format!(
+                    "{}: unit {u} is not in fmu_src::xml::UNITS",
+                    v.name
+                ));
             }
         }
         if v.ty == VarType::Real {
@@ -317,16 +332,22 @@ pub fn check_table(table: &[Variable]) -> Result<(), String> {
     Ok(())
 }
 
-/// Declares a model's variables once. Inside a module:
+/// Declares a model's variables once, inside a module: defines a `Vr` constant per name
+/// (numbered in order of declaration) and `pub static VARIABLES`.
 ///
-/// ```ignore
-/// fmu_src::variables! {
-///     q_s = Variable::real_input(0.0, "Floor displacement").unit("m");
-///     q_1 = Variable::real_output("Seat displacement").unit("m").depends_on(&[]);
-/// }
 /// ```
-///
-/// defines a `Vr` constant per name (numbered in order) and `pub static VARIABLES`.
+/// mod vars {
+///     use fmu_src::Variable;
+///     fmu_src::variables! {
+///         q_s = Variable::real_input(0.0, "Floor displacement").unit("m");
+///         q_1 = Variable::real_output("Seat displacement").unit("m")
+///             .depends_on(&[]).initially_depends_on(&[q_s]);
+///     }
+/// }
+/// assert_eq!(vars::q_1.0, 1);
+/// assert_eq!(vars::VARIABLES[1].name, "q_1");
+/// fmu_src::check_table(vars::VARIABLES).unwrap();
+/// ```
 #[macro_export]
 macro_rules! variables {
     ($( $name:ident = $def:expr; )*) => {

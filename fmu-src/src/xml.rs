@@ -247,7 +247,10 @@ fn start_string(s: Start) -> Option<String> {
 fn indices(deps: &[crate::Vr]) -> String {
     let mut idx: Vec<usize> = deps.iter().map(|d| d.index() + 1).collect();
     idx.sort_unstable();
-    idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+    idx.iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn scalar_variable(v: &Variable) -> ScalarVariable {
@@ -371,7 +374,8 @@ pub fn model_description<M: Model>() -> String {
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
-    doc.serialize(ser).expect("the model description serializes");
+    doc.serialize(ser)
+        .expect("the model description serializes");
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
 }
 

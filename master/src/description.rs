@@ -76,7 +76,10 @@ impl ModelDescription {
                 } else if let Some(t) = v.enumeration {
                     (VarType::Enumeration, t)
                 } else {
-                    return Err(Error::Description(format!("variable {} has no type", v.name)));
+                    return Err(Error::Description(format!(
+                        "variable {} has no type",
+                        v.name
+                    )));
                 };
                 Ok(ScalarVariable {
                     name: v.name,

@@ -148,7 +148,11 @@ impl Fmu {
             .path()
             .join("binaries")
             .join(platform_folder())
-            .join(format!("{}{}", description.model_identifier, std::env::consts::DLL_SUFFIX));
+            .join(format!(
+                "{}{}",
+                description.model_identifier,
+                std::env::consts::DLL_SUFFIX
+            ));
         if !lib.exists() {
             return Err(Error::Archive(format!(
                 "{} has no binary for this platform ({} expected)",
@@ -157,7 +161,11 @@ impl Fmu {
             )));
         }
         let api = Api::load(&lib)?;
-        Ok(Arc::new(Fmu { description, api, dir }))
+        Ok(Arc::new(Fmu {
+            description,
+            api,
+            dir,
+        }))
     }
 
     pub fn resource_uri(&self) -> String {
@@ -197,7 +205,13 @@ struct LogSink {
 /// # Safety
 /// Called by logger.c with the environment pointer we registered and valid C strings.
 #[no_mangle]
-unsafe extern "C" fn fmi_master_log(env: *mut c_void, instance: Str, status: Status, cat: Str, msg: Str) {
+unsafe extern "C" fn fmi_master_log(
+    env: *mut c_void,
+    instance: Str,
+    status: Status,
+    cat: Str,
+    msg: Str,
+) {
     let _ = std::panic::catch_unwind(|| {
         let text = |p: Str| {
             if p.is_null() {
@@ -273,7 +287,12 @@ impl Instance {
     }
 
     /// Instantiates with an explicit GUID (a wrong one must make the FMU refuse).
-    pub fn with_guid(fmu: &Arc<Fmu>, name: &str, guid: &str, logging_on: bool) -> Result<Instance, Error> {
+    pub fn with_guid(
+        fmu: &Arc<Fmu>,
+        name: &str,
+        guid: &str,
+        logging_on: bool,
+    ) -> Result<Instance, Error> {
         Self::instantiate_as(fmu, name, guid, 1, logging_on)
     }
 
@@ -299,7 +318,15 @@ impl Instance {
         // SAFETY: all strings are valid for the call; the callbacks and sink are boxed and live
         // as long as the instance.
         let c = unsafe {
-            (fmu.api.instantiate)(cname.as_ptr(), fmu_type, cguid.as_ptr(), uri.as_ptr(), &*callbacks, 0, logging_on as Bool)
+            (fmu.api.instantiate)(
+                cname.as_ptr(),
+                fmu_type,
+                cguid.as_ptr(),
+                uri.as_ptr(),
+                &*callbacks,
+                0,
+                logging_on as Bool,
+            )
         };
         if c.is_null() {
             let messages = sink.messages.lock().map(|m| m.clone()).unwrap_or_default();
@@ -333,7 +360,11 @@ impl Instance {
 
     /// Every message logged so far.
     pub fn messages(&self) -> Vec<LogMessage> {
-        self.sink.messages.lock().map(|m| m.clone()).unwrap_or_default()
+        self.sink
+            .messages
+            .lock()
+            .map(|m| m.clone())
+            .unwrap_or_default()
     }
 
     fn message_count(&self) -> usize {
@@ -345,7 +376,12 @@ impl Instance {
         if status == OK || status == WARNING {
             return Ok(());
         }
-        let messages = self.sink.messages.lock().map(|m| m[mark.min(m.len())..].to_vec()).unwrap_or_default();
+        let messages = self
+            .sink
+            .messages
+            .lock()
+            .map(|m| m[mark.min(m.len())..].to_vec())
+            .unwrap_or_default();
         Err(Error::Call {
             instance: self.name.clone(),
             function: function.to_owned(),
@@ -361,27 +397,43 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
-        let cats: Vec<CString> = categories.iter().map(|c| cstring(c)).collect::<Result<_, _>>()?;
+        let cats: Vec<CString> = categories
+            .iter()
+            .map(|c| cstring(c))
+            .collect::<Result<_, _>>()?;
         let ptrs: Vec<Str> = cats.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: `ptrs` holds `len` valid strings for the duration of the call.
-        self.call("fmi2SetDebugLogging", |a, c| unsafe { (a.set_debug_logging)(c, on as Bool, ptrs.len(), ptrs.as_ptr()) })
+        self.call("fmi2SetDebugLogging", |a, c| unsafe {
+            (a.set_debug_logging)(c, on as Bool, ptrs.len(), ptrs.as_ptr())
+        })
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         // SAFETY: a live component.
         self.call("fmi2SetupExperiment", |a, c| unsafe {
-            (a.setup_experiment)(c, 0, 0.0, start, stop.is_some() as Bool, stop.unwrap_or(0.0))
+            (a.setup_experiment)(
+                c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as Bool,
+                stop.unwrap_or(0.0),
+            )
         })
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
         // SAFETY: a live component.
-        self.call("fmi2EnterInitializationMode", |a, c| unsafe { (a.enter_initialization_mode)(c) })
+        self.call("fmi2EnterInitializationMode", |a, c| unsafe {
+            (a.enter_initialization_mode)(c)
+        })
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
         // SAFETY: a live component.
-        self.call("fmi2ExitInitializationMode", |a, c| unsafe { (a.exit_initialization_mode)(c) })
+        self.call("fmi2ExitInitializationMode", |a, c| unsafe {
+            (a.exit_initialization_mode)(c)
+        })
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {
@@ -402,31 +454,41 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: both slices hold `len` elements.
-        self.call("fmi2GetReal", |a, c| unsafe { (a.get_real)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+        self.call("fmi2GetReal", |a, c| unsafe {
+            (a.get_real)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: both slices hold `len` elements.
-        self.call("fmi2SetReal", |a, c| unsafe { (a.set_real)(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+        self.call("fmi2SetReal", |a, c| unsafe {
+            (a.set_real)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        })
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), Error> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: both slices hold `len` elements.
-        self.call("fmi2GetInteger", |a, c| unsafe { (a.get_integer)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+        self.call("fmi2GetInteger", |a, c| unsafe {
+            (a.get_integer)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: both slices hold `len` elements.
-        self.call("fmi2SetInteger", |a, c| unsafe { (a.set_integer)(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+        self.call("fmi2SetInteger", |a, c| unsafe {
+            (a.set_integer)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        })
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), Error> {
         let mut raw = vec![0 as Bool; vrs.len()];
         // SAFETY: both buffers hold `len` elements.
-        self.call("fmi2GetBoolean", |a, c| unsafe { (a.get_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr()) })?;
+        self.call("fmi2GetBoolean", |a, c| unsafe {
+            (a.get_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
+        })?;
         for (o, r) in out.iter_mut().zip(raw) {
             *o = r != 0;
         }
@@ -436,34 +498,58 @@ impl Instance {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
         let raw: Vec<Bool> = values.iter().map(|&b| b as Bool).collect();
         // SAFETY: both buffers hold `len` elements.
-        self.call("fmi2SetBoolean", |a, c| unsafe { (a.set_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr()) })
+        self.call("fmi2SetBoolean", |a, c| unsafe {
+            (a.set_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr())
+        })
     }
 
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Error> {
         let mut raw: Vec<Str> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: both buffers hold `len` elements.
-        self.call("fmi2GetString", |a, c| unsafe { (a.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr()) })?;
+        self.call("fmi2GetString", |a, c| unsafe {
+            (a.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
+        })?;
         Ok(raw
             .into_iter()
-            .map(|p| if p.is_null() { String::new() } else {
-                // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
-                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            .map(|p| {
+                if p.is_null() {
+                    String::new()
+                } else {
+                    // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
+                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+                }
             })
             .collect())
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
-        let owned: Vec<CString> = values.iter().map(|s| cstring(s)).collect::<Result<_, _>>()?;
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|s| cstring(s))
+            .collect::<Result<_, _>>()?;
         let ptrs: Vec<Str> = owned.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: both buffers hold `len` elements; the strings outlive the call.
-        self.call("fmi2SetString", |a, c| unsafe { (a.set_string)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) })
+        self.call("fmi2SetString", |a, c| unsafe {
+            (a.set_string)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+        })
     }
 
-    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), Error> {
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Error> {
         assert!(vrs.len() == orders.len() && vrs.len() == values.len());
         // SAFETY: all slices hold `len` elements.
         self.call("fmi2SetRealInputDerivatives", |a, c| unsafe {
-            (a.set_real_input_derivatives)(c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), values.as_ptr())
+            (a.set_real_input_derivatives)(
+                c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
         })
     }
 
@@ -476,10 +562,16 @@ impl Instance {
             (T::Real, Value::Real(x)) => self.set_real(&vr, &[*x]),
             (T::Real, Value::Integer(i)) => self.set_real(&vr, &[*i as f64]),
             (T::Integer | T::Enumeration, Value::Integer(i)) => self.set_integer(&vr, &[*i]),
-            (T::Integer | T::Enumeration, Value::Real(x)) if x.fract() == 0.0 => self.set_integer(&vr, &[*x as i32]),
+            (T::Integer | T::Enumeration, Value::Real(x)) if x.fract() == 0.0 => {
+                self.set_integer(&vr, &[*x as i32])
+            }
             (T::Boolean, Value::Boolean(b)) => self.set_boolean(&vr, &[*b]),
             (T::String, Value::String(s)) => self.set_string(&vr, &[s]),
-            (ty, v) => Err(Error::Type { name: name.to_owned(), expected: format!("{ty:?}"), got: format!("{v:?}") }),
+            (ty, v) => Err(Error::Type {
+                name: name.to_owned(),
+                expected: format!("{ty:?}"),
+                got: format!("{v:?}"),
+            }),
         }
     }
 
@@ -494,30 +586,40 @@ impl Instance {
     pub fn get_state(&mut self) -> Result<FmuState, Error> {
         let mut s: FmuStatePtr = std::ptr::null_mut();
         // SAFETY: a live component and a writable state pointer.
-        self.call("fmi2GetFMUstate", |a, c| unsafe { (a.get_fmu_state)(c, &mut s) })?;
+        self.call("fmi2GetFMUstate", |a, c| unsafe {
+            (a.get_fmu_state)(c, &mut s)
+        })?;
         Ok(FmuState(s))
     }
 
     /// Overwrites an existing state with the current one.
     pub fn update_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
         // SAFETY: a live component and a state it made.
-        self.call("fmi2GetFMUstate", |a, c| unsafe { (a.get_fmu_state)(c, &mut state.0) })
+        self.call("fmi2GetFMUstate", |a, c| unsafe {
+            (a.get_fmu_state)(c, &mut state.0)
+        })
     }
 
     pub fn set_state(&mut self, state: &FmuState) -> Result<(), Error> {
         // SAFETY: a live component and a state it made.
-        self.call("fmi2SetFMUstate", |a, c| unsafe { (a.set_fmu_state)(c, state.0) })
+        self.call("fmi2SetFMUstate", |a, c| unsafe {
+            (a.set_fmu_state)(c, state.0)
+        })
     }
 
     pub fn free_state(&mut self, mut state: FmuState) -> Result<(), Error> {
         // SAFETY: a live component and a state it made.
-        self.call("fmi2FreeFMUstate", |a, c| unsafe { (a.free_fmu_state)(c, &mut state.0) })
+        self.call("fmi2FreeFMUstate", |a, c| unsafe {
+            (a.free_fmu_state)(c, &mut state.0)
+        })
     }
 
     pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
         let mut size = 0usize;
         // SAFETY: a live component and a state it made.
-        self.call("fmi2SerializedFMUstateSize", |a, c| unsafe { (a.serialized_fmu_state_size)(c, state.0, &mut size) })?;
+        self.call("fmi2SerializedFMUstateSize", |a, c| unsafe {
+            (a.serialized_fmu_state_size)(c, state.0, &mut size)
+        })?;
         let mut bytes = vec![0u8; size];
         // SAFETY: the buffer holds `size` bytes.
         self.call("fmi2SerializeFMUstate", |a, c| unsafe {
@@ -544,5 +646,9 @@ impl Drop for Instance {
 }
 
 fn cstring(s: &str) -> Result<CString, Error> {
-    CString::new(s).map_err(|_| Error::Type { name: s.to_owned(), expected: "a string without NUL".into(), got: "NUL byte".into() })
+    CString::new(s).map_err(|_| Error::Type {
+        name: s.to_owned(),
+        expected: "a string without NUL".into(),
+        got: "NUL byte".into(),
+    })
 }

@@ -19,10 +19,25 @@ pub enum Error {
     Description(String),
     Library(String),
     MissingFunctions(Vec<String>),
-    Instantiate { model: String, messages: Vec<String> },
-    Call { instance: String, function: String, status: i32, messages: Vec<String> },
-    UnknownVariable { model: String, name: String },
-    Type { name: String, expected: String, got: String },
+    Instantiate {
+        model: String,
+        messages: Vec<String>,
+    },
+    Call {
+        instance: String,
+        function: String,
+        status: i32,
+        messages: Vec<String>,
+    },
+    UnknownVariable {
+        model: String,
+        name: String,
+    },
+    Type {
+        name: String,
+        expected: String,
+        got: String,
+    },
     Csv(String),
 }
 
@@ -45,18 +60,35 @@ impl std::fmt::Display for Error {
             Error::Instantiate { model, messages } => write!(
                 f,
                 "fmi2Instantiate of {model} failed: {}",
-                if messages.is_empty() { "no message".to_owned() } else { messages.join("; ") }
+                if messages.is_empty() {
+                    "no message".to_owned()
+                } else {
+                    messages.join("; ")
+                }
             ),
-            Error::Call { instance, function, status, messages } => write!(
+            Error::Call {
+                instance,
+                function,
+                status,
+                messages,
+            } => write!(
                 f,
                 "{function} on {instance} returned {}: {}",
                 fmu::status_name(*status),
-                if messages.is_empty() { "no message".to_owned() } else { messages.join("; ") }
+                if messages.is_empty() {
+                    "no message".to_owned()
+                } else {
+                    messages.join("; ")
+                }
             ),
             Error::UnknownVariable { model, name } => {
                 write!(f, "{model} has no variable named {name}")
             }
-            Error::Type { name, expected, got } => {
+            Error::Type {
+                name,
+                expected,
+                got,
+            } => {
                 write!(f, "{name}: expected {expected}, got {got}")
             }
             Error::Csv(m) => write!(f, "CSV: {m}"),

@@ -71,7 +71,10 @@ impl Experiment {
     ) -> Result<Recording, Error> {
         let md = inst.description().clone();
         let resolve = |names: &[String]| -> Result<Vec<u32>, Error> {
-            names.iter().map(|n| md.variable(n).map(|v| v.value_reference)).collect()
+            names
+                .iter()
+                .map(|n| md.variable(n).map(|v| v.value_reference))
+                .collect()
         };
         let in_vrs = resolve(&self.inputs)?;
         let out_vrs = resolve(&self.outputs)?;
@@ -126,7 +129,11 @@ pub struct Recording {
 impl Recording {
     pub fn new(names: Vec<String>, capacity: usize) -> Recording {
         let columns = names.iter().map(|_| Vec::with_capacity(capacity)).collect();
-        Recording { names, time: Vec::with_capacity(capacity), columns }
+        Recording {
+            names,
+            time: Vec::with_capacity(capacity),
+            columns,
+        }
     }
 
     pub fn push(&mut self, t: f64, values: &[f64]) {
@@ -137,19 +144,25 @@ impl Recording {
     }
 
     pub fn column(&self, name: &str) -> Option<&[f64]> {
-        self.names.iter().position(|n| n == name).map(|i| self.columns[i].as_slice())
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.columns[i].as_slice())
     }
 
     /// Writes `time,<names...>` with full precision.
     pub fn write_csv(&self, path: &Path) -> Result<(), Error> {
-        let mut w = csv::Writer::from_path(path).map_err(|e| Error::Csv(format!("{}: {e}", path.display())))?;
+        let mut w = csv::Writer::from_path(path)
+            .map_err(|e| Error::Csv(format!("{}: {e}", path.display())))?;
         let mut header = vec!["time".to_owned()];
         header.extend(self.names.iter().cloned());
-        w.write_record(&header).map_err(|e| Error::Csv(e.to_string()))?;
+        w.write_record(&header)
+            .map_err(|e| Error::Csv(e.to_string()))?;
         for (i, t) in self.time.iter().enumerate() {
             let mut row = vec![format!("{t:e}")];
             row.extend(self.columns.iter().map(|c| format!("{:e}", c[i])));
-            w.write_record(&row).map_err(|e| Error::Csv(e.to_string()))?;
+            w.write_record(&row)
+                .map_err(|e| Error::Csv(e.to_string()))?;
         }
         w.flush().map_err(|e| Error::Csv(e.to_string()))
     }

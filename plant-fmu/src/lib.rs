@@ -17,18 +17,74 @@ pub mod vars {
     use fmu_src::{Variable, Vr};
 
     // Knowns the static pressure depends on.
-    const P0_DEPS: &[Vr] = &[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0];
+    const P0_DEPS: &[Vr] = &[
+        bodyMass,
+        bodyMassRef,
+        m_1,
+        m_2,
+        m_3,
+        m_4,
+        m_5,
+        g,
+        A_ef,
+        delta_s,
+        p_0,
+    ];
     const P_DEPS: &[Vr] = &[
-        bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly,
+        bodyMass,
+        bodyMassRef,
+        m_1,
+        m_2,
+        m_3,
+        m_4,
+        m_5,
+        g,
+        A_ef,
+        delta_s,
+        p_0,
+        l_s0,
+        V_res,
+        n_poly,
         r_0,
     ];
     const F_DEPS: &[Vr] = &[
-        bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly,
-        r_0, r_free, k_es,
+        bodyMass,
+        bodyMassRef,
+        m_1,
+        m_2,
+        m_3,
+        m_4,
+        m_5,
+        g,
+        A_ef,
+        delta_s,
+        p_0,
+        l_s0,
+        V_res,
+        n_poly,
+        r_0,
+        r_free,
+        k_es,
     ];
     const E_DEPS: &[Vr] = &[
-        v_s, bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res,
-        n_poly, r_0, r_free, k_es,
+        v_s,
+        bodyMass,
+        bodyMassRef,
+        m_1,
+        m_2,
+        m_3,
+        m_4,
+        m_5,
+        g,
+        A_ef,
+        delta_s,
+        p_0,
+        l_s0,
+        V_res,
+        n_poly,
+        r_0,
+        r_free,
+        k_es,
     ];
     const NONE: &[Vr] = &[];
 
@@ -139,9 +195,24 @@ pub struct SeatPlant {
 
 fn read_plant(store: &Store) -> Plant {
     let body = BodyCoefficients {
-        m: [store.real(v::m_2), store.real(v::m_3), store.real(v::m_4), store.real(v::m_5)],
-        c: [store.real(v::c_12), store.real(v::c_23), store.real(v::c_24), store.real(v::c_45)],
-        d: [store.real(v::d_12), store.real(v::d_23), store.real(v::d_24), store.real(v::d_45)],
+        m: [
+            store.real(v::m_2),
+            store.real(v::m_3),
+            store.real(v::m_4),
+            store.real(v::m_5),
+        ],
+        c: [
+            store.real(v::c_12),
+            store.real(v::c_23),
+            store.real(v::c_24),
+            store.real(v::c_45),
+        ],
+        d: [
+            store.real(v::d_12),
+            store.real(v::d_23),
+            store.real(v::d_24),
+            store.real(v::d_45),
+        ],
         reference_mass: store.real(v::bodyMassRef),
     };
     let susp = Suspension {
@@ -160,7 +231,12 @@ fn read_plant(store: &Store) -> Plant {
         k_es: store.real(v::k_es),
         d_es: store.real(v::d_es),
     };
-    Plant::new(susp, body.scaled(store.real(v::bodyMass)), store.real(v::m_1), store.real(v::g))
+    Plant::new(
+        susp,
+        body.scaled(store.real(v::bodyMass)),
+        store.real(v::m_1),
+        store.real(v::g),
+    )
 }
 
 /// The floor within the current communication step, `tau` seconds after its start.

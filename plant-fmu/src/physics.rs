@@ -79,11 +79,17 @@ impl BodyCoefficients {
         let m = [0.0, self.m[0], self.m[1], self.m[2], self.m[3]];
         // Dynamic stiffness of the five DOFs; the seat (0) is prescribed with unit displacement.
         let kd = |i: usize, j: usize| {
-            Complex::new(c[(i, j)] - if i == j { w * w * m[i] } else { 0.0 }, w * d[(i, j)])
+            Complex::new(
+                c[(i, j)] - if i == j { w * w * m[i] } else { 0.0 },
+                w * d[(i, j)],
+            )
         };
         let kbb = SMatrix::<Complex<f64>, 4, 4>::from_fn(|i, j| kd(i + 1, j + 1));
         let kb1 = SVector::<Complex<f64>, 4>::from_fn(|i, _| kd(i + 1, 0));
-        let xb = kbb.lu().solve(&(-kb1)).expect("body dynamic stiffness is regular");
+        let xb = kbb
+            .lu()
+            .solve(&(-kb1))
+            .expect("body dynamic stiffness is regular");
         // Force on the body through link 1-2 = minus the link force on the seat.
         let f_on_seat = kd(0, 0) + kd(0, 1) * xb[0];
         -f_on_seat / Complex::new(-w * w, 0.0)
@@ -169,7 +175,11 @@ impl Suspension {
 
     /// Hydraulic damper force at the element, F_d = -c_d l_d'.
     pub fn damper_force(&self, l_d_dot: f64) -> f64 {
-        let c = if l_d_dot > 0.0 { self.c_d_rebound } else { self.c_d };
+        let c = if l_d_dot > 0.0 {
+            self.c_d_rebound
+        } else {
+            self.c_d
+        };
         -c * l_d_dot
     }
 
@@ -258,7 +268,13 @@ impl Plant {
     }
 
     pub fn masses(&self) -> [f64; N_MASS] {
-        [self.m_1, self.body.m[0], self.body.m[1], self.body.m[2], self.body.m[3]]
+        [
+            self.m_1,
+            self.body.m[0],
+            self.body.m[1],
+            self.body.m[2],
+            self.body.m[3],
+        ]
     }
 
     /// State at static equilibrium on a floor at `floor`, the seat `r_0` off ride height, the
@@ -311,7 +327,9 @@ impl Plant {
     pub fn energy(&self, x: &State, floor: Floor) -> f64 {
         let q = Vec5::from_fn(|i, _| x[i]);
         let m = self.masses();
-        let kinetic: f64 = (0..N_MASS).map(|i| 0.5 * m[i] * x[N_MASS + i].powi(2)).sum();
+        let kinetic: f64 = (0..N_MASS)
+            .map(|i| 0.5 * m[i] * x[N_MASS + i].powi(2))
+            .sum();
         let links = 0.5 * q.dot(&(self.c * q));
         kinetic + links + self.susp.potential_energy(self.p_as0, x[0] - floor.q_s)
     }
@@ -422,12 +440,16 @@ mod tests {
             // Prescribe the seat; integrate the body with the same link matrices.
             x[0] = amp * (w * t).sin();
             x[N_MASS] = amp * w * (w * t).cos();
-            let floor = Floor { q_s: x[0], v_s: x[N_MASS] };
+            let floor = Floor {
+                q_s: x[0],
+                v_s: x[N_MASS],
+            };
             p.rk4_step(&mut x, 0.0, dt, |_| floor);
             if t > 6.0 / f {
                 let t1 = t + dt;
                 // Force of the body on the seat through link 1-2.
-                let fz = p.c[(0, 1)] * x[1] + p.d[(0, 1)] * x[N_MASS + 1]
+                let fz = p.c[(0, 1)] * x[1]
+                    + p.d[(0, 1)] * x[N_MASS + 1]
                     + p.c[(0, 0)] * amp * (w * t1).sin()
                     + p.d[(0, 0)] * amp * w * (w * t1).cos();
                 re += -fz * (w * t1).sin();
@@ -450,13 +472,17 @@ mod tests {
         let s = p.susp;
         for &r in &[-0.045, -0.02, 0.01, 0.03, 0.048] {
             let h = 1e-6;
-            let du = (s.potential_energy(p.p_as0, r + h) - s.potential_energy(p.p_as0, r - h)) / (2.0 * h);
+            let du = (s.potential_energy(p.p_as0, r + h) - s.potential_energy(p.p_as0, r - h))
+                / (2.0 * h);
             let fl = Floor::default();
             let mut x = p.equilibrium(fl, 0.0);
             x[0] = r;
             let f = p.forces(&x, fl);
             let elastic = s.delta_s * f.f_s + f.f_es;
-            assert!((du + elastic).abs() < 1e-4 * elastic.abs().max(1.0), "r {r}: {du} vs {elastic}");
+            assert!(
+                (du + elastic).abs() < 1e-4 * elastic.abs().max(1.0),
+                "r {r}: {du} vs {elastic}"
+            );
         }
     }
 }

@@ -59,11 +59,7 @@ impl SineFloor {
 }
 
 /// Runs SeatPlant on a sine floor and records the named outputs.
-pub fn run_plant_sine(
-    fmu: &std::sync::Arc<Fmu>,
-    exp: Experiment,
-    floor: SineFloor,
-) -> Recording {
+pub fn run_plant_sine(fmu: &std::sync::Arc<Fmu>, exp: Experiment, floor: SineFloor) -> Recording {
     let mut inst = instance(fmu, "sine");
     exp.inputs(&["q_s", "v_s"])
         .run(&mut inst, floor.input())
@@ -80,14 +76,16 @@ pub fn python() -> String {
 }
 
 pub fn python_script(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("python").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("python")
+        .join(name)
 }
 
 /// Runs a command, failing the test with its output if it fails (never skipping).
 pub fn run_command(cmd: &mut Command) -> String {
-    let out = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e} (is fmpy installed? pip install fmpy)"));
+    let out = cmd.output().unwrap_or_else(|e| {
+        panic!("cannot run {cmd:?}: {e} (is fmpy installed? pip install fmpy)")
+    });
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(
@@ -100,7 +98,10 @@ pub fn run_command(cmd: &mut Command) -> String {
 
 /// A scratch directory under target/ for test outputs.
 pub fn scratch_dir(name: &str) -> PathBuf {
-    let dir = xtask::workspace_root().join("target").join("test-output").join(name);
+    let dir = xtask::workspace_root()
+        .join("target")
+        .join("test-output")
+        .join(name);
     std::fs::create_dir_all(&dir).expect("create scratch dir");
     dir
 }

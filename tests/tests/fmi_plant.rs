@@ -15,11 +15,16 @@ fn vr(inst: &Instance, name: &str) -> u32 {
 }
 
 fn last_error(inst: &Instance) -> String {
-    inst.messages().last().map(|m| m.message.clone()).unwrap_or_default()
+    inst.messages()
+        .last()
+        .map(|m| m.message.clone())
+        .unwrap_or_default()
 }
 
 fn expect_err<T: std::fmt::Debug>(r: Result<T, Error>, needles: &[&str]) -> String {
-    let e = r.expect_err("the FMU accepted what it must refuse").to_string();
+    let e = r
+        .expect_err("the FMU accepted what it must refuse")
+        .to_string();
     for n in needles {
         assert!(e.contains(n), "error message {e:?} does not mention {n:?}");
     }
@@ -36,9 +41,21 @@ fn illegal_call_sequences_are_refused_without_crashing() {
     let mut x = [0.0];
     // SAFETY: a live component; pointers valid (or deliberately null, which the FMU must check).
     unsafe {
-        assert_eq!((api.do_step)(c, 0.0, 1e-3, 1), ERROR, "doStep before initialization");
-        assert_eq!((api.exit_initialization_mode)(c), ERROR, "exit before enter");
-        assert_eq!((api.get_real)(c, &a_1, 1, x.as_mut_ptr()), ERROR, "get before initialization");
+        assert_eq!(
+            (api.do_step)(c, 0.0, 1e-3, 1),
+            ERROR,
+            "doStep before initialization"
+        );
+        assert_eq!(
+            (api.exit_initialization_mode)(c),
+            ERROR,
+            "exit before enter"
+        );
+        assert_eq!(
+            (api.get_real)(c, &a_1, 1, x.as_mut_ptr()),
+            ERROR,
+            "get before initialization"
+        );
         assert_eq!((api.terminate)(c), ERROR, "terminate before initialization");
         // Null pointers and a null component.
         assert_eq!((api.set_real)(c, &q_s, 1, null()), ERROR);
@@ -47,22 +64,40 @@ fn illegal_call_sequences_are_refused_without_crashing() {
         assert_eq!((api.get_fmu_state)(c, null_mut()), ERROR);
         (api.free_instance)(null_mut());
         // Functions the FMU does not support log and return fmi2Error.
-        assert_eq!((api.get_directional_derivative)(c, null(), 0, null(), 0, null(), null_mut()), ERROR);
+        assert_eq!(
+            (api.get_directional_derivative)(c, null(), 0, null(), 0, null(), null_mut()),
+            ERROR
+        );
         assert_eq!((api.cancel_step)(c), ERROR);
-        assert_eq!((api.get_real_output_derivatives)(c, null(), 0, null(), null_mut()), ERROR);
+        assert_eq!(
+            (api.get_real_output_derivatives)(c, null(), 0, null(), null_mut()),
+            ERROR
+        );
     }
     assert!(last_error(&inst).contains("fmi2GetRealOutputDerivatives is not supported"));
     let text: Vec<String> = inst.messages().iter().map(|m| m.message.clone()).collect();
-    assert!(text[0].contains("fmi2DoStep") && text[0].contains("illegal call sequence"), "{text:?}");
+    assert!(
+        text[0].contains("fmi2DoStep") && text[0].contains("illegal call sequence"),
+        "{text:?}"
+    );
     assert!(text.iter().any(|m| m.contains("null pointer")), "{text:?}");
     // The refused calls changed nothing: the normal sequence still works.
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
-    expect_err(inst.enter_initialization_mode(), &["fmi2EnterInitializationMode", "InitializationMode"]);
+    expect_err(
+        inst.enter_initialization_mode(),
+        &["fmi2EnterInitializationMode", "InitializationMode"],
+    );
     inst.exit_initialization_mode().unwrap();
     // Outputs and fixed parameters cannot be set; doStep checks time and step size.
-    expect_err(inst.set_by_name("a_1", &Value::Real(1.0)), &["a_1", "cannot be set"]);
-    expect_err(inst.set_by_name("bodyMass", &Value::Real(80.0)), &["bodyMass", "cannot be set"]);
+    expect_err(
+        inst.set_by_name("a_1", &Value::Real(1.0)),
+        &["a_1", "cannot be set"],
+    );
+    expect_err(
+        inst.set_by_name("bodyMass", &Value::Real(80.0)),
+        &["bodyMass", "cannot be set"],
+    );
     expect_err(inst.do_step(0.5, 1e-3), &["currentCommunicationPoint 0.5"]);
     expect_err(inst.do_step(0.0, -1e-3), &["communicationStepSize"]);
     expect_err(inst.do_step(0.0, 2.0), &["stopTime"]);
@@ -71,13 +106,21 @@ fn illegal_call_sequences_are_refused_without_crashing() {
     inst.do_step(0.01, 1e-3).unwrap();
     inst.terminate().unwrap();
     expect_err(inst.do_step(0.011, 1e-3), &["Terminated"]);
-    assert!(inst.real_by_name("q_1").is_ok(), "values stay readable after terminate");
+    assert!(
+        inst.real_by_name("q_1").is_ok(),
+        "values stay readable after terminate"
+    );
 }
 
 #[test]
 fn wrong_guid_or_model_exchange_gives_null() {
     let fmu = open("SeatPlant");
-    let e = Instance::with_guid(&fmu, "wrong", "{00000000-0000-0000-0000-000000000000}", false);
+    let e = Instance::with_guid(
+        &fmu,
+        "wrong",
+        "{00000000-0000-0000-0000-000000000000}",
+        false,
+    );
     let msg = expect_err(e.map(|_| ()), &["GUID", "does not match"]);
     assert!(msg.contains(&fmu.description.guid), "{msg}");
     // Model exchange is refused; so is a missing callback struct.
@@ -98,15 +141,24 @@ fn bad_parameters_and_nan_inputs_are_errors_that_name_the_variable() {
     let mut inst = instance(&fmu, "values");
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    expect_err(inst.set_by_name("bodyMass", &Value::Real(-5.0)), &["bodyMass", "below its minimum"]);
+    expect_err(
+        inst.set_by_name("bodyMass", &Value::Real(-5.0)),
+        &["bodyMass", "below its minimum"],
+    );
     inst.reset().unwrap();
     inst.setup_experiment(0.0, None).unwrap();
-    expect_err(inst.set_by_name("m_1", &Value::Real(f64::NAN)), &["m_1", "not a finite number"]);
+    expect_err(
+        inst.set_by_name("m_1", &Value::Real(f64::NAN)),
+        &["m_1", "not a finite number"],
+    );
     // The error latches: nothing but reset, get, free and FMU state until then.
     expect_err(inst.enter_initialization_mode(), &["state Error"]);
     inst.reset().unwrap();
     inst.setup_experiment(0.0, None).unwrap();
-    expect_err(inst.set_by_name("suspension", &Value::Integer(7)), &["suspension", "above its maximum"]);
+    expect_err(
+        inst.set_by_name("suspension", &Value::Integer(7)),
+        &["suspension", "above its maximum"],
+    );
     inst.reset().unwrap();
     // A combination checked at initialization names the parameter too.
     inst.setup_experiment(0.0, None).unwrap();
@@ -122,7 +174,10 @@ fn bad_parameters_and_nan_inputs_are_errors_that_name_the_variable() {
     inst.do_step(0.0, 1e-3).unwrap();
     let q_s = vr(&inst, "q_s");
     let v_s = vr(&inst, "v_s");
-    expect_err(inst.set_real(&[q_s], &[f64::NAN]), &["q_s", "not a finite number"]);
+    expect_err(
+        inst.set_real(&[q_s], &[f64::NAN]),
+        &["q_s", "not a finite number"],
+    );
     inst.reset().unwrap();
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -167,12 +222,18 @@ fn reset_restores_start_values_and_time() {
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.set_by_name("bodyMass", &Value::Real(98.0)).unwrap();
-    assert_ne!(inst.real_by_name("p_as0").unwrap(), first.column("p_as").unwrap()[0]);
+    assert_ne!(
+        inst.real_by_name("p_as0").unwrap(),
+        first.column("p_as").unwrap()[0]
+    );
     inst.reset().unwrap();
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     assert_eq!(inst.real_by_name("bodyMass").unwrap(), 75.0);
-    assert_eq!(inst.real_by_name("p_as0").unwrap(), first.column("p_as").unwrap()[0]);
+    assert_eq!(
+        inst.real_by_name("p_as0").unwrap(),
+        first.column("p_as").unwrap()[0]
+    );
 }
 
 #[test]
@@ -261,21 +322,42 @@ fn fmu_state_round_trip_continues_bit_identically() {
     // Corrupt or foreign bytes are refused.
     let mut bad = bytes.clone();
     bad[0] ^= 0xff;
-    expect_err(fresh.deserialize_state(&bad), &["fmi2DeSerializeFMUstate", "header"]);
-    expect_err(fresh.deserialize_state(&bytes[..bytes.len() / 2]), &["corrupt"]);
+    expect_err(
+        fresh.deserialize_state(&bad),
+        &["fmi2DeSerializeFMUstate", "header"],
+    );
+    expect_err(
+        fresh.deserialize_state(&bytes[..bytes.len() / 2]),
+        &["corrupt"],
+    );
 }
 
 #[test]
 fn logging_categories_and_percent_signs() {
     let fmu = open("SeatPlant");
     let mut inst = instance(&fmu, "log");
-    expect_err(inst.set_debug_logging(true, &["100% noise"]), &["100% noise", "logStatusError"]);
+    expect_err(
+        inst.set_debug_logging(true, &["100% noise"]),
+        &["100% noise", "logStatusError"],
+    );
     let raw = inst.messages().last().unwrap().message.clone();
-    assert!(raw.contains("\"100% noise\"") && !raw.contains("%%"), "{raw}");
+    assert!(
+        raw.contains("\"100% noise\"") && !raw.contains("%%"),
+        "{raw}"
+    );
     inst.set_debug_logging(true, &["logCalls"]).unwrap();
     inst.setup_experiment(0.0, None).unwrap();
-    let calls: Vec<_> = inst.messages().into_iter().filter(|m| m.category == "logCalls").collect();
-    assert!(calls.iter().any(|m| m.message == "fmi2SetupExperiment" && m.status == 0), "{calls:?}");
+    let calls: Vec<_> = inst
+        .messages()
+        .into_iter()
+        .filter(|m| m.category == "logCalls")
+        .collect();
+    assert!(
+        calls
+            .iter()
+            .any(|m| m.message == "fmi2SetupExperiment" && m.status == 0),
+        "{calls:?}"
+    );
     inst.set_debug_logging(false, &[]).unwrap();
     let n = inst.messages().len();
     inst.enter_initialization_mode().unwrap();
@@ -290,10 +372,19 @@ fn string_and_boolean_access_is_checked_against_types() {
     inst.enter_initialization_mode().unwrap();
     let body = vr(&inst, "bodyMass");
     let susp = vr(&inst, "suspension");
-    expect_err(inst.get_integer(&[body], &mut [0]), &["bodyMass", "Real, not Integer"]);
-    expect_err(inst.get_boolean(&[susp], &mut [false]), &["suspension", "not Boolean"]);
+    expect_err(
+        inst.get_integer(&[body], &mut [0]),
+        &["bodyMass", "Real, not Integer"],
+    );
+    expect_err(
+        inst.get_boolean(&[susp], &mut [false]),
+        &["suspension", "not Boolean"],
+    );
     expect_err(inst.get_string(&[body]), &["not String"]);
-    expect_err(inst.set_string(&[9999], &["x"]), &["unknown value reference 9999"]);
+    expect_err(
+        inst.set_string(&[9999], &["x"]),
+        &["unknown value reference 9999"],
+    );
     let mut s = [0];
     inst.get_integer(&[susp], &mut s).unwrap();
     assert_eq!(s[0], 1);

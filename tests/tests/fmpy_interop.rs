@@ -4,19 +4,34 @@
 use std::process::Command;
 
 use fmi_master::Experiment;
-use integration_tests::{fmu_path, open, python, python_script, run_command, scratch_dir, SineFloor};
+use integration_tests::{
+    fmu_path, open, python, python_script, run_command, scratch_dir, SineFloor,
+};
 
 #[test]
 fn fmpy_validate_finds_no_problems() {
     let path = fmu_path("SeatPlant");
-    let out = run_command(Command::new("fmpy").arg("validate").arg(&path));
-    assert!(out.contains("No problems found"), "fmpy validate said:\n{out}");
+    // `fmpy validate X.fmu`, through the interpreter so that no PATH shim is needed.
+    let out = run_command(
+        Command::new(python())
+            .args(["-m", "fmpy.cli", "validate"])
+            .arg(&path),
+    );
+    assert!(
+        out.contains("No problems found"),
+        "fmpy validate said:\n{out}"
+    );
 }
 
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let names: Vec<String> = lines.next().unwrap().split(',').map(|s| s.trim().to_owned()).collect();
+    let names: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.trim().to_owned())
+        .collect();
     let mut cols = vec![Vec::new(); names.len()];
     for line in lines {
         for (c, v) in cols.iter_mut().zip(line.split(',')) {
@@ -71,9 +86,19 @@ fn fmpy_simulation_matches_the_rust_master() {
         let theirs = col(name);
         let mine = ours.column(name).unwrap();
         let scale = mine.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let worst = theirs.iter().zip(mine).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let worst = theirs
+            .iter()
+            .zip(mine)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         println!("{name}: largest difference fmpy - master {worst:e} (scale {scale:e})");
-        assert!(worst <= 1e-9 * scale, "{name} differs by {worst} (scale {scale})");
+        assert!(
+            worst <= 1e-9 * scale,
+            "{name} differs by {worst} (scale {scale})"
+        );
     }
-    assert!(ours.column("a_1").unwrap().iter().any(|a| a.abs() > 0.1), "the seat moved");
+    assert!(
+        ours.column("a_1").unwrap().iter().any(|a| a.abs() > 0.1),
+        "the seat moved"
+    );
 }

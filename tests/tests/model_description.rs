@@ -18,15 +18,25 @@ fn committed_model_descriptions_equal_the_generated_ones() {
         );
         let mut zip = zip_archive(&fmu);
         let mut packaged = String::new();
-        zip.by_name("modelDescription.xml").unwrap().read_to_string(&mut packaged).unwrap();
+        zip.by_name("modelDescription.xml")
+            .unwrap()
+            .read_to_string(&mut packaged)
+            .unwrap();
         assert_eq!(packaged, generated);
         let mut html = String::new();
-        zip.by_name("documentation/index.html").unwrap().read_to_string(&mut html).unwrap();
+        zip.by_name("documentation/index.html")
+            .unwrap()
+            .read_to_string(&mut html)
+            .unwrap();
         assert_eq!(html, documentation);
         // The documentation lists every variable with its unit.
         let md = fmi_master::ModelDescription::parse(&generated).unwrap();
         for v in &md.variables {
-            assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} undocumented", v.name);
+            assert!(
+                html.contains(&format!("<code>{}</code>", v.name)),
+                "{} undocumented",
+                v.name
+            );
         }
         assert!(zip
             .by_name(&format!("binaries/linux64/{}.so", f.model_identifier))

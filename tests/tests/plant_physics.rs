@@ -17,9 +17,16 @@ fn zero_floor_motion_keeps_the_seat_at_rest_at_ride_height() {
         // A_ef (p_as0 - p_0) delta_s = g (m_1 + supported mass)
         let supported = 55.0 * body_mass / 75.0;
         let expected = 101_325.0 + 9.81 * (20.0 + supported) / (0.0065 * 0.5);
-        assert!((p_as0 / expected - 1.0).abs() < 1e-12, "p_as0 {p_as0} vs {expected}");
+        assert!(
+            (p_as0 / expected - 1.0).abs() < 1e-12,
+            "p_as0 {p_as0} vs {expected}"
+        );
         for name in ["r", "a_1", "a_5", "F_sz"] {
-            let max = rec.column(name).unwrap().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let max = rec
+                .column(name)
+                .unwrap()
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
             assert!(max < 1e-12, "{name} moved at rest: {max}");
         }
         for &p in rec.column("p_as").unwrap() {
@@ -63,10 +70,15 @@ fn rigid_load_natural_frequency_matches_the_linearized_analytic_value() {
     let k = d * d * a * a * p_as0 / (a * l);
     let f_analytic = (k / load).sqrt() / (2.0 * std::f64::consts::PI);
     let err = (f_sim / f_analytic - 1.0).abs();
-    assert!(err < 0.02, "simulated {f_sim} Hz vs analytic {f_analytic} Hz ({err})");
+    assert!(
+        err < 0.02,
+        "simulated {f_sim} Hz vs analytic {f_analytic} Hz ({err})"
+    );
     let f_n = rec.column("f_n").unwrap()[0];
     assert!((f_n / f_analytic - 1.0).abs() < 1e-12, "f_n {f_n}");
-    println!("natural frequency: simulated {f_sim:.5} Hz, analytic {f_analytic:.5} Hz, error {:.3} %", 100.0 * err);
+    println!(
+        "natural frequency: simulated {f_sim:.6} Hz, analytic {f_analytic:.6} Hz, error {err:.1e}"
+    );
 }
 
 #[test]
@@ -74,7 +86,9 @@ fn free_decay_loses_energy_monotonically() {
     let fmu = open("SeatPlant");
     // 30 mm stays within the free travel; 48 mm starts on the end-stop buffer.
     for r_0 in [0.03, -0.03, 0.048] {
-        let exp = Experiment::new(5.0, 1e-3).real("r_0", r_0).outputs(&["E_mech", "r"]);
+        let exp = Experiment::new(5.0, 1e-3)
+            .real("r_0", r_0)
+            .outputs(&["E_mech", "r"]);
         let rec = run_plant_sine(&fmu, exp, STILL);
         let e = rec.column("E_mech").unwrap();
         assert!(e[0] > 1.0, "initial energy {}", e[0]);
@@ -87,7 +101,12 @@ fn free_decay_loses_energy_monotonically() {
                 e[k]
             );
         }
-        assert!(e[e.len() - 1] < 0.05 * e[0], "little was dissipated: {} of {}", e[e.len() - 1], e[0]);
+        assert!(
+            e[e.len() - 1] < 0.05 * e[0],
+            "little was dissipated: {} of {}",
+            e[e.len() - 1],
+            e[0]
+        );
     }
 }
 
@@ -108,16 +127,32 @@ fn halving_the_communication_step_changes_rms_seat_acceleration_by_under_half_a_
     // With the floor's derivatives (canInterpolateInputs), as our master drives the plant.
     let (a1, a05) = (run(1e-3, true), run(5e-4, true));
     let change = (a1 / a05 - 1.0).abs();
-    println!("rms a_1 with input derivatives: {a1} (1 ms), {a05} (0.5 ms), change {:.5} %", 100.0 * change);
+    println!(
+        "rms a_1 with input derivatives: {a1} (1 ms), {a05} (0.5 ms), change {:.5} %",
+        100.0 * change
+    );
     assert!(change < 0.005, "rms changed by {change}");
     // Held inputs (fmpy's default) converge at first order: the held floor velocity makes a
     // saw-tooth in the friction force. Measured, not hidden: at 1 ms the bias is about 0.8 %.
-    let held: Vec<f64> = [1e-3, 5e-4, 2.5e-4].iter().map(|&h| run(h, false)).collect();
+    let held: Vec<f64> = [1e-3, 5e-4, 2.5e-4]
+        .iter()
+        .map(|&h| run(h, false))
+        .collect();
     let c1 = (held[0] / held[1] - 1.0).abs();
     let c2 = (held[1] / held[2] - 1.0).abs();
-    println!("rms a_1 with held inputs: {held:?}, changes {:.3} % then {:.3} %", 100.0 * c1, 100.0 * c2);
-    assert!(c2 < 0.005, "held inputs: halving 0.5 ms changed rms by {c2}");
-    assert!((c1 / c2 - 2.0).abs() < 0.5, "held inputs should converge at first order: {c1} then {c2}");
+    println!(
+        "rms a_1 with held inputs: {held:?}, changes {:.3} % then {:.3} %",
+        100.0 * c1,
+        100.0 * c2
+    );
+    assert!(
+        c2 < 0.005,
+        "held inputs: halving 0.5 ms changed rms by {c2}"
+    );
+    assert!(
+        (c1 / c2 - 2.0).abs() < 0.5,
+        "held inputs should converge at first order: {c1} then {c2}"
+    );
 }
 
 #[test]
@@ -135,12 +170,18 @@ fn internal_integrator_converges_at_fourth_order() {
     let error = |dt: f64| {
         let rec = run(dt);
         let (a, b) = (rec.column("q_1").unwrap(), reference.column("q_1").unwrap());
-        a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
     };
     let (e1, e2) = (error(1e-3), error(5e-4));
     let order = (e1 / e2).log2();
     println!("internal step 1 ms: {e1:.3e} m, 0.5 ms: {e2:.3e} m, observed order {order:.2}");
-    assert!(e1 > 0.0 && order > 3.5, "observed order {order} (errors {e1}, {e2})");
+    assert!(
+        e1 > 0.0 && order > 3.5,
+        "observed order {order} (errors {e1}, {e2})"
+    );
 }
 
 #[test]
@@ -156,5 +197,8 @@ fn input_derivatives_make_the_floor_follow_within_long_steps() {
     let held = (rms_with(0.02, false) / reference - 1.0).abs();
     let interpolated = (rms_with(0.02, true) / reference - 1.0).abs();
     println!("20 ms steps: held inputs {held:.4e}, with derivatives {interpolated:.4e}");
-    assert!(interpolated < held / 5.0, "derivatives did not help: {interpolated} vs {held}");
+    assert!(
+        interpolated < held / 5.0,
+        "derivatives did not help: {interpolated} vs {held}"
+    );
 }

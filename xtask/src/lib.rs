@@ -37,7 +37,9 @@ pub fn default_out_dir() -> PathBuf {
 }
 
 pub fn committed_description(id: &str) -> PathBuf {
-    workspace_root().join("modelDescription").join(format!("{id}.xml"))
+    workspace_root()
+        .join("modelDescription")
+        .join(format!("{id}.xml"))
 }
 
 /// Builds every FMU crate in release mode.
@@ -70,7 +72,8 @@ pub fn library_path(build_dir: &Path, f: &FmuCrate) -> PathBuf {
 /// The model description and documentation that the binary generates.
 pub fn generated_texts(lib: &Path) -> Result<(String, String), String> {
     // SAFETY: our own FMU binary; loading it runs no code beyond Rust's static initializers.
-    let lib = unsafe { libloading::Library::new(lib) }.map_err(|e| format!("{}: {e}", lib.display()))?;
+    let lib =
+        unsafe { libloading::Library::new(lib) }.map_err(|e| format!("{}: {e}", lib.display()))?;
     let text = |sym: &[u8]| -> Result<String, String> {
         // SAFETY: fmu-src exports these with this signature.
         let f = unsafe { lib.get::<unsafe extern "C" fn() -> *const c_char>(sym) }
@@ -83,7 +86,10 @@ pub fn generated_texts(lib: &Path) -> Result<(String, String), String> {
         // SAFETY: non-null, NUL-terminated, static.
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
-    Ok((text(b"fmuSrcModelDescription")?, text(b"fmuSrcDocumentation")?))
+    Ok((
+        text(b"fmuSrcModelDescription")?,
+        text(b"fmuSrcDocumentation")?,
+    ))
 }
 
 fn platform_folder() -> &'static str {
@@ -101,7 +107,11 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", f.model_identifier));
-    let tmp = out_dir.join(format!(".{}.fmu.{}", f.model_identifier, std::process::id()));
+    let tmp = out_dir.join(format!(
+        ".{}.fmu.{}",
+        f.model_identifier,
+        std::process::id()
+    ));
     let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
@@ -110,16 +120,23 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
     let entries: [(String, &[u8]); 3] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
         (
-            format!("binaries/{}/{}{}", platform_folder(), f.model_identifier, std::env::consts::DLL_SUFFIX),
+            format!(
+                "binaries/{}/{}{}",
+                platform_folder(),
+                f.model_identifier,
+                std::env::consts::DLL_SUFFIX
+            ),
             &binary,
         ),
         ("documentation/index.html".into(), html.as_bytes()),
     ];
     for (name, data) in entries {
-        zip.start_file(name.as_str(), opts).map_err(|e| format!("{name}: {e}"))?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", tmp.display()))?;
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
 }
@@ -127,7 +144,9 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
 /// Builds and packages every FMU; returns the archive paths.
 pub fn package(build_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     build(build_dir)?;
-    FMUS.iter().map(|f| package_one(build_dir, out_dir, f)).collect()
+    FMUS.iter()
+        .map(|f| package_one(build_dir, out_dir, f))
+        .collect()
 }
 
 /// Rewrites the committed `modelDescription/<id>.xml` files from freshly built binaries.

@@ -1,0 +1,389 @@
+//! The generic API layer driven through its C functions with a small test model: every type of
+//! variable, tunable parameters, input derivatives, panics, and the FMU state buffers.
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+
+use fmu_src::abi;
+use fmu_src::ffi::*;
+use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use serde::{Deserialize, Serialize};
+
+#[allow(non_upper_case_globals)]
+mod vars {
+    use fmu_src::Variable;
+    fmu_src::variables! {
+        u = Variable::real_input(0.0, "input").unit("m");
+        y = Variable::real_output("first-order lag of u").unit("m").depends_on(&[]).initially_depends_on(&[y0]);
+        T = Variable::real_parameter(0.1, "time constant").unit("s").min(1e-3).tunable();
+        y0 = Variable::real_parameter(0.0, "initial output").unit("m");
+        label = Variable::string_parameter("lag", "a name");
+        enabled = Variable::boolean_parameter(true, "integrate at all");
+        count = Variable::integer_parameter(3, "a counter").range(0.0, 10.0);
+        panicAt = Variable::real_parameter(1e9, "time from which do_step panics").unit("s");
+    }
+}
+use vars as v;
+
+#[derive(Clone, Serialize, Deserialize)]
+struct Lag {
+    y: f64,
+}
+
+impl Model for Lag {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "Lag",
+        model_name: "Lag",
+        description: "test model",
+        author: "tests",
+        version: "1",
+        documentation_html: "<p>test</p>",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.01,
+        },
+    };
+    fn variables() -> &'static [Variable] {
+        v::VARIABLES
+    }
+    fn new(_: &Store) -> Self {
+        Lag { y: 0.0 }
+    }
+    fn initialize(&mut self, store: &mut Store, _: f64) -> Result<(), ModelError> {
+        self.y = store.real(v::y0);
+        store.set_real(v::y, self.y);
+        Ok(())
+    }
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        if t >= store.real(v::panicAt) {
+            panic!("deliberate panic at t = {t}");
+        }
+        if store.boolean(v::enabled) {
+            // Exact solution for an input u(t + tau) = u + d1 tau.
+            let (u, d1) = (store.real(v::u), store.input_derivatives(v::u)[0]);
+            let tc = store.real(v::T);
+            let e = (-h / tc).exp();
+            self.y = (u - d1 * tc) + (self.y - (u - d1 * tc)) * e + d1 * h;
+        }
+        store.set_real(v::y, self.y);
+        Ok(())
+    }
+}
+
+static LOG: Mutex<Vec<(usize, i32, String)>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: fmi2String,
+    status: fmi2Status,
+    _cat: fmi2String,
+    msg: fmi2String,
+) {
+    // SAFETY: the layer passes a NUL-terminated message.
+    let text = unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned();
+    LOG.lock().unwrap().push((env as usize, status, text));
+}
+
+fn messages(env: usize) -> Vec<String> {
+    LOG.lock()
+        .unwrap()
+        .iter()
+        .filter(|m| m.0 == env)
+        .map(|m| m.2.clone())
+        .collect()
+}
+
+struct Inst {
+    c: fmi2Component,
+    env: usize,
+}
+
+impl Inst {
+    fn new(env: usize) -> Inst {
+        // SAFETY: on x86-64 and AArch64 Linux a non-variadic callee is ABI-compatible with a
+        // variadic call that passes no variadic arguments, which is all the layer ever does.
+        let logger: unsafe extern "C" fn(
+            *mut c_void,
+            fmi2String,
+            fmi2Status,
+            fmi2String,
+            fmi2String,
+            ...
+        ) = unsafe { std::mem::transmute(logger as unsafe extern "C" fn(_, _, _, _, _)) };
+        let functions = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: env as *mut c_void,
+        };
+        let name = CString::new("lag").unwrap();
+        let guid = CString::new(fmu_src::guid::<Lag>()).unwrap();
+        // SAFETY: valid arguments.
+        let c = unsafe {
+            abi::instantiate::<Lag>(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                &functions,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        Inst { c, env }
+    }
+    fn init(&self) {
+        // SAFETY: live component.
+        unsafe {
+            assert_eq!(
+                abi::setup_experiment::<Lag>(self.c, 0, 0.0, 0.0, 0, 0.0),
+                fmi2OK
+            );
+            assert_eq!(abi::enter_initialization_mode::<Lag>(self.c), fmi2OK);
+            assert_eq!(abi::exit_initialization_mode::<Lag>(self.c), fmi2OK);
+        }
+    }
+    fn set(&self, vr: fmu_src::Vr, x: f64) -> fmi2Status {
+        // SAFETY: one value.
+        unsafe { abi::set_real::<Lag>(self.c, &vr.0, 1, &x) }
+    }
+    fn get(&self, vr: fmu_src::Vr) -> f64 {
+        let mut x = f64::NAN;
+        // SAFETY: one value.
+        assert_eq!(
+            unsafe { abi::get_real::<Lag>(self.c, &vr.0, 1, &mut x) },
+            fmi2OK
+        );
+        x
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        // SAFETY: live component.
+        unsafe { abi::do_step::<Lag>(self.c, t, h, 1) }
+    }
+    fn last(&self) -> String {
+        messages(self.env).last().cloned().unwrap_or_default()
+    }
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        // SAFETY: freed once.
+        unsafe { abi::free_instance::<Lag>(self.c) }
+    }
+}
+
+#[test]
+fn table_is_well_formed_and_xml_names_every_variable() {
+    fmu_src::check_table(Lag::variables()).unwrap();
+    let xml = fmu_src::xml::model_description::<Lag>();
+    for name in [
+        "\"u\"",
+        "\"y\"",
+        "\"T\"",
+        "\"label\"",
+        "\"enabled\"",
+        "\"count\"",
+    ] {
+        assert!(xml.contains(&format!("name={name}")), "{name} missing");
+    }
+    assert!(
+        xml.contains("<String start=\"lag\"/>") && xml.contains("<Boolean start=\"true\"/>"),
+        "{xml}"
+    );
+    assert!(xml.contains("variability=\"tunable\""));
+    assert!(xml.contains("<Unknown index=\"2\" dependencies=\"\"/>"));
+    assert!(
+        xml.contains("<Unknown index=\"2\" dependencies=\"4\"/>"),
+        "initial unknown y depends on y0"
+    );
+}
+
+#[test]
+fn strings_booleans_and_integers_round_trip() {
+    let inst = Inst::new(1);
+    let (label, enabled, count) = (v::label.0, v::enabled.0, v::count.0);
+    let new_label = CString::new("seat 50%").unwrap();
+    let p = new_label.as_ptr();
+    // SAFETY: one value each; pointers valid.
+    unsafe {
+        assert_eq!(abi::set_string::<Lag>(inst.c, &label, 1, &p), fmi2OK);
+        assert_eq!(
+            abi::set_boolean::<Lag>(inst.c, &enabled, 1, &fmi2False),
+            fmi2OK
+        );
+        assert_eq!(abi::set_integer::<Lag>(inst.c, &count, 1, &11), fmi2Error);
+        assert!(
+            inst.last().contains("count = 11 is above its maximum 10"),
+            "{}",
+            inst.last()
+        );
+        assert_eq!(abi::reset::<Lag>(inst.c), fmi2OK);
+        assert_eq!(abi::set_string::<Lag>(inst.c, &label, 1, &p), fmi2OK);
+        assert_eq!(
+            abi::set_boolean::<Lag>(inst.c, &enabled, 1, &fmi2False),
+            fmi2OK
+        );
+        assert_eq!(abi::set_integer::<Lag>(inst.c, &count, 1, &7), fmi2OK);
+        assert_eq!(abi::enter_initialization_mode::<Lag>(inst.c), fmi2OK);
+        let mut out: fmi2String = null();
+        assert_eq!(abi::get_string::<Lag>(inst.c, &label, 1, &mut out), fmi2OK);
+        assert_eq!(CStr::from_ptr(out).to_str().unwrap(), "seat 50%");
+        let mut b = fmi2True;
+        assert_eq!(abi::get_boolean::<Lag>(inst.c, &enabled, 1, &mut b), fmi2OK);
+        assert_eq!(b, fmi2False);
+        let mut i = 0;
+        assert_eq!(abi::get_integer::<Lag>(inst.c, &count, 1, &mut i), fmi2OK);
+        assert_eq!(i, 7);
+        let null_string: fmi2String = null();
+        assert_eq!(
+            abi::set_string::<Lag>(inst.c, &label, 1, &null_string),
+            fmi2Error
+        );
+    }
+}
+
+#[test]
+fn tunable_parameters_change_in_step_mode_fixed_ones_do_not() {
+    let inst = Inst::new(2);
+    inst.init();
+    assert_eq!(inst.set(v::T, 0.5), fmi2OK);
+    assert_eq!(inst.set(v::y0, 1.0), fmi2Error);
+    assert!(
+        inst.last()
+            .contains("y0 (parameter fixed) cannot be set in state StepComplete"),
+        "{}",
+        inst.last()
+    );
+    // Refused calls leave the state alone; value errors latch it.
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    assert_eq!(inst.set(v::T, 0.0), fmi2Error);
+    assert!(inst.last().contains("T = 0 is below its minimum 0.001"));
+    assert_eq!(inst.step(0.1, 0.1), fmi2Error);
+    assert!(inst.last().contains("state Error"));
+}
+
+#[test]
+fn input_derivatives_are_used_for_one_step_and_checked() {
+    let inst = Inst::new(3);
+    inst.init();
+    let u = v::u.0;
+    // SAFETY: one value each.
+    unsafe {
+        assert_eq!(
+            abi::set_real_input_derivatives::<Lag>(inst.c, &u, 1, &1, &2.0),
+            fmi2OK
+        );
+        assert_eq!(
+            abi::set_real_input_derivatives::<Lag>(inst.c, &u, 1, &3, &2.0),
+            fmi2Error
+        );
+        assert!(inst
+            .last()
+            .contains("derivative order 3 of u is not supported"));
+        let y = v::y.0;
+        assert_eq!(
+            abi::set_real_input_derivatives::<Lag>(inst.c, &y, 1, &1, &2.0),
+            fmi2Error
+        );
+        assert!(inst.last().contains("y is not a continuous input"));
+    }
+    // u(t) = 2 t: y follows the ramp with lag T.
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    let (tc, t) = (0.1f64, 0.1f64);
+    let exact = 2.0 * (t - tc + tc * (-t / tc).exp());
+    assert!((inst.get(v::y) - exact).abs() < 1e-15);
+    // Derivatives were for that step only: now u is held at its value, 0.
+    let y1 = inst.get(v::y);
+    assert_eq!(inst.step(0.1, 0.1), fmi2OK);
+    assert!((inst.get(v::y) - y1 * (-1.0f64).exp()).abs() < 1e-15);
+}
+
+#[test]
+fn a_panicking_model_returns_error_and_the_host_lives_on() {
+    let inst = Inst::new(4);
+    // SAFETY: one value.
+    unsafe {
+        assert_eq!(
+            abi::setup_experiment::<Lag>(inst.c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2OK
+        );
+        assert_eq!(abi::enter_initialization_mode::<Lag>(inst.c), fmi2OK);
+    }
+    assert_eq!(inst.set(v::panicAt, 0.05), fmi2OK);
+    // SAFETY: live component.
+    assert_eq!(
+        unsafe { abi::exit_initialization_mode::<Lag>(inst.c) },
+        fmi2OK
+    );
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    assert_eq!(inst.step(0.1, 0.1), fmi2Error);
+    assert!(
+        inst.last()
+            .contains("internal error (deliberate panic at t = 0.1)"),
+        "{}",
+        inst.last()
+    );
+    // SAFETY: live component.
+    assert_eq!(unsafe { abi::reset::<Lag>(inst.c) }, fmi2OK);
+    inst.init();
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+}
+
+#[test]
+fn fmu_state_buffers_are_checked() {
+    let inst = Inst::new(5);
+    inst.init();
+    assert_eq!(inst.set(v::u, 1.0), fmi2OK);
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    let mut s: fmi2FMUstate = null_mut();
+    let mut size = 0usize;
+    // SAFETY: pointers valid; the sizes are what the layer reported.
+    unsafe {
+        assert_eq!(abi::get_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
+        assert_eq!(
+            abi::serialized_fmu_state_size::<Lag>(inst.c, s, &mut size),
+            fmi2OK
+        );
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!(
+            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size - 1),
+            fmi2Error
+        );
+        assert!(inst.last().contains("smaller than"));
+        assert_eq!(
+            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size),
+            fmi2OK
+        );
+        let y_saved = inst.get(v::y);
+        assert_eq!(inst.step(0.1, 0.1), fmi2OK);
+        let mut s2: fmi2FMUstate = null_mut();
+        assert_eq!(
+            abi::deserialize_fmu_state::<Lag>(inst.c, buf.as_ptr(), size, &mut s2),
+            fmi2OK
+        );
+        assert_eq!(abi::set_fmu_state::<Lag>(inst.c, s2), fmi2OK);
+        assert_eq!(inst.get(v::y), y_saved);
+        // Time comes back with the state: the next step starts at 0.1 again.
+        assert_eq!(inst.step(0.1, 0.1), fmi2OK);
+        assert_eq!(abi::free_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
+        assert!(s.is_null());
+        assert_eq!(
+            abi::free_fmu_state::<Lag>(inst.c, &mut s),
+            fmi2OK,
+            "freeing null is a no-op"
+        );
+        assert_eq!(abi::free_fmu_state::<Lag>(inst.c, &mut s2), fmi2OK);
+        let mut junk = [0u64; 8];
+        assert_eq!(
+            abi::set_fmu_state::<Lag>(inst.c, junk.as_mut_ptr() as fmi2FMUstate),
+            fmi2Error
+        );
+        assert!(inst.last().contains("not made by this FMU"));
+    }
+}
