@@ -339,9 +339,12 @@ macro_rules! export_fmi2 {
             /// The generated modelDescription.xml (not part of FMI; for packaging).
             #[no_mangle]
             pub extern "C" fn fmuSrcModelDescription() -> *const std::ffi::c_char {
-                MODEL_DESCRIPTION
-                    .get_or_init(abi::model_description_cstring::<M>)
-                    .as_ptr()
+                std::panic::catch_unwind(|| {
+                    MODEL_DESCRIPTION
+                        .get_or_init(abi::model_description_cstring::<M>)
+                        .as_ptr()
+                })
+                .unwrap_or(std::ptr::null())
             }
             /// The generated documentation/index.html (not part of FMI; for packaging).
             #[no_mangle]
