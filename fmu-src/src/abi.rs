@@ -607,13 +607,29 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
 }
 
 /// # Safety
-/// `c` is a component from [`instantiate`].
-pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(
-        c,
-        "fmi2GetRealOutputDerivatives",
-        "maxOutputDerivativeOrder is 0",
-    )
+/// Arguments as in FMI 2.0 `fmi2GetRealOutputDerivatives`.
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    if M::MAX_OUTPUT_DERIVATIVE_ORDER == 0 {
+        return unsupported::<M>(c, F, "maxOutputDerivativeOrder is 0");
+    }
+    call::<M>(c, F, allowed::OUTPUT_DERIVATIVES, |inst| {
+        // SAFETY: n elements each, per FMI.
+        let (vrs, orders, out) = unsafe {
+            (
+                slice(vr, n, "vr")?,
+                slice(order, n, "order")?,
+                slice_mut(value, n, "value")?,
+            )
+        };
+        inst.output_derivatives(vrs, orders, out).map(ok)
+    })
 }
 
 /// # Safety

@@ -68,6 +68,7 @@ pub mod allowed {
     pub const GET: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
     pub const SET: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
     pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
+    pub const OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated, Error]);
     pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
 }
 
@@ -414,6 +415,35 @@ impl<M: Model> Instance<M> {
         }
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             self.store.set_input_derivative(Vr(vr), order as usize, x);
+        }
+        Ok(())
+    }
+
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> CallResult {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let v = self.variable(F, vr, VarType::Real)?;
+            if v.causality != Causality::Output {
+                return refused(format!("{F}: {} is not an output", v.name));
+            }
+            if order < 1 || order as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
+                return refused(format!(
+                    "{F}: derivative order {order} of {} is not available (1..{})",
+                    v.name,
+                    M::MAX_OUTPUT_DERIVATIVE_ORDER
+                ));
+            }
+        }
+        for ((o, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
+            *o = self
+                .model
+                .output_derivative(&self.store, Vr(vr), order as u32)
+                .or_else(|e| failed(format!("{F}: {e}")))?;
         }
         Ok(())
     }

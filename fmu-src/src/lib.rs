@@ -262,13 +262,13 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *mut fmi2Real,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *mut fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: as above.
-                unsafe { abi::get_real_output_derivatives::<M>(c) }
+                unsafe { abi::get_real_output_derivatives::<M>(c, vr, n, order, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(

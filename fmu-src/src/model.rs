@@ -2,7 +2,7 @@
 
 use serde::{de::DeserializeOwned, Serialize};
 
-use crate::variables::{Store, Variable};
+use crate::variables::{Store, Variable, Vr};
 
 /// A model's failure, reported by the API layer as fmi2Error. The message names the variable
 /// or the parameter combination at fault.
@@ -46,6 +46,9 @@ pub struct ModelInfo {
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     const INFO: ModelInfo;
 
+    /// The highest output derivative the model provides (`maxOutputDerivativeOrder`).
+    const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 0;
+
     fn variables() -> &'static [Variable];
 
     /// A model before initialization; the store holds the start values.
@@ -59,4 +62,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Advances from `t` to `t + h` and writes the outputs at `t + h` into the store. The inputs
     /// in the store are those at `t`, with the derivatives the master set, if any.
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// The `order`-th time derivative of output `vr` at the current time, for
+    /// fmi2GetRealOutputDerivatives; the layer has checked that `vr` is a Real output and
+    /// that `order` is within `1..=MAX_OUTPUT_DERIVATIVE_ORDER`.
+    fn output_derivative(&mut self, store: &Store, vr: Vr, order: u32) -> Result<f64, ModelError> {
+        let _ = (store, vr, order);
+        Err("this model gives no output derivatives".into())
+    }
 }

@@ -339,7 +339,7 @@ pub fn model_description<M: Model>() -> String {
             needs_execution_tool: false,
             variable_step: true,
             interpolate_inputs: true,
-            max_output_derivative_order: 0,
+            max_output_derivative_order: M::MAX_OUTPUT_DERIVATIVE_ORDER,
             asynchronous: false,
             once_per_process: false,
             no_memory_functions: true,

@@ -553,6 +553,25 @@ impl Instance {
         })
     }
 
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), Error> {
+        assert!(vrs.len() == orders.len() && vrs.len() == out.len());
+        // SAFETY: all slices hold `len` elements.
+        self.call("fmi2GetRealOutputDerivatives", |a, c| unsafe {
+            (a.get_real_output_derivatives)(
+                c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        })
+    }
+
     /// Sets one variable by name, converting to its declared type.
     pub fn set_by_name(&mut self, name: &str, value: &Value) -> Result<(), Error> {
         let var = self.fmu.description.variable(name)?.clone();

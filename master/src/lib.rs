@@ -5,10 +5,12 @@
 pub mod description;
 pub mod fmu;
 pub mod sim;
+pub mod system;
 
 pub use description::{ModelDescription, ScalarVariable, VarType};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, Value};
 pub use sim::{Experiment, Recording};
+pub use system::{Stepping, System};
 
 use std::path::Path;
 
@@ -39,6 +41,7 @@ pub enum Error {
         got: String,
     },
     Csv(String),
+    System(String),
 }
 
 impl Error {
@@ -92,6 +95,7 @@ impl std::fmt::Display for Error {
                 write!(f, "{name}: expected {expected}, got {got}")
             }
             Error::Csv(m) => write!(f, "CSV: {m}"),
+            Error::System(m) => write!(f, "system: {m}"),
         }
     }
 }

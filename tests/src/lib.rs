@@ -19,6 +19,15 @@ pub fn fmu_path(model_identifier: &str) -> PathBuf {
     xtask::default_out_dir().join(format!("{model_identifier}.fmu"))
 }
 
+/// The release `seatsim` binary, built once per process from the current source.
+pub fn seatsim() -> PathBuf {
+    static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    match BUILT.get_or_init(|| xtask::build_tool(&xtask::default_build_dir())) {
+        Ok(p) => p.clone(),
+        Err(e) => panic!("building seatsim failed: {e}"),
+    }
+}
+
 pub fn open(model_identifier: &str) -> std::sync::Arc<Fmu> {
     Fmu::open(fmu_path(model_identifier)).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -14,11 +14,18 @@ pub struct FmuCrate {
     pub model_identifier: &'static str,
 }
 
-pub const FMUS: &[FmuCrate] = &[FmuCrate {
-    package: "seat-plant",
-    lib_name: "seat_plant",
-    model_identifier: "SeatPlant",
-}];
+pub const FMUS: &[FmuCrate] = &[
+    FmuCrate {
+        package: "seat-plant",
+        lib_name: "seat_plant",
+        model_identifier: "SeatPlant",
+    },
+    FmuCrate {
+        package: "seat-excitation",
+        lib_name: "seat_excitation",
+        model_identifier: "SeatExcitation",
+    },
+];
 
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -58,6 +65,23 @@ pub fn build(build_dir: &Path) -> Result<(), String> {
         return Err(format!("cargo build of the FMU crates failed ({status})"));
     }
     Ok(())
+}
+
+/// Builds the `seatsim` command-line tool in release mode; returns the binary.
+pub fn build_tool(build_dir: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .current_dir(workspace_root())
+        .args(["build", "--release", "-p", "seatsim", "--target-dir"])
+        .arg(build_dir)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build of seatsim failed ({status})"));
+    }
+    Ok(build_dir
+        .join("release")
+        .join(format!("seatsim{}", std::env::consts::EXE_SUFFIX)))
 }
 
 pub fn library_path(build_dir: &Path, f: &FmuCrate) -> PathBuf {

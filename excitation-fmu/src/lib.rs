@@ -1,0 +1,153 @@
+//! `SeatExcitation`: ISO 7096 cabin-floor motion of input spectral class EM1-EM9 (MODEL.md 4,
+//! 7), from the `floor-excitation` generator. Its outputs are a function of time, class, seed
+//! and gain only, whatever communication steps the master takes.
+
+use floor_excitation::{Generator, GeneratorState, CLASSES};
+use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable, Vr};
+use serde::{Deserialize, Serialize};
+
+#[allow(non_upper_case_globals)]
+pub mod vars {
+    use fmu_src::{Variable, Vr};
+
+    const KNOWN: &[Vr] = &[spectralClass, seed, gain];
+    const NONE: &[Vr] = &[];
+
+    fmu_src::variables! {
+        q_s = Variable::real_output("Floor displacement").unit("m").depends_on(NONE).initially_depends_on(KNOWN);
+        v_s = Variable::real_output("Floor velocity").unit("m/s").depends_on(NONE).initially_depends_on(KNOWN);
+        a_s = Variable::real_output("Floor acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(KNOWN);
+        spectralClass = Variable::integer_parameter(5, "ISO 7096 input spectral class: 1..9 for EM1..EM9").range(1.0, 9.0);
+        seed = Variable::integer_parameter(1, "Seed of the random source; the same seed gives the same signal everywhere");
+        gain = Variable::real_parameter(1.0, "Amplitude factor on the class's signal (PSD scales with its square)").min(0.0);
+        a_P = Variable::real_calculated_parameter("The class's unweighted rms acceleration a_P* in its band, times gain").unit("m/s2").initially_depends_on(&[spectralClass, gain]);
+    }
+}
+
+use vars as v;
+
+const DOCUMENTATION: &str = "<p>Random floor motion whose acceleration has the target PSD of an \
+ISO 7096 input spectral class: G(f) = G<sub>0</sub> |H<sub>HP</sub>|<sup>2</sup> \
+|H<sub>LP</sub>|<sup>2</sup> with Butterworth high- and low-pass stages. A seeded uniform \
+random source (ChaCha8, 500 Hz, linear between samples) drives the shaping filter, solved \
+exactly between samples. Displacement and velocity are states of the last high-pass stage: \
+exact integrals of the acceleration, stationary and without drift. The filter runs 30 s before \
+t = 0, so the signal is stationary from the start.</p>\n<p>EM3: wheeled loaders over 4 500 kg; \
+EM5: wheeled bulldozers; EM6: tracked bulldozers and loaders (the classes of the paper).</p>";
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(try_from = "Saved", into = "Saved")]
+pub struct SeatExcitation {
+    generator: Option<Generator>,
+    /// The time of the current outputs.
+    t: f64,
+}
+
+/// What the FMU state stores: the generator's position, from which it is rebuilt exactly.
+#[derive(Serialize, Deserialize)]
+struct Saved(Option<GeneratorState>, f64);
+
+impl From<SeatExcitation> for Saved {
+    fn from(m: SeatExcitation) -> Saved {
+        Saved(m.generator.map(|g| g.state()), m.t)
+    }
+}
+
+impl TryFrom<Saved> for SeatExcitation {
+    type Error = String;
+    fn try_from(s: Saved) -> Result<Self, String> {
+        Ok(SeatExcitation {
+            generator: s.0.as_ref().map(Generator::from_state).transpose()?,
+            t: s.1,
+        })
+    }
+}
+
+impl SeatExcitation {
+    fn write(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+        let g = self
+            .generator
+            .as_mut()
+            .ok_or("the excitation was not initialized")?;
+        let s = g.sample(t)?;
+        store.set_real(v::q_s, s.q);
+        store.set_real(v::v_s, s.v);
+        store.set_real(v::a_s, s.a);
+        self.t = t;
+        Ok(())
+    }
+}
+
+impl Model for SeatExcitation {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "SeatExcitation",
+        model_name: "SeatExcitation",
+        description: "ISO 7096 cabin-floor vibration, input spectral classes EM1-EM9",
+        author: "seat-vibration-fmu contributors",
+        version: env!("CARGO_PKG_VERSION"),
+        documentation_html: DOCUMENTATION,
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 60.0,
+            step_size: 1e-3,
+        },
+    };
+
+    const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    fn variables() -> &'static [Variable] {
+        v::VARIABLES
+    }
+
+    fn new(_: &Store) -> Self {
+        SeatExcitation {
+            generator: None,
+            t: 0.0,
+        }
+    }
+
+    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
+        if start_time < 0.0 {
+            return Err(format!("startTime {start_time} s: the signal starts at t = 0").into());
+        }
+        let class = store.integer(v::spectralClass);
+        let gain = store.real(v::gain);
+        // The Integer seed's 32 bits, so negative seeds are distinct seeds too.
+        let seed = store.integer(v::seed) as u32 as u64;
+        let g = Generator::new(class, seed, gain).map_err(|e| format!("spectralClass: {e}"))?;
+        store.set_real(v::a_P, gain * CLASSES[(class - 1) as usize].a_p);
+        self.generator = Some(g);
+        self.write(store, start_time)
+    }
+
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        self.write(store, t + h)
+    }
+
+    /// dq_s/dt = v_s, dv_s/dt = a_s, da_s/dt = the jerk: exact, from the same state.
+    fn output_derivative(&mut self, store: &Store, vr: Vr, _order: u32) -> Result<f64, ModelError> {
+        match vr {
+            v::q_s => Ok(store.real(v::v_s)),
+            v::v_s => Ok(store.real(v::a_s)),
+            _ => {
+                let g = self
+                    .generator
+                    .as_mut()
+                    .ok_or("the excitation was not initialized")?;
+                Ok(g.sample(self.t)?.j)
+            }
+        }
+    }
+}
+
+fmu_src::export_fmi2!(crate::SeatExcitation);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variable_table_is_well_formed() {
+        fmu_src::check_table(SeatExcitation::variables()).unwrap();
+    }
+}

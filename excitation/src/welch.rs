@@ -1,0 +1,91 @@
+//! Welch's averaged periodogram (Hann window, 50 % overlap), one-sided PSD.
+
+use rustfft::{num_complex::Complex, FftPlanner};
+
+/// A one-sided PSD estimate.
+#[derive(Debug, Clone)]
+pub struct Psd {
+    /// Bin frequencies [Hz]
+    pub f: Vec<f64>,
+    /// PSD [unit^2/Hz]
+    pub p: Vec<f64>,
+    /// Number of averaged segments.
+    pub segments: usize,
+}
+
+impl Psd {
+    /// Integral of the PSD over `[lo, hi]` Hz (bin sums), i.e. the band power.
+    pub fn band_power(&self, lo: f64, hi: f64) -> f64 {
+        let df = self.f[1] - self.f[0];
+        self.f
+            .iter()
+            .zip(&self.p)
+            .filter(|(f, _)| **f >= lo && **f <= hi)
+            .map(|(_, p)| p * df)
+            .sum()
+    }
+}
+
+/// Welch PSD of `x` sampled at `fs` with segments of `n` samples.
+pub fn welch(x: &[f64], fs: f64, n: usize) -> Psd {
+    assert!(n >= 2 && x.len() >= n, "record shorter than one segment");
+    let window: Vec<f64> = (0..n)
+        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos())
+        .collect();
+    let w2: f64 = window.iter().map(|w| w * w).sum();
+    let fft = FftPlanner::new().plan_fft_forward(n);
+    let mut buf = vec![Complex::new(0.0, 0.0); n];
+    let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
+    let bins = n / 2 + 1;
+    let mut acc = vec![0.0; bins];
+    let hop = n / 2;
+    let mut segments = 0;
+    let mut start = 0;
+    while start + n <= x.len() {
+        let seg = &x[start..start + n];
+        let mean = seg.iter().sum::<f64>() / n as f64;
+        for ((b, &s), &w) in buf.iter_mut().zip(seg).zip(&window) {
+            *b = Complex::new((s - mean) * w, 0.0);
+        }
+        fft.process_with_scratch(&mut buf, &mut scratch);
+        for (a, b) in acc.iter_mut().zip(&buf) {
+            *a += b.norm_sqr();
+        }
+        segments += 1;
+        start += hop;
+    }
+    let scale = 1.0 / (fs * w2 * segments as f64);
+    let p = acc
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            let one_sided = if i == 0 || (n % 2 == 0 && i == n / 2) {
+                1.0
+            } else {
+                2.0
+            };
+            a * scale * one_sided
+        })
+        .collect();
+    let f = (0..bins).map(|i| i as f64 * fs / n as f64).collect();
+    Psd { f, p, segments }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sine_has_its_power_in_its_bin_and_parseval_holds() {
+        let fs = 100.0;
+        let x: Vec<f64> = (0..100_000)
+            .map(|i| 2.0 * (2.0 * std::f64::consts::PI * 5.0 * i as f64 / fs).sin())
+            .collect();
+        let psd = welch(&x, fs, 1000);
+        // Power of a sine of amplitude 2 is 2.
+        let power = psd.band_power(4.0, 6.0);
+        assert!((power - 2.0).abs() < 0.01, "{power}");
+        let total = psd.band_power(0.0, 50.0);
+        assert!((total / power - 1.0).abs() < 1e-3);
+    }
+}

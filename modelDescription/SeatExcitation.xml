@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SeatExcitation" guid="{7078a5c2-1939-fe3a-0544-39b73629c505}" description="ISO 7096 cabin-floor vibration, input spectral classes EM1-EM9" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SeatExcitation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, failed steps"/>
+    <Category name="logCalls" description="Every FMI call, for tracing (verbose)"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="q_s" valueReference="0" description="Floor displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_s" valueReference="1" description="Floor velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_s" valueReference="2" description="Floor acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="spectralClass" valueReference="3" description="ISO 7096 input spectral class: 1..9 for EM1..EM9" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="9" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="seed" valueReference="4" description="Seed of the random source; the same seed gives the same signal everywhere" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gain" valueReference="5" description="Amplitude factor on the class's signal (PSD scales with its square)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_P" valueReference="6" description="The class's unweighted rms acceleration a_P* in its band, times gain" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1" dependencies="4 5 6"/>
+      <Unknown index="2" dependencies="4 5 6"/>
+      <Unknown index="3" dependencies="4 5 6"/>
+      <Unknown index="7" dependencies="4 6"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
