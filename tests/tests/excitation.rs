@@ -273,26 +273,44 @@ fn the_fmpy_wiring_example_matches_the_rust_system() {
     let fmu_dir = fmu_path("SeatPlant").parent().unwrap().to_owned();
     let printed = run_command(
         Command::new(python())
-            .arg(xtask::workspace_root().join("examples").join("fmpy_passive_seat.py"))
+            .arg(
+                xtask::workspace_root()
+                    .join("examples")
+                    .join("fmpy_passive_seat.py"),
+            )
             .arg("--fmu-dir")
             .arg(&fmu_dir)
-            .args(["--class", "5", "--seed", "2", "--mass", "98", "--stop", "5", "--out"])
+            .args([
+                "--class", "5", "--seed", "2", "--mass", "98", "--stop", "5", "--out",
+            ])
             .arg(&out),
     );
     assert!(printed.contains("TFE_z"), "{printed}");
     let (_, theirs) = read_csv(&out);
     let mut sys = System::new();
-    sys.add("floor", instance(&open("SeatExcitation"), "floor")).unwrap();
-    sys.add("seat", instance(&open("SeatPlant"), "seat")).unwrap();
+    sys.add("floor", instance(&open("SeatExcitation"), "floor"))
+        .unwrap();
+    sys.add("seat", instance(&open("SeatPlant"), "seat"))
+        .unwrap();
     sys.parameter("floor", "seed", Value::Integer(2)).unwrap();
-    sys.parameter("seat", "bodyMass", Value::Real(98.0)).unwrap();
+    sys.parameter("seat", "bodyMass", Value::Real(98.0))
+        .unwrap();
     sys.connect("floor.q_s", "seat.q_s").unwrap();
     sys.connect("floor.v_s", "seat.v_s").unwrap();
-    let ours = sys.run(0.0, 5.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"]).unwrap();
+    let ours = sys
+        .run(0.0, 5.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
+        .unwrap();
     for (i, name) in ["floor.a_s", "seat.a_1", "seat.r"].iter().enumerate() {
         let mine = ours.column(name).unwrap();
         let scale = mine.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let worst = mine.iter().zip(&theirs[i + 1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-        assert!(worst <= 1e-9 * scale, "{name}: fmpy loop and System differ by {worst}");
+        let worst = mine
+            .iter()
+            .zip(&theirs[i + 1])
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst <= 1e-9 * scale,
+            "{name}: fmpy loop and System differ by {worst}"
+        );
     }
 }
