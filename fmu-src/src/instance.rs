@@ -115,6 +115,7 @@ pub(crate) struct Snapshot<M> {
     start_time: f64,
     stop_time: Option<f64>,
     init_pending: bool,
+    outputs_stale: bool,
     store: Store,
     model: M,
 }
@@ -133,6 +134,8 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     /// Parameters or inputs changed in initialization mode since the model last initialized.
     init_pending: bool,
+    /// Inputs changed (or time moved) in step mode since the model last calculated.
+    outputs_stale: bool,
     store: Store,
     model: M,
     /// Keeps the strings fmi2GetString returned alive until the next call.
@@ -156,6 +159,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             init_pending: true,
+            outputs_stale: false,
             store,
             model,
             string_out: Vec::new(),
@@ -290,6 +294,18 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.initialize_if_pending()?;
         self.state = StepComplete;
+        self.outputs_stale = false;
+        Ok(())
+    }
+
+    fn calculate_if_stale(&mut self, function: &str) -> CallResult {
+        if self.outputs_stale {
+            let t = self.time;
+            self.model
+                .calculate(&mut self.store, t)
+                .or_else(|e| failed(format!("{function} at t = {t}: {e}")))?;
+            self.outputs_stale = false;
+        }
         Ok(())
     }
 
@@ -307,6 +323,7 @@ impl<M: Model> Instance<M> {
         self.start_time = 0.0;
         self.stop_time = None;
         self.init_pending = true;
+        self.outputs_stale = false;
         Ok(())
     }
 
@@ -339,6 +356,9 @@ impl<M: Model> Instance<M> {
     ) -> CallResult {
         if self.state == InitializationMode {
             self.initialize_if_pending()?;
+        }
+        if self.state == StepComplete {
+            self.calculate_if_stale(function)?;
         }
         for &vr in vrs {
             self.variable(function, vr, ty)?;
@@ -383,6 +403,8 @@ impl<M: Model> Instance<M> {
             }
             if self.state == InitializationMode || self.state == Instantiated {
                 self.init_pending = true;
+            } else {
+                self.outputs_stale = true;
             }
         }
         Ok(())
@@ -471,9 +493,11 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
+        self.calculate_if_stale("fmi2DoStep")?;
         self.model
             .do_step(&mut self.store, t, h)
             .or_else(|e| failed(format!("fmi2DoStep from t = {t} s over {h} s failed: {e}")))?;
+        self.outputs_stale = true;
         for v in M::variables() {
             if v.causality == Causality::Input && v.ty == VarType::Real {
                 self.store.clear_input_derivatives(v.vr);
@@ -493,6 +517,7 @@ impl<M: Model> Instance<M> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             init_pending: self.init_pending,
+            outputs_stale: self.outputs_stale,
             store: self.store.clone(),
             model: self.model.clone(),
         }
@@ -507,6 +532,7 @@ impl<M: Model> Instance<M> {
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.init_pending = s.init_pending;
+        self.outputs_stale = s.outputs_stale;
         self.store.clone_from(&s.store);
         self.model.clone_from(&s.model);
         Ok(())

@@ -63,6 +63,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// in the store are those at `t`, with the derivatives the master set, if any.
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError>;
 
+    /// Computes the outputs that depend directly on inputs (a controller's), from the inputs now
+    /// in the store, at time `t`. The layer calls it in step mode before a get that follows a
+    /// set, after each step, and before each step. Models without feedthrough keep the default.
+    fn calculate(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+        let _ = (store, t);
+        Ok(())
+    }
+
     /// The `order`-th time derivative of output `vr` at the current time, for
     /// fmi2GetRealOutputDerivatives; the layer has checked that `vr` is a Real output and
     /// that `order` is within `1..=MAX_OUTPUT_DERIVATIVE_ORDER`.

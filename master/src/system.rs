@@ -163,12 +163,21 @@ impl System {
     }
 
     /// Copies the connections into `target` (all if None); derivatives only in step mode.
+    /// With all targets, as many passes as components, so that values settle through any
+    /// chain of direct feedthrough (a controller between plant outputs and plant inputs).
     fn transfer_into(&mut self, target: Option<usize>, stepping: bool) -> Result<(), Error> {
         let derivatives = stepping && self.derivatives;
-        for i in 0..self.connections.len() {
-            let c = self.connections[i];
-            if target.is_none_or(|t| t == c.to.0) {
-                self.transfer(c, derivatives)?;
+        let passes = if target.is_none() {
+            self.components.len().max(1)
+        } else {
+            1
+        };
+        for _ in 0..passes {
+            for i in 0..self.connections.len() {
+                let c = self.connections[i];
+                if target.is_none_or(|t| t == c.to.0) {
+                    self.transfer(c, derivatives)?;
+                }
             }
         }
         Ok(())
@@ -201,8 +210,6 @@ impl System {
                 c.instance.set_by_name(name, value)?;
             }
         }
-        // Twice, so that a chain of initial values settles whatever the connection order.
-        self.transfer_into(None, false)?;
         self.transfer_into(None, false)?;
         for c in &mut self.components {
             c.instance.exit_initialization_mode()?;

@@ -1,15 +1,17 @@
 //! `SeatPlant`: the seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with
-//! an air spring, a hydraulic damper, linkage friction and end-stop buffers (MODEL.md 1, 2, 7).
+//! an air spring, a hydraulic or MR damper, linkage friction, end-stop buffers and, for the
+//! active seat, inlet and exhaust valves on the air spring (MODEL.md 1, 2, 7).
 //!
-//! The physics is in [`physics`]; this file declares the variables and wraps the physics as an
-//! FMI 2.0 co-simulation model.
-
-pub mod physics;
+//! The physics is in the `seat-physics` crate; this file declares the variables and wraps it as
+//! an FMI 2.0 co-simulation model.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use seat_physics::plant::{A_E, A_I, I_MR};
+use seat_physics::{
+    BodyCoefficients, Controls, Floor, Kind, MrDamper, Plant, Pneumatics, State, Suspension,
+    N_MASS, N_STATE,
+};
 use serde::{Deserialize, Serialize};
-
-use physics::{BodyCoefficients, Floor, Plant, State, Suspension, N_MASS, N_STATE};
 
 /// The variables of SeatPlant: names, units and defaults as in MODEL.md.
 #[allow(non_upper_case_globals)]
@@ -92,6 +94,8 @@ pub mod vars {
     const C: [f64; 4] = super::BodyCoefficients::DEFAULT.c;
     const M: [f64; 4] = super::BodyCoefficients::DEFAULT.m;
     const S: super::Suspension = super::Suspension::DEFAULT;
+    const MR: super::MrDamper = super::MrDamper::DEFAULT;
+    const PN: super::Pneumatics = super::Pneumatics::DEFAULT;
 
     fmu_src::variables! {
         // ---- inputs
@@ -109,17 +113,21 @@ pub mod vars {
         r_dot = Variable::real_output("Suspension deflection rate").unit("m/s").depends_on(NONE).initially_depends_on(NONE);
         p_as = Variable::real_output("Air spring absolute pressure").unit("Pa").depends_on(NONE).initially_depends_on(P_DEPS);
         F_s = Variable::real_output("Air spring element force over its static value, A_ef (p_as - p_as0)").unit("N").depends_on(NONE).initially_depends_on(P_DEPS);
-        i_mr = Variable::real_output("MR damper current (0 for the passive seat)").unit("A").depends_on(NONE).initially_depends_on(NONE);
+        i_mr = Variable::real_output("MR damper current (0 but for the semi-active seat)").unit("A").depends_on(NONE).initially_depends_on(NONE);
         a_2 = Variable::real_output("Pelvis and thighs acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
         a_3 = Variable::real_output("Viscera acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
         a_4 = Variable::real_output("Upper torso acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
         a_5 = Variable::real_output("Head and neck acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
         F_d = Variable::real_output("Damper element force").unit("N").depends_on(NONE).initially_depends_on(NONE);
         F_sz = Variable::real_output("Total suspension force on the seat (spring, damper, friction, end-stops)").unit("N").depends_on(NONE).initially_depends_on(F_DEPS);
-        E_mech = Variable::real_output("Mechanical energy of seat and body (kinetic, links, air spring, buffers); with the floor at rest it can only decrease").unit("J").depends_on(NONE).initially_depends_on(E_DEPS);
+        E_mech = Variable::real_output("Mechanical energy of seat and body (kinetic, links, closed air spring, buffers); with the floor at rest it can only decrease (the active seat's open spring is not counted)").unit("J").depends_on(NONE).initially_depends_on(E_DEPS);
+        A_Iv = Variable::real_output("Inlet valve effective area in effect (active seat)").unit("m2").depends_on(NONE).initially_depends_on(NONE);
+        A_Ev = Variable::real_output("Exhaust valve effective area in effect (active seat)").unit("m2").depends_on(NONE).initially_depends_on(NONE);
+        mdot_I = Variable::real_output("Air mass flow into the spring (active seat)").unit("kg/s").depends_on(NONE).initially_depends_on(NONE);
+        mdot_E = Variable::real_output("Air mass flow out of the spring (active seat)").unit("kg/s").depends_on(NONE).initially_depends_on(NONE);
 
         // ---- seat kind and operator
-        suspension = Variable::integer_parameter(1, "Seat kind: 1 passive (2 semi-active and 3 active follow)").range(1.0, 1.0);
+        suspension = Variable::integer_parameter(1, "Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)").range(1.0, 3.0);
         bodyMass = Variable::real_parameter(75.0, "Operator body mass; every body coefficient is scaled by bodyMass / bodyMassRef").unit("kg").range(0.0, 250.0);
         bodyMassRef = Variable::real_parameter(75.0, "Body mass that m_2..m_5, c_ij, d_ij describe").unit("kg").range(1.0, 250.0);
         m_1 = Variable::real_parameter(20.0, "Suspended seat mass (frame, cushion base)").unit("kg").range(0.1, 500.0);
@@ -156,6 +164,29 @@ pub mod vars {
         r_free = Variable::real_parameter(S.r_free, "Free travel either side of ride height before the buffers").unit("m").range(0.0, 1.0);
         k_es = Variable::real_parameter(S.k_es, "End-stop buffer stiffness").unit("N/m").min(0.0);
         d_es = Variable::real_parameter(S.d_es, "End-stop buffer damping").unit("N.s/m").min(0.0);
+
+        // ---- MR damper (semi-active seat)
+        a1_mr = Variable::real_parameter(MR.a1, "MR damping per ampere: d_mr = a1_mr i + a0_mr").unit("N.s/(m.A)");
+        a0_mr = Variable::real_parameter(MR.a0, "MR damping at zero current").unit("N.s/m");
+        b2_mr = Variable::real_parameter(MR.b2, "MR friction, quadratic: f_mr = b2_mr i^2 + b1_mr i + b0_mr").unit("N/A2");
+        b1_mr = Variable::real_parameter(MR.b1, "MR friction, linear").unit("N/A");
+        b0_mr = Variable::real_parameter(MR.b0, "MR friction at zero current").unit("N");
+        i_max = Variable::real_parameter(MR.i_max, "Largest MR current").unit("A").range(0.0, 100.0);
+        k_mr = Variable::real_parameter(MR.k_mr, "MR current driver gain: t_mr i' + i = k_mr u_mr").unit("A/V").min(0.0);
+        t_mr = Variable::real_parameter(MR.t_mr, "MR current driver time constant (0: ideal)").unit("s").range(0.0, 10.0);
+        u_mr_max = Variable::real_parameter(MR.u_max, "Largest MR control voltage (u_mr is clamped to [0, u_mr_max])").unit("V").min(0.0);
+
+        // ---- valves and air (active seat)
+        R = Variable::real_parameter(PN.r_gas, "Gas constant of air").unit("J/(kg.K)").range(1.0, 1e4);
+        T_0 = Variable::real_parameter(PN.t0, "Air temperature").unit("K").range(1.0, 1e4);
+        kappa = Variable::real_parameter(PN.kappa, "Isentropic exponent of the orifice flow").range(1.01, 2.0);
+        p_s = Variable::real_parameter(PN.p_s, "Supply pressure (absolute)").unit("Pa").range(0.0, 1e8);
+        A_max = Variable::real_parameter(PN.a_max, "Largest valve effective area").unit("m2").range(0.0, 1.0);
+        u_max = Variable::real_parameter(PN.u_max, "Largest valve control voltage (u_I, u_E are clamped to [0, u_max])").unit("V").min(0.0);
+        k_I = Variable::real_parameter(PN.k_i, "Inlet valve gain: t_I A_I' + A_I = k_I u_I").unit("m2/V").min(0.0);
+        k_E = Variable::real_parameter(PN.k_e, "Exhaust valve gain: t_E A_E' + A_E = k_E u_E").unit("m2/V").min(0.0);
+        t_I = Variable::real_parameter(PN.t_i, "Inlet valve time constant (0: ideal)").unit("s").range(0.0, 10.0);
+        t_E = Variable::real_parameter(PN.t_e, "Exhaust valve time constant (0: ideal)").unit("s").range(0.0, 10.0);
 
         // ---- simulation
         r_0 = Variable::real_parameter(0.0, "Initial deflection from ride height (free-decay tests)").unit("m").range(-0.2, 0.2);
@@ -231,12 +262,48 @@ fn read_plant(store: &Store) -> Plant {
         k_es: store.real(v::k_es),
         d_es: store.real(v::d_es),
     };
+    let mr = MrDamper {
+        a1: store.real(v::a1_mr),
+        a0: store.real(v::a0_mr),
+        b2: store.real(v::b2_mr),
+        b1: store.real(v::b1_mr),
+        b0: store.real(v::b0_mr),
+        i_max: store.real(v::i_max),
+        k_mr: store.real(v::k_mr),
+        t_mr: store.real(v::t_mr),
+        u_max: store.real(v::u_mr_max),
+        v_eps: store.real(v::v_eps),
+    };
+    let pn = Pneumatics {
+        r_gas: store.real(v::R),
+        t0: store.real(v::T_0),
+        kappa: store.real(v::kappa),
+        p_s: store.real(v::p_s),
+        p_0: store.real(v::p_0),
+        a_max: store.real(v::A_max),
+        u_max: store.real(v::u_max),
+        k_i: store.real(v::k_I),
+        k_e: store.real(v::k_E),
+        t_i: store.real(v::t_I),
+        t_e: store.real(v::t_E),
+    };
+    let kind = Kind::from_code(store.integer(v::suspension)).unwrap_or(Kind::Passive);
     Plant::new(
         susp,
         body.scaled(store.real(v::bodyMass)),
         store.real(v::m_1),
         store.real(v::g),
     )
+    .with_kind(kind, mr, pn)
+}
+
+/// The control signals within the current communication step.
+fn controls_at(store: &Store, tau: f64) -> Controls {
+    Controls {
+        u_mr: store.input_at(v::u_mr, tau),
+        u_i: store.input_at(v::u_I, tau),
+        u_e: store.input_at(v::u_E, tau),
+    }
 }
 
 /// The floor within the current communication step, `tau` seconds after its start.
@@ -248,9 +315,9 @@ fn floor_at(store: &Store, tau: f64) -> Floor {
 }
 
 impl SeatPlant {
-    fn write_outputs(&self, plant: &Plant, store: &mut Store, floor: Floor) {
+    fn write_outputs(&self, plant: &Plant, store: &mut Store, floor: Floor, u: Controls) {
         let x = &self.x;
-        let (dx, f) = plant.rhs(x, floor);
+        let (dx, f) = plant.rhs(x, floor, u);
         let outputs = [
             (v::a_1, dx[N_MASS]),
             (v::v_1, x[N_MASS]),
@@ -259,7 +326,7 @@ impl SeatPlant {
             (v::r_dot, x[N_MASS] - floor.v_s),
             (v::p_as, f.p_as),
             (v::F_s, f.f_s),
-            (v::i_mr, 0.0),
+            (v::i_mr, f.i_mr),
             (v::a_2, dx[N_MASS + 1]),
             (v::a_3, dx[N_MASS + 2]),
             (v::a_4, dx[N_MASS + 3]),
@@ -267,6 +334,10 @@ impl SeatPlant {
             (v::F_d, f.f_d),
             (v::F_sz, f.f_sz),
             (v::E_mech, plant.energy(x, floor)),
+            (v::A_Iv, f.a_i),
+            (v::A_Ev, f.a_e),
+            (v::mdot_I, f.m_i),
+            (v::mdot_E, f.m_e),
         ];
         for (vr, value) in outputs {
             store.set_real(vr, value);
@@ -311,13 +382,23 @@ impl Model for SeatPlant {
             )
             .into());
         }
+        if plant.kind == Kind::Active && plant.p_as0 >= plant.pn.p_s {
+            return Err(format!(
+                "the static pressure p_as0 = {} Pa needs a supply p_s above it (p_s = {} Pa)",
+                plant.p_as0, plant.pn.p_s
+            )
+            .into());
+        }
         let floor = floor_at(store, 0.0);
         self.x = plant.equilibrium(floor, r_0);
+        self.x[I_MR] = 0.0;
+        self.x[A_I] = 0.0;
+        self.x[A_E] = 0.0;
         self.internal_step = store.real(v::internalStep);
         store.set_real(v::p_as0, plant.p_as0);
         store.set_real(v::m_supported, plant.body.supported_mass());
         store.set_real(v::f_n, plant.rigid_load_natural_frequency());
-        self.write_outputs(&plant, store, floor);
+        self.write_outputs(&plant, store, floor, controls_at(store, 0.0));
         self.plant = Some(plant);
         Ok(())
     }
@@ -329,7 +410,14 @@ impl Model for SeatPlant {
         let n = (h / self.internal_step - 1e-9).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         for k in 0..n {
-            plant.rk4_step(&mut self.x, k as f64 * dt, dt, |tau| floor_at(store, tau));
+            let u = controls_at(store, (k as f64 + 0.5) * dt);
+            plant.rk4_step(
+                &mut self.x,
+                k as f64 * dt,
+                dt,
+                |tau| floor_at(store, tau),
+                u,
+            );
         }
         let floor = floor_at(store, h);
         let r = self.x[0] - floor.q_s;
@@ -346,8 +434,13 @@ impl Model for SeatPlant {
                  the end-stops (k_es, r_free) cannot hold this load",
                 t + h
             )))
+        } else if plant.kind == Kind::Active && self.x[seat_physics::plant::P_AS] <= 0.0 {
+            Err(ModelError(format!(
+                "the air spring pressure fell to zero at t = {}",
+                t + h
+            )))
         } else {
-            self.write_outputs(&plant, store, floor);
+            self.write_outputs(&plant, store, floor, controls_at(store, h));
             Ok(())
         };
         self.plant = Some(plant);

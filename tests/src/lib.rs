@@ -114,3 +114,57 @@ pub fn scratch_dir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).expect("create scratch dir");
     dir
 }
+
+/// A seat system wired like the SSP files: floor -> seat, and for the controllable kinds
+/// seat -> controller -> seat. `kind` is "passive", "semi-active" or "active".
+pub fn seat_system(kind: &str, body_mass: f64, class: i32, seed: i32) -> fmi_master::System {
+    use fmi_master::{System, Value};
+    let mut sys = System::new();
+    sys.add("floor", instance(&open("SeatExcitation"), "floor"))
+        .unwrap();
+    sys.add("seat", instance(&open("SeatPlant"), "seat"))
+        .unwrap();
+    sys.parameter("floor", "spectralClass", Value::Integer(class))
+        .unwrap();
+    sys.parameter("floor", "seed", Value::Integer(seed))
+        .unwrap();
+    sys.parameter("seat", "bodyMass", Value::Real(body_mass))
+        .unwrap();
+    sys.connect("floor.q_s", "seat.q_s").unwrap();
+    sys.connect("floor.v_s", "seat.v_s").unwrap();
+    let (code, controller, signals): (i32, &str, &[&str]) = match kind {
+        "passive" => (1, "", &[]),
+        "semi-active" => (2, "SemiActiveController", &["u_mr"]),
+        "active" => (3, "ActiveController", &["u_I", "u_E"]),
+        other => panic!("unknown seat kind {other}"),
+    };
+    sys.parameter("seat", "suspension", Value::Integer(code))
+        .unwrap();
+    if !controller.is_empty() {
+        sys.add("control", instance(&open(controller), "control"))
+            .unwrap();
+        let mut measured = vec!["r", "r_dot", "v_1", "a_1"];
+        if kind == "active" {
+            measured.push("p_as");
+        }
+        for m in measured {
+            sys.connect(&format!("seat.{m}"), &format!("control.{m}"))
+                .unwrap();
+        }
+        for s in signals {
+            sys.connect(&format!("control.{s}"), &format!("seat.{s}"))
+                .unwrap();
+        }
+    }
+    sys
+}
+
+/// TFE_z (eq. 24) and s_tz [m] (eq. 25) of a recording with `floor.a_s`, `seat.a_1`, `seat.r`.
+pub fn criteria(rec: &Recording) -> (f64, f64) {
+    let a_s = rec.column("floor.a_s").unwrap();
+    let a_1 = rec.column("seat.a_1").unwrap();
+    let r = rec.column("seat.r").unwrap();
+    let s_tz =
+        r.iter().cloned().fold(f64::MIN, f64::max) - r.iter().cloned().fold(f64::MAX, f64::min);
+    (rms(a_1) / rms(a_s), s_tz)
+}

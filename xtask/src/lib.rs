@@ -25,6 +25,16 @@ pub const FMUS: &[FmuCrate] = &[
         lib_name: "seat_excitation",
         model_identifier: "SeatExcitation",
     },
+    FmuCrate {
+        package: "semi-active-controller",
+        lib_name: "semi_active_controller",
+        model_identifier: "SemiActiveController",
+    },
+    FmuCrate {
+        package: "active-controller",
+        lib_name: "active_controller",
+        model_identifier: "ActiveController",
+    },
 ];
 
 pub fn workspace_root() -> PathBuf {

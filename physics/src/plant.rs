@@ -1,5 +1,5 @@
-//! Physics of the seated operator on the scissor-linkage seat (MODEL.md sections 1 and 2).
-//! Plain, allocation-free functions of the state; the FMU wraps them.
+//! The seated operator on the scissor-linkage seat (MODEL.md sections 1 and 2), for the three
+//! seat kinds. Plain, allocation-free functions of the state; the FMU wraps them.
 //!
 //! Displacements are measured from static equilibrium, positive up; gravity is carried by the
 //! static air-spring pressure and the static preload of the body links.
@@ -7,10 +7,48 @@
 use nalgebra::{Complex, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
+use crate::mr::MrDamper;
+use crate::pneumatics::Pneumatics;
+
 /// Masses: seat (1) and the four body masses (2 pelvis, 3 viscera, 4 torso, 5 head).
 pub const N_MASS: usize = 5;
-/// State: q_1..q_5, v_1..v_5.
-pub const N_STATE: usize = 2 * N_MASS;
+/// State: q_1..q_5, v_1..v_5, then the air-spring pressure (active seat), the MR current
+/// (semi-active seat) and the inlet and exhaust valve areas (active seat).
+pub const N_STATE: usize = 2 * N_MASS + 4;
+pub const P_AS: usize = 2 * N_MASS;
+pub const I_MR: usize = P_AS + 1;
+pub const A_I: usize = P_AS + 2;
+pub const A_E: usize = P_AS + 3;
+
+/// The seat kinds of the `suspension` parameter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Kind {
+    /// Closed air spring, hydraulic damper.
+    Passive = 1,
+    /// Closed air spring, MR damper driven by u_mr.
+    SemiActive = 2,
+    /// Air spring inflated and vented through valves driven by u_I, u_E; hydraulic damper.
+    Active = 3,
+}
+
+impl Kind {
+    pub fn from_code(code: i32) -> Option<Kind> {
+        match code {
+            1 => Some(Kind::Passive),
+            2 => Some(Kind::SemiActive),
+            3 => Some(Kind::Active),
+            _ => None,
+        }
+    }
+}
+
+/// The control signals of the controllable seats.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Controls {
+    pub u_mr: f64,
+    pub u_i: f64,
+    pub u_e: f64,
+}
 
 pub type Mat5 = SMatrix<f64, N_MASS, N_MASS>;
 pub type Vec5 = SVector<f64, N_MASS>;
@@ -236,13 +274,22 @@ pub struct Forces {
     pub f_es: f64,
     /// Total suspension force on the seat [N]
     pub f_sz: f64,
+    /// MR current [A], valve areas [m2] and mass flows [kg/s] in effect
+    pub i_mr: f64,
+    pub a_i: f64,
+    pub a_e: f64,
+    pub m_i: f64,
+    pub m_e: f64,
 }
 
 /// Everything the right-hand side needs, fixed after initialization.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
+    pub kind: Kind,
     pub susp: Suspension,
     pub body: BodyCoefficients,
+    pub mr: MrDamper,
+    pub pn: Pneumatics,
     pub m_1: f64,
     pub p_as0: f64,
     inv_mass: [f64; N_MASS],
@@ -257,14 +304,25 @@ impl Plant {
         // A massless body DOF (body mass 0) carries no link either; it is frozen.
         let inv_mass = masses.map(|m| if m > 0.0 { 1.0 / m } else { 0.0 });
         Plant {
+            kind: Kind::Passive,
             susp,
             body,
+            mr: MrDamper::DEFAULT,
+            pn: Pneumatics::DEFAULT,
             m_1,
             p_as0: susp.static_pressure(m_1 + body.supported_mass(), g),
             inv_mass,
             c: BodyCoefficients::link_matrix(body.c),
             d: BodyCoefficients::link_matrix(body.d),
         }
+    }
+
+    /// The same plant as a seat of another kind, with its MR damper and valves.
+    pub fn with_kind(mut self, kind: Kind, mr: MrDamper, pn: Pneumatics) -> Plant {
+        self.kind = kind;
+        self.mr = mr;
+        self.pn = pn;
+        self
     }
 
     pub fn masses(&self) -> [f64; N_MASS] {
@@ -285,16 +343,44 @@ impl Plant {
             x[i] = floor.q_s + r_0;
             x[N_MASS + i] = floor.v_s;
         }
+        x[P_AS] = self.susp.closed_pressure(self.p_as0, r_0);
         x
     }
 
-    pub fn forces(&self, x: &State, floor: Floor) -> Forces {
+    /// The MR current, valve areas and flows in effect: the lag states, or, for a time constant
+    /// of zero (an ideal driver or valve), the target itself.
+    fn actuators(&self, x: &State, u: Controls) -> (f64, f64, f64) {
+        let ideal = |t: f64, state: f64, target: f64| if t > 0.0 { state } else { target };
+        let i = match self.kind {
+            Kind::SemiActive => ideal(self.mr.t_mr, x[I_MR], self.mr.current_target(u.u_mr)),
+            _ => 0.0,
+        };
+        let (a_i, a_e) = match self.kind {
+            Kind::Active => (
+                ideal(self.pn.t_i, x[A_I], self.pn.area_target(u.u_i, self.pn.k_i)),
+                ideal(self.pn.t_e, x[A_E], self.pn.area_target(u.u_e, self.pn.k_e)),
+            ),
+            _ => (0.0, 0.0),
+        };
+        (i, a_i, a_e)
+    }
+
+    pub fn forces(&self, x: &State, floor: Floor, u: Controls) -> Forces {
         let s = &self.susp;
         let r = x[0] - floor.q_s;
         let r_dot = x[N_MASS] - floor.v_s;
-        let p_as = s.closed_pressure(self.p_as0, r);
+        let (i_mr, a_i, a_e) = self.actuators(x, u);
+        let p_as = match self.kind {
+            Kind::Active => x[P_AS],
+            _ => s.closed_pressure(self.p_as0, r),
+        };
+        let (m_i, m_e) = self.pn.flows(a_i, a_e, p_as);
         let f_s = s.a_ef * (p_as - self.p_as0);
-        let f_d = s.damper_force(s.delta_d * r_dot);
+        let l_d_dot = s.delta_d * r_dot;
+        let f_d = match self.kind {
+            Kind::SemiActive => self.mr.force(i_mr, l_d_dot),
+            _ => s.damper_force(l_d_dot),
+        };
         let f_fr = s.friction_force(r_dot);
         let f_es = s.end_stop_force(r, r_dot);
         Forces {
@@ -304,12 +390,18 @@ impl Plant {
             f_fr,
             f_es,
             f_sz: s.delta_s * f_s + s.delta_d * f_d + f_fr + f_es,
+            i_mr,
+            a_i,
+            a_e,
+            m_i: if self.kind == Kind::Active { m_i } else { 0.0 },
+            m_e: if self.kind == Kind::Active { m_e } else { 0.0 },
         }
     }
 
-    /// dx/dt of eq. 2: M q'' + D q' + C q = F_sz.
-    pub fn rhs(&self, x: &State, floor: Floor) -> (State, Forces) {
-        let forces = self.forces(x, floor);
+    /// dx/dt of eq. 2, M q'' + D q' + C q = F_sz, with the actuator lags and, for the active
+    /// seat, the pressure of eq. 15 (polytropic: p' = n (R T0 (m_I - m_E) - p V') / V).
+    pub fn rhs(&self, x: &State, floor: Floor, u: Controls) -> (State, Forces) {
+        let forces = self.forces(x, floor, u);
         let q = Vec5::from_fn(|i, _| x[i]);
         let v = Vec5::from_fn(|i, _| x[N_MASS + i]);
         let mut f = -(self.d * v) - self.c * q;
@@ -318,6 +410,25 @@ impl Plant {
         for i in 0..N_MASS {
             dx[i] = x[N_MASS + i];
             dx[N_MASS + i] = f[i] * self.inv_mass[i];
+        }
+        let lag =
+            |t: f64, state: f64, target: f64| if t > 0.0 { (target - state) / t } else { 0.0 };
+        match self.kind {
+            Kind::Passive => {}
+            Kind::SemiActive => {
+                dx[I_MR] = lag(self.mr.t_mr, x[I_MR], self.mr.current_target(u.u_mr))
+            }
+            Kind::Active => {
+                let s = &self.susp;
+                let r = x[0] - floor.q_s;
+                let r_dot = x[N_MASS] - floor.v_s;
+                let vol = s.volume(r);
+                let vol_dot = s.a_ef * s.delta_s * r_dot;
+                let rt = self.pn.r_gas * self.pn.t0;
+                dx[P_AS] = s.n_poly * (rt * (forces.m_i - forces.m_e) - x[P_AS] * vol_dot) / vol;
+                dx[A_I] = lag(self.pn.t_i, x[A_I], self.pn.area_target(u.u_i, self.pn.k_i));
+                dx[A_E] = lag(self.pn.t_e, x[A_E], self.pn.area_target(u.u_e, self.pn.k_e));
+            }
         }
         (dx, forces)
     }
@@ -331,12 +442,25 @@ impl Plant {
             .map(|i| 0.5 * m[i] * x[N_MASS + i].powi(2))
             .sum();
         let links = 0.5 * q.dot(&(self.c * q));
-        kinetic + links + self.susp.potential_energy(self.p_as0, x[0] - floor.q_s)
+        let r = x[0] - floor.q_s;
+        let spring = match self.kind {
+            // The open spring trades energy with the supply: count only its buffers.
+            Kind::Active => 0.5 * self.susp.k_es * (r.abs() - self.susp.r_free).max(0.0).powi(2),
+            _ => self.susp.potential_energy(self.p_as0, r),
+        };
+        kinetic + links + spring
     }
 
     /// One classical Runge-Kutta step of `dt` from local time `tau`; `floor(tau)` gives the
     /// floor motion within the communication step.
-    pub fn rk4_step(&self, x: &mut State, tau: f64, dt: f64, floor: impl Fn(f64) -> Floor) {
+    pub fn rk4_step(
+        &self,
+        x: &mut State,
+        tau: f64,
+        dt: f64,
+        floor: impl Fn(f64) -> Floor,
+        u: Controls,
+    ) {
         let add = |x: &State, k: &State, h: f64| {
             let mut y = *x;
             for i in 0..N_STATE {
@@ -345,10 +469,10 @@ impl Plant {
             y
         };
         let f_mid = floor(tau + 0.5 * dt);
-        let (k1, _) = self.rhs(x, floor(tau));
-        let (k2, _) = self.rhs(&add(x, &k1, 0.5 * dt), f_mid);
-        let (k3, _) = self.rhs(&add(x, &k2, 0.5 * dt), f_mid);
-        let (k4, _) = self.rhs(&add(x, &k3, dt), floor(tau + dt));
+        let (k1, _) = self.rhs(x, floor(tau), u);
+        let (k2, _) = self.rhs(&add(x, &k1, 0.5 * dt), f_mid, u);
+        let (k3, _) = self.rhs(&add(x, &k2, 0.5 * dt), f_mid, u);
+        let (k4, _) = self.rhs(&add(x, &k3, dt), floor(tau + dt), u);
         for i in 0..N_STATE {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
@@ -390,7 +514,7 @@ mod tests {
     fn equilibrium_is_a_fixed_point() {
         let p = plant(75.0);
         let x = p.equilibrium(Floor::default(), 0.0);
-        let (dx, f) = p.rhs(&x, Floor::default());
+        let (dx, f) = p.rhs(&x, Floor::default(), Controls::default());
         assert!(dx.iter().all(|&d| d == 0.0), "{dx:?}");
         assert_eq!(f.p_as, p.p_as0);
     }
@@ -444,7 +568,7 @@ mod tests {
                 q_s: x[0],
                 v_s: x[N_MASS],
             };
-            p.rk4_step(&mut x, 0.0, dt, |_| floor);
+            p.rk4_step(&mut x, 0.0, dt, |_| floor, Controls::default());
             if t > 6.0 / f {
                 let t1 = t + dt;
                 // Force of the body on the seat through link 1-2.
@@ -477,7 +601,7 @@ mod tests {
             let fl = Floor::default();
             let mut x = p.equilibrium(fl, 0.0);
             x[0] = r;
-            let f = p.forces(&x, fl);
+            let f = p.forces(&x, fl, Controls::default());
             let elastic = s.delta_s * f.f_s + f.f_es;
             assert!(
                 (du + elastic).abs() < 1e-4 * elastic.abs().max(1.0),

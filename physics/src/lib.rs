@@ -1,0 +1,14 @@
+//! Physics of the operator-seat system (MODEL.md 1-3): the ISO 5982-type body, the scissor
+//! seat's air spring, dampers, friction and end-stops, the MR damper and the valves, and the
+//! inverse models the controllers use. No FMI here: the FMU crates wrap these functions.
+
+pub mod control;
+pub mod mr;
+pub mod plant;
+pub mod pneumatics;
+
+pub use mr::MrDamper;
+pub use plant::{
+    BodyCoefficients, Controls, Floor, Forces, Kind, Plant, State, Suspension, N_MASS, N_STATE,
+};
+pub use pneumatics::{Pneumatics, SpringGeometry};
