@@ -5,11 +5,13 @@
 pub mod description;
 pub mod fmu;
 pub mod sim;
+pub mod ssp;
 pub mod system;
 
 pub use description::{ModelDescription, ScalarVariable, VarType};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, Value};
 pub use sim::{Experiment, Recording};
+pub use ssp::{SspExperiment, SspSystem};
 pub use system::{Stepping, System};
 
 use std::path::Path;

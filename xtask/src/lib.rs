@@ -175,12 +175,55 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
     Ok(path)
 }
 
-/// Builds and packages every FMU; returns the archive paths.
+/// The seat systems, `ssp/<name>.ssd`, packaged as `<out_dir>/<name>.ssp`.
+pub const SYSTEMS: &[&str] = &["passive", "semi-active", "active"];
+
+/// Zips `ssp/<name>.ssd` as `SystemStructure.ssd` with the FMUs it names under `resources/`.
+pub fn package_system(out_dir: &Path, name: &str) -> Result<PathBuf, String> {
+    let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
+    let ssd =
+        std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    let path = out_dir.join(format!("{name}.ssp"));
+    let tmp = out_dir.join(format!(".{name}.ssp.{}", std::process::id()));
+    let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts =
+        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    zip.start_file("SystemStructure.ssd", opts)
+        .map_err(|e| e.to_string())?;
+    zip.write_all(ssd.as_bytes()).map_err(|e| e.to_string())?;
+    for source in ssd
+        .split("source=\"")
+        .skip(1)
+        .filter_map(|s| s.split('"').next())
+    {
+        let fmu = source.strip_prefix("resources/").ok_or_else(|| {
+            format!(
+                "{}: source {source} is not under resources/",
+                ssd_path.display()
+            )
+        })?;
+        let bytes = std::fs::read(out_dir.join(fmu)).map_err(|e| format!("{fmu}: {e}"))?;
+        zip.start_file(source, opts).map_err(|e| e.to_string())?;
+        zip.write_all(&bytes).map_err(|e| e.to_string())?;
+    }
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+/// Builds and packages every FMU and then every seat system; returns the archive paths.
 pub fn package(build_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     build(build_dir)?;
-    FMUS.iter()
+    let mut paths = FMUS
+        .iter()
         .map(|f| package_one(build_dir, out_dir, f))
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    for s in SYSTEMS {
+        paths.push(package_system(out_dir, s)?);
+    }
+    Ok(paths)
 }
 
 /// Rewrites the committed `modelDescription/<id>.xml` files from freshly built binaries.

@@ -1,0 +1,287 @@
+//! System Structure and Parameterization (SSP 1.0): a `.ssp` archive (its
+//! `SystemStructure.ssd` and the FMUs under `resources/`) becomes a [`System`].
+//!
+//! Read: the components of the top-level system (FMUs, by `source`), their inline parameter
+//! bindings (`ssv:ParameterSet` with Real, Integer, Boolean or String values), the connections
+//! and the `DefaultExperiment`. Not read: nested systems, signal dictionaries, external
+//! parameter files, parameter mappings and units; a file that needs them is refused with the
+//! element named, rather than run differently from what it says.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::fmu::{Fmu, Instance, Value};
+use crate::system::System;
+use crate::Error;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SspExperiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+/// A system read from an SSP archive, with its unpacked directory (which must outlive it).
+pub struct SspSystem {
+    pub name: String,
+    pub system: System,
+    pub experiment: SspExperiment,
+    _dir: tempfile::TempDir,
+}
+
+#[derive(Deserialize)]
+struct Ssd {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@version")]
+    version: String,
+    #[serde(rename = "System")]
+    system: SsdSystem,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: Option<SsdExperiment>,
+}
+
+#[derive(Deserialize)]
+struct SsdExperiment {
+    #[serde(rename = "@startTime")]
+    start_time: Option<f64>,
+    #[serde(rename = "@stopTime")]
+    stop_time: Option<f64>,
+}
+
+#[derive(Deserialize)]
+struct SsdSystem {
+    #[serde(rename = "Elements")]
+    elements: Option<Elements>,
+    #[serde(rename = "Connections")]
+    connections: Option<Connections>,
+}
+
+#[derive(Deserialize)]
+struct Elements {
+    #[serde(rename = "Component", default)]
+    components: Vec<Component>,
+    #[serde(rename = "System", default)]
+    systems: Vec<serde::de::IgnoredAny>,
+}
+
+#[derive(Deserialize)]
+struct Component {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@source")]
+    source: String,
+    #[serde(rename = "@type")]
+    kind: Option<String>,
+    #[serde(rename = "ParameterBindings")]
+    bindings: Option<ParameterBindings>,
+}
+
+#[derive(Deserialize)]
+struct ParameterBindings {
+    #[serde(rename = "ParameterBinding", default)]
+    bindings: Vec<ParameterBinding>,
+}
+
+#[derive(Deserialize)]
+struct ParameterBinding {
+    #[serde(rename = "@source")]
+    source: Option<String>,
+    #[serde(rename = "ParameterValues")]
+    values: Option<ParameterValues>,
+    #[serde(rename = "ParameterMapping")]
+    mapping: Option<serde::de::IgnoredAny>,
+}
+
+#[derive(Deserialize)]
+struct ParameterValues {
+    #[serde(rename = "ParameterSet")]
+    set: ParameterSet,
+}
+
+#[derive(Deserialize)]
+struct ParameterSet {
+    #[serde(rename = "Parameters")]
+    parameters: Parameters,
+}
+
+#[derive(Deserialize)]
+struct Parameters {
+    #[serde(rename = "Parameter", default)]
+    parameters: Vec<Parameter>,
+}
+
+#[derive(Deserialize)]
+struct Parameter {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "Real")]
+    real: Option<Typed>,
+    #[serde(rename = "Integer")]
+    integer: Option<Typed>,
+    #[serde(rename = "Boolean")]
+    boolean: Option<Typed>,
+    #[serde(rename = "String")]
+    string: Option<Typed>,
+}
+
+#[derive(Deserialize)]
+struct Typed {
+    #[serde(rename = "@value")]
+    value: String,
+}
+
+#[derive(Deserialize)]
+struct Connections {
+    #[serde(rename = "Connection", default)]
+    connections: Vec<Connection>,
+}
+
+#[derive(Deserialize)]
+struct Connection {
+    #[serde(rename = "@startElement")]
+    start_element: Option<String>,
+    #[serde(rename = "@startConnector")]
+    start_connector: String,
+    #[serde(rename = "@endElement")]
+    end_element: Option<String>,
+    #[serde(rename = "@endConnector")]
+    end_connector: String,
+}
+
+fn bad(path: &Path, msg: impl std::fmt::Display) -> Error {
+    Error::Description(format!("{}: {msg}", path.display()))
+}
+
+fn parameter_value(path: &Path, p: &Parameter) -> Result<Value, Error> {
+    let parse_err =
+        |t: &str, v: &str| bad(path, format!("parameter {}: {v:?} is not a {t}", p.name));
+    if let Some(t) = &p.real {
+        t.value
+            .trim()
+            .parse()
+            .map(Value::Real)
+            .map_err(|_| parse_err("Real", &t.value))
+    } else if let Some(t) = &p.integer {
+        t.value
+            .trim()
+            .parse()
+            .map(Value::Integer)
+            .map_err(|_| parse_err("Integer", &t.value))
+    } else if let Some(t) = &p.boolean {
+        match t.value.trim() {
+            "true" | "1" => Ok(Value::Boolean(true)),
+            "false" | "0" => Ok(Value::Boolean(false)),
+            v => Err(parse_err("Boolean", v)),
+        }
+    } else if let Some(t) = &p.string {
+        Ok(Value::String(t.value.clone()))
+    } else {
+        Err(bad(
+            path,
+            format!(
+                "parameter {} has no Real, Integer, Boolean or String value",
+                p.name
+            ),
+        ))
+    }
+}
+
+/// Removes the `ssd:`, `ssc:`, `ssv:` prefixes, which the serde mapping does not see.
+fn strip_prefixes(xml: &str) -> String {
+    let mut out = xml.to_owned();
+    for p in ["ssd:", "ssc:", "ssv:"] {
+        out = out
+            .replace(&format!("<{p}"), "<")
+            .replace(&format!("</{p}"), "</");
+    }
+    out
+}
+
+impl SspSystem {
+    /// Reads `path` (a `.ssp` archive) and instantiates every component.
+    pub fn open(path: impl AsRef<Path>) -> Result<SspSystem, Error> {
+        let path = path.as_ref();
+        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+        let mut zip = zip::ZipArchive::new(file)
+            .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
+        let dir = tempfile::Builder::new()
+            .prefix("fmi-master-ssp-")
+            .tempdir()
+            .map_err(|e| Error::io(Path::new("temporary directory"), e))?;
+        zip.extract(dir.path())
+            .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
+        let ssd_path = dir.path().join("SystemStructure.ssd");
+        let xml = std::fs::read_to_string(&ssd_path).map_err(|e| Error::io(&ssd_path, e))?;
+        let ssd: Ssd = quick_xml::de::from_str(&strip_prefixes(&xml)).map_err(|e| bad(path, e))?;
+        if !ssd.version.starts_with("1.") {
+            return Err(bad(
+                path,
+                format!("SSP version {} (this master reads 1.0)", ssd.version),
+            ));
+        }
+        let elements = ssd
+            .system
+            .elements
+            .ok_or_else(|| bad(path, "the system has no Elements"))?;
+        if !elements.systems.is_empty() {
+            return Err(bad(path, "nested ssd:System elements are not supported"));
+        }
+        let mut system = System::new();
+        for c in &elements.components {
+            if c.kind
+                .as_deref()
+                .is_some_and(|k| k != "application/x-fmu-sharedlibrary")
+            {
+                return Err(bad(
+                    path,
+                    format!("component {}: type {:?} is not an FMU", c.name, c.kind),
+                ));
+            }
+            let fmu_path: PathBuf = dir.path().join(&c.source);
+            let fmu = Fmu::open(&fmu_path)?;
+            system.add(&c.name, Instance::new(&fmu, &c.name, false)?)?;
+            for b in c.bindings.iter().flat_map(|b| &b.bindings) {
+                if b.source.is_some() || b.mapping.is_some() {
+                    return Err(bad(
+                        path,
+                        format!(
+                            "component {}: external parameter files and mappings are not supported",
+                            c.name
+                        ),
+                    ));
+                }
+                let Some(values) = &b.values else { continue };
+                for p in &values.set.parameters.parameters {
+                    system.parameter(&c.name, &p.name, parameter_value(path, p)?)?;
+                }
+            }
+        }
+        for c in ssd.system.connections.iter().flat_map(|c| &c.connections) {
+            let (Some(from), Some(to)) = (&c.start_element, &c.end_element) else {
+                return Err(bad(
+                    path,
+                    "connections to the system's own connectors are not supported",
+                ));
+            };
+            system.connect(
+                &format!("{from}.{}", c.start_connector),
+                &format!("{to}.{}", c.end_connector),
+            )?;
+        }
+        let experiment = SspExperiment {
+            start_time: ssd
+                .default_experiment
+                .as_ref()
+                .and_then(|d| d.start_time)
+                .unwrap_or(0.0),
+            stop_time: ssd.default_experiment.as_ref().and_then(|d| d.stop_time),
+        };
+        Ok(SspSystem {
+            name: ssd.name,
+            system,
+            experiment,
+            _dir: dir,
+        })
+    }
+}

@@ -1,0 +1,90 @@
+//! The three seat systems, read from their SSP files and run in the Rust master: the
+//! controllable seats isolate better than the passive one, the active best, within the stroke.
+
+use fmi_master::{SspSystem, Value};
+use integration_tests::{criteria, fmu_path};
+
+fn run_ssp(kind: &str, body_mass: f64, stop: f64) -> (f64, f64) {
+    fmu_path("SeatPlant");
+    let path = xtask::default_out_dir().join(format!("{kind}.ssp"));
+    let mut ssp = SspSystem::open(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(ssp.experiment.stop_time, Some(180.0));
+    assert_eq!(ssp.name, format!("{kind}-seat"));
+    ssp.system
+        .parameter("seat", "bodyMass", Value::Real(body_mass))
+        .unwrap();
+    let rec = ssp
+        .system
+        .run(
+            0.0,
+            stop,
+            1e-3,
+            &["floor.a_s", "seat.a_1", "seat.r", "seat.p_as", "seat.i_mr"],
+        )
+        .unwrap_or_else(|e| panic!("{kind}, {body_mass} kg: {e}"));
+    assert!(
+        rec.columns.iter().all(|c| c.iter().all(|x| x.is_finite())),
+        "{kind}: non-finite output"
+    );
+    if kind == "semi-active" {
+        assert!(
+            rec.column("seat.i_mr").unwrap().iter().any(|&i| i > 0.1),
+            "the MR damper was never energized"
+        );
+    }
+    criteria(&rec)
+}
+
+#[test]
+fn controllable_seats_isolate_better_em5_both_masses() {
+    for mass in [55.0, 98.0] {
+        let results: Vec<(f64, f64)> = ["passive", "semi-active", "active"]
+            .iter()
+            .map(|k| run_ssp(k, mass, 120.0))
+            .collect();
+        for (k, (tfe, s)) in ["passive", "semi-active", "active"].iter().zip(&results) {
+            println!(
+                "EM5, {mass} kg, {k}: TFE_z {tfe:.3}, s_tz {:.1} mm",
+                1e3 * s
+            );
+            assert!(
+                *s < 0.1,
+                "{k}, {mass} kg: s_tz {s} m exceeds the 100 mm stroke"
+            );
+        }
+        let (p, sa, a) = (results[0].0, results[1].0, results[2].0);
+        assert!(
+            sa < p,
+            "{mass} kg: semi-active {sa} is not below passive {p}"
+        );
+        assert!(
+            a < sa,
+            "{mass} kg: active {a} is not below semi-active {sa}"
+        );
+    }
+}
+
+#[test]
+fn an_ssp_file_that_asks_for_unsupported_features_is_refused() {
+    fmu_path("SeatPlant");
+    let dir = integration_tests::scratch_dir("ssp");
+    let ssd =
+        std::fs::read_to_string(xtask::workspace_root().join("ssp").join("passive.ssd")).unwrap();
+    let broken = ssd.replace(
+        "<ssd:ParameterBinding>",
+        "<ssd:ParameterBinding source=\"params.ssv\">",
+    );
+    let path = dir.join("external.ssp");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    zip.start_file("SystemStructure.ssd", opts).unwrap();
+    std::io::Write::write_all(&mut zip, broken.as_bytes()).unwrap();
+    for fmu in ["SeatExcitation", "SeatPlant"] {
+        zip.start_file(format!("resources/{fmu}.fmu"), opts)
+            .unwrap();
+        std::io::Write::write_all(&mut zip, &std::fs::read(fmu_path(fmu)).unwrap()).unwrap();
+    }
+    zip.finish().unwrap();
+    let e = SspSystem::open(&path).err().expect("refused").to_string();
+    assert!(e.contains("external parameter files"), "{e}");
+}
