@@ -88,3 +88,43 @@ fn an_ssp_file_that_asks_for_unsupported_features_is_refused() {
     let e = SspSystem::open(&path).err().expect("refused").to_string();
     assert!(e.contains("external parameter files"), "{e}");
 }
+
+#[test]
+fn fmpy_runs_the_semi_active_closed_loop_like_the_rust_master() {
+    use std::process::Command;
+    let out = integration_tests::scratch_dir("ssp").join("fmpy_semi_active.csv");
+    let fmu_dir = fmu_path("SeatPlant").parent().unwrap().to_owned();
+    integration_tests::run_command(
+        Command::new(integration_tests::python())
+            .arg(
+                xtask::workspace_root()
+                    .join("examples")
+                    .join("fmpy_seat.py"),
+            )
+            .arg("--fmu-dir")
+            .arg(&fmu_dir)
+            .args([
+                "--kind",
+                "semi-active",
+                "--mass",
+                "98",
+                "--stop",
+                "30",
+                "--out",
+            ])
+            .arg(&out),
+    );
+    let mut reader = csv::Reader::from_path(&out).unwrap();
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let rms = |i: usize| (rows.iter().map(|r| r[i] * r[i]).sum::<f64>() / rows.len() as f64).sqrt();
+    let fmpy_tfe = rms(2) / rms(1);
+    let (ours, _) = run_ssp("semi-active", 98.0, 30.0);
+    println!("semi-active, EM5, 98 kg, 30 s: TFE_z fmpy {fmpy_tfe:.5}, Rust master {ours:.5}");
+    assert!(
+        (fmpy_tfe / ours - 1.0).abs() < 0.01,
+        "fmpy {fmpy_tfe} vs master {ours}"
+    );
+}

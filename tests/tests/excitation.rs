@@ -276,7 +276,7 @@ fn the_fmpy_wiring_example_matches_the_rust_system() {
             .arg(
                 xtask::workspace_root()
                     .join("examples")
-                    .join("fmpy_passive_seat.py"),
+                    .join("fmpy_seat.py"),
             )
             .arg("--fmu-dir")
             .arg(&fmu_dir)

@@ -1,10 +1,12 @@
-"""Wire SeatExcitation to SeatPlant in fmpy: a plain co-simulation loop.
+"""Wire SeatExcitation, SeatPlant and a controller in fmpy: a plain co-simulation loop.
 
-    python3 examples/fmpy_passive_seat.py --fmu-dir target/fmu --class 5 --mass 55 --stop 60
+    python3 examples/fmpy_seat.py --fmu-dir target/fmu --kind semi-active --class 5 --mass 55 --stop 180
 
 Each step copies the floor's outputs at t (and their time derivatives, which SeatExcitation
-provides and SeatPlant can interpolate) into the seat, then steps both FMUs from t to t + h:
-the same Jacobi scheme as the Rust master's System. Prints TFE_z and s_tz; --out writes CSV.
+provides and SeatPlant can interpolate) into the seat, the seat's measurements into the
+controller and the controller's signals into the seat, then steps every FMU from t to t + h:
+the same Jacobi scheme as the Rust master's System (and the ssp/*.ssd wiring). Prints TFE_z
+and s_tz; --out writes CSV.
 """
 import argparse
 import os
@@ -24,6 +26,9 @@ def load(path, name):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--fmu-dir", default="target/fmu")
+    p.add_argument("--kind", default="passive", choices=["passive", "semi-active", "active"])
+    p.add_argument("--set", action="append", default=[], metavar="FMU.NAME=VALUE",
+                   help="a Real parameter, e.g. control.K_a2=-800 (repeatable)")
     p.add_argument("--class", dest="cls", type=int, default=5, help="EM1..EM9 as 1..9")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--mass", type=float, default=75.0, help="operator body mass [kg]")
@@ -34,16 +39,39 @@ def main():
 
     floor, fv = load(os.path.join(a.fmu_dir, "SeatExcitation.fmu"), "floor")
     seat, sv = load(os.path.join(a.fmu_dir, "SeatPlant.fmu"), "seat")
-    for fmu in (floor, seat):
+    fmus = {"floor": (floor, fv), "seat": (seat, sv)}
+    measured, signals = [], []
+    if a.kind != "passive":
+        name = "SemiActiveController" if a.kind == "semi-active" else "ActiveController"
+        fmus["control"] = load(os.path.join(a.fmu_dir, name + ".fmu"), "control")
+        measured = ["r", "r_dot", "v_1", "a_1"] + (["p_as"] if a.kind == "active" else [])
+        signals = ["u_mr"] if a.kind == "semi-active" else ["u_I", "u_E"]
+    for fmu, _ in fmus.values():
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0, stopTime=a.stop)
         fmu.enterInitializationMode()
     floor.setInteger([fv["spectralClass"], fv["seed"]], [a.cls, a.seed])
+    seat.setInteger([sv["suspension"]], [{"passive": 1, "semi-active": 2, "active": 3}[a.kind]])
     seat.setReal([sv["bodyMass"]], [a.mass])
+    for item in a.set:
+        target, value = item.split("=")
+        comp, var = target.split(".")
+        fmu, vr = fmus[comp]
+        fmu.setReal([vr[var]], [float(value)])
     outs, ins = [fv["q_s"], fv["v_s"]], [sv["q_s"], sv["v_s"]]
-    seat.setReal(ins, floor.getReal(outs))
-    floor.exitInitializationMode()
-    seat.exitInitializationMode()
+
+    def exchange(derivatives):
+        seat.setReal(ins, floor.getReal(outs))
+        if derivatives:
+            seat.setRealInputDerivatives(ins, [1, 1], floor.getRealOutputDerivatives(outs, [1, 1]))
+        if measured:
+            control, cv = fmus["control"]
+            control.setReal([cv[m] for m in measured], seat.getReal([sv[m] for m in measured]))
+            seat.setReal([sv[s] for s in signals], control.getReal([cv[s] for s in signals]))
+
+    exchange(derivatives=False)
+    for fmu, _ in fmus.values():
+        fmu.exitInitializationMode()
 
     n = int(round(a.stop / a.step))
     rows = np.zeros((n + 1, 4))
@@ -52,12 +80,11 @@ def main():
     for k in range(n):
         t = k * a.step
         h = (k + 1) * a.step - t
-        seat.setReal(ins, floor.getReal(outs))
-        seat.setRealInputDerivatives(ins, [1, 1], floor.getRealOutputDerivatives(outs, [1, 1]))
-        floor.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        seat.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        exchange(derivatives=True)
+        for fmu, _ in fmus.values():
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         rows[k + 1] = probe(t + h)
-    for fmu in (floor, seat):
+    for fmu, _ in fmus.values():
         fmu.terminate()
         fmu.freeInstance()
 
