@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveController" guid="{720dd051-cb9b-66ea-e483-e44183dd2909}" description="Active seat controller: desired force (eq. 8), air-spring inverse model, valve PD predictors" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveController" guid="{54dd6674-93f5-0be0-9532-18729e9b81f1}" description="Active seat controller: desired force (eq. 8), air-spring inverse model, valve PD predictors" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -87,10 +87,10 @@
       <Real unit="m2"/>
     </ScalarVariable>
     <ScalarVariable name="K_a1" valueReference="10" description="Gain on the relative displacement (negative: restoring)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="-3000"/>
+      <Real unit="N/m" start="-10000"/>
     </ScalarVariable>
     <ScalarVariable name="K_a2" valueReference="11" description="Gain on the absolute seat velocity (negative: skyhook damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="-2000"/>
+      <Real unit="N.s/m" start="-8000"/>
     </ScalarVariable>
     <ScalarVariable name="A_ef" valueReference="12" description="Air spring effective area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0.00001" max="1" start="0.0065"/>

@@ -64,10 +64,10 @@ pub mod vars {
 
 use vars as v;
 
-/// Default gains, tuned on the closed loop (see the README).
+/// Default gains, found by the grid search of docs/tuning.md.
 pub const DEFAULT_GAINS: Gains = Gains {
-    k_a1: -3_000.0,
-    k_a2: -2_000.0,
+    k_a1: -10_000.0,
+    k_a2: -8_000.0,
 };
 /// Default pressure feedback [1/s].
 pub const DEFAULT_K_P: f64 = 2.0;
