@@ -202,3 +202,120 @@ fn input_derivatives_make_the_floor_follow_within_long_steps() {
         "derivatives did not help: {interpolated} vs {held}"
     );
 }
+
+#[test]
+fn semi_active_free_decay_dissipates_and_current_follows_its_lag() {
+    let fmu = open("SeatPlant");
+    let mut inst = integration_tests::instance(&fmu, "semi");
+    // A constant 2 V: the current settles to k_mr u = 1 A with time constant t_mr = 15 ms.
+    let rec = Experiment::new(3.0, 1e-3)
+        .parameter("suspension", fmi_master::Value::Integer(2))
+        .real("r_0", 0.03)
+        .inputs(&["q_s", "v_s", "u_mr"])
+        .outputs(&["E_mech", "i_mr", "r"])
+        .run(&mut inst, |_, u, _| {
+            u[0] = 0.0;
+            u[1] = 0.0;
+            u[2] = 2.0;
+        })
+        .unwrap();
+    let i = rec.column("i_mr").unwrap();
+    let expected = 1.0 - (-0.015f64 / 0.015).exp();
+    assert!(
+        (i[15] - expected).abs() < 1e-3,
+        "i(15 ms) = {} vs {expected}",
+        i[15]
+    );
+    assert!((i[i.len() - 1] - 1.0).abs() < 1e-9);
+    let e = rec.column("E_mech").unwrap();
+    for k in 1..e.len() {
+        assert!(e[k] <= e[k - 1] + 1e-9 * e[0], "energy rose at step {k}");
+    }
+    // 1 A makes more friction than the spring can overcome: the seat sticks, having
+    // dissipated part of its energy.
+    assert!(
+        e[e.len() - 1] < 0.9 * e[0],
+        "{} of {}",
+        e[e.len() - 1],
+        e[0]
+    );
+}
+
+#[test]
+fn active_seat_with_closed_valves_is_the_closed_air_spring_and_inflating_raises_it() {
+    let fmu = open("SeatPlant");
+    let run = |kind: i32, u_i: f64| {
+        let mut inst = integration_tests::instance(&fmu, "active");
+        Experiment::new(2.0, 1e-3)
+            .parameter("suspension", fmi_master::Value::Integer(kind))
+            .real("r_0", 0.02)
+            .inputs(&["q_s", "v_s", "u_I"])
+            .outputs(&["r", "p_as", "mdot_I", "A_Iv"])
+            .run(&mut inst, move |t, u, _| {
+                u[0] = 0.0;
+                u[1] = 0.0;
+                u[2] = if t >= 1.0 { u_i } else { 0.0 };
+            })
+            .unwrap()
+    };
+    // With no flow, p' = -p V'/V keeps p V constant: the passive seat's trajectory.
+    let (passive, closed) = (run(1, 0.0), run(3, 0.0));
+    let (a, b) = (passive.column("r").unwrap(), closed.column("r").unwrap());
+    let worst = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-7,
+        "closed active seat departs from the passive one by {worst} m"
+    );
+    // Opening the inlet fully from t = 1 s: the flow is Saint-Venant - Wantzel's at every
+    // instant, choked while p_as / p_s <= b, subcritical above, zero once p_as >= p_s.
+    let open_rec = run(3, 10.0);
+    let (m, a, p) = (
+        open_rec.column("mdot_I").unwrap(),
+        open_rec.column("A_Iv").unwrap(),
+        open_rec.column("p_as").unwrap(),
+    );
+    let (k, rt, p_s) = (1.4f64, 287.0 * 293.15, 0.8e6);
+    let b = (2.0 / (k + 1.0)).powf(k / (k - 1.0));
+    let psi = |x: f64| {
+        let x = x.max(b);
+        (2.0 * k / (rt * (k - 1.0))).sqrt()
+            * (x.powf(2.0 / k) - x.powf((k + 1.0) / k)).max(0.0).sqrt()
+    };
+    let (mut choked, mut subcritical, mut stopped) = (0, 0, 0);
+    for i in 0..m.len() {
+        let expected = if p[i] >= p_s {
+            0.0
+        } else {
+            a[i] * p_s * psi(p[i] / p_s)
+        };
+        assert!(
+            (m[i] - expected).abs() <= 1e-9 * expected.max(1e-12),
+            "t = {}: {} vs {expected}",
+            open_rec.time[i],
+            m[i]
+        );
+        if a[i] > 0.0 {
+            match p[i] / p_s {
+                x if x >= 1.0 => stopped += 1,
+                x if x > b => subcritical += 1,
+                _ => choked += 1,
+            }
+        }
+    }
+    assert!(
+        choked > 5 && subcritical > 5 && stopped > 5,
+        "{choked} choked, {subcritical} subcritical, {stopped} stopped"
+    );
+    assert_eq!(m[900], 0.0);
+    let r = open_rec.column("r").unwrap();
+    assert!(
+        r[2000] > r[1000] + 0.005,
+        "the seat did not rise: {} -> {}",
+        r[1000],
+        r[2000]
+    );
+}
