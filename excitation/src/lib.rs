@@ -27,8 +27,6 @@ use rand_chacha::ChaCha8Rng;
 use rand_core::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
-pub mod welch;
-
 /// Internal sample rate of the random source [Hz].
 pub const SAMPLE_RATE: f64 = 500.0;
 /// How long the filter runs before t = 0 [s].

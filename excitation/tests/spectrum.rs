@@ -1,8 +1,8 @@
 //! The generated floor acceleration of every class meets ISO 7096: PSD inside the tolerance
 //! zone, band rms equal to a_P*; displacement and velocity are bounded, consistent integrals.
 
-use floor_excitation::welch::welch;
 use floor_excitation::{Generator, CLASSES, SAMPLE_RATE};
+use seat_criteria::welch::welch;
 
 const SEEDS: [u64; 3] = [1, 20_261_212, 0xdead_beef];
 

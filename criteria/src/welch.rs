@@ -71,6 +71,51 @@ pub fn welch(x: &[f64], fs: f64, n: usize) -> Psd {
     Psd { f, p, segments }
 }
 
+/// Welch auto- and cross-spectra of `x` and `y` (one-sided, Hann, 50 % overlap).
+#[derive(Debug, Clone)]
+pub struct CrossSpectra {
+    pub f: Vec<f64>,
+    pub pxx: Vec<f64>,
+    pub pxy: Vec<Complex<f64>>,
+}
+
+pub fn cross_spectra(x: &[f64], y: &[f64], fs: f64, n: usize) -> CrossSpectra {
+    assert!(
+        x.len() == y.len() && x.len() >= n && n >= 2,
+        "records shorter than one segment"
+    );
+    let window: Vec<f64> = (0..n)
+        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos())
+        .collect();
+    let fft = FftPlanner::new().plan_fft_forward(n);
+    let bins = n / 2 + 1;
+    let (mut pxx, mut pxy) = (vec![0.0; bins], vec![Complex::new(0.0, 0.0); bins]);
+    let (mut bx, mut by) = (
+        vec![Complex::new(0.0, 0.0); n],
+        vec![Complex::new(0.0, 0.0); n],
+    );
+    let mut start = 0;
+    while start + n <= x.len() {
+        let (mx, my) = (
+            x[start..start + n].iter().sum::<f64>() / n as f64,
+            y[start..start + n].iter().sum::<f64>() / n as f64,
+        );
+        for i in 0..n {
+            bx[i] = Complex::new((x[start + i] - mx) * window[i], 0.0);
+            by[i] = Complex::new((y[start + i] - my) * window[i], 0.0);
+        }
+        fft.process(&mut bx);
+        fft.process(&mut by);
+        for k in 0..bins {
+            pxx[k] += bx[k].norm_sqr();
+            pxy[k] += bx[k].conj() * by[k];
+        }
+        start += n / 2;
+    }
+    let f = (0..bins).map(|i| i as f64 * fs / n as f64).collect();
+    CrossSpectra { f, pxx, pxy }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,167 @@
+//! The criteria of MODEL.md section 5: TFE_z (eq. 24), s_tz (eq. 25), the transmissibility
+//! |q_1''(f) / q_s''(f)| (H1 estimator over Welch-averaged spectra), and, as ISO 7096 does it,
+//! SEAT with the ISO 2631-1 W_k weighting and the vibration dose value VDV.
+
+use rustfft::num_complex::Complex;
+use rustfft::FftPlanner;
+
+pub mod welch;
+
+pub fn rms(x: &[f64]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt()
+}
+
+/// TFE_z = rms(q_1'') / rms(q_s'') (eq. 24).
+pub fn tfe(seat_acceleration: &[f64], floor_acceleration: &[f64]) -> f64 {
+    rms(seat_acceleration) / rms(floor_acceleration)
+}
+
+/// s_tz = max(q_1 - q_s) - min(q_1 - q_s) (eq. 25).
+pub fn s_tz(deflection: &[f64]) -> f64 {
+    let max = deflection.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let min = deflection.iter().cloned().fold(f64::INFINITY, f64::min);
+    max - min
+}
+
+/// The ISO 2631-1 W_k frequency weighting at `f` Hz (MODEL.md section 5).
+pub fn w_k(f: f64) -> Complex<f64> {
+    let s = Complex::new(0.0, 2.0 * std::f64::consts::PI * f);
+    let w = |hz: f64| 2.0 * std::f64::consts::PI * hz;
+    let one = Complex::new(1.0, 0.0);
+    let q12 = std::f64::consts::FRAC_1_SQRT_2;
+    let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
+    let (q4, q5, q6) = (0.63, 0.91, 0.91);
+    if f == 0.0 {
+        return Complex::new(0.0, 0.0);
+    }
+    let h_h = one / (one + w1 / (q12 * s) + (w1 / s) * (w1 / s));
+    let h_l = one / (one + s / (q12 * w2) + (s / w2) * (s / w2));
+    let h_t = (one + s / w3) / (one + s / (q4 * w4) + (s / w4) * (s / w4));
+    let h_s = (s * s + s * (w5 / q5) + w5 * w5) / (s * s + s * (w6 / q6) + w6 * w6);
+    h_h * h_l * h_t * h_s
+}
+
+/// The W_k-weighted time signal, by weighting the spectrum of the whole record (sampled at
+/// `fs`, treated as periodic: use records much longer than the 2.5 s of the 0.4 Hz high-pass).
+pub fn weighted(x: &[f64], fs: f64) -> Vec<f64> {
+    let n = x.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let mut planner = FftPlanner::new();
+    let mut buf: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v, 0.0)).collect();
+    planner.plan_fft_forward(n).process(&mut buf);
+    for (k, b) in buf.iter_mut().enumerate() {
+        // Bin k is +k fs/n for k <= n/2, negative frequencies above: conjugate weighting.
+        let f = if k <= n / 2 {
+            k as f64
+        } else {
+            k as f64 - n as f64
+        } * fs
+            / n as f64;
+        let w = w_k(f.abs());
+        *b *= if f < 0.0 { w.conj() } else { w };
+    }
+    planner.plan_fft_inverse(n).process(&mut buf);
+    buf.iter().map(|c| c.re / n as f64).collect()
+}
+
+/// Frequency-weighted rms a_w of an acceleration record.
+pub fn weighted_rms(x: &[f64], fs: f64) -> f64 {
+    rms(&weighted(x, fs))
+}
+
+/// SEAT = a_w,seat / a_w,floor (ISO 7096, W_k weighting).
+pub fn seat_value(seat_acceleration: &[f64], floor_acceleration: &[f64], fs: f64) -> f64 {
+    weighted_rms(seat_acceleration, fs) / weighted_rms(floor_acceleration, fs)
+}
+
+/// VDV = (integral of a_w^4 dt)^(1/4) [m/s^1.75].
+pub fn vdv(x: &[f64], fs: f64) -> f64 {
+    (weighted(x, fs).iter().map(|a| a.powi(4)).sum::<f64>() / fs).powf(0.25)
+}
+
+/// Transmissibility |H1(f)| = |P_xy / P_xx| from input `x` to output `y`, Welch segments of `n`.
+pub fn transmissibility(x: &[f64], y: &[f64], fs: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
+    let cross = welch::cross_spectra(x, y, fs, n);
+    let h = cross
+        .pxy
+        .iter()
+        .zip(&cross.pxx)
+        .map(|(pxy, pxx)| pxy.norm() / pxx)
+        .collect();
+    (cross.f, h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn w_k_matches_the_reference_magnitudes() {
+        for (f, m) in [
+            (0.5, 0.418),
+            (1.0, 0.482),
+            (5.0, 1.039),
+            (6.3, 1.054),
+            (20.0, 0.636),
+        ] {
+            let got = w_k(f).norm();
+            assert!(
+                (got - m).abs() < 0.0015,
+                "|W_k({f})| = {got}, reference {m}"
+            );
+        }
+    }
+
+    fn sine(a: f64, f: f64, fs: f64, seconds: f64) -> Vec<f64> {
+        (0..(seconds * fs) as usize)
+            .map(|i| a * (2.0 * std::f64::consts::PI * f * i as f64 / fs).sin())
+            .collect()
+    }
+
+    #[test]
+    fn seat_and_vdv_of_pure_sines_equal_the_analytic_values() {
+        let fs = 1000.0;
+        // A 5 Hz sine of amplitude 2 m/s2: a_w = |W_k(5)| 2 / sqrt(2).
+        let x = sine(2.0, 5.0, fs, 60.0);
+        let aw = weighted_rms(&x, fs);
+        let analytic = w_k(5.0).norm() * 2.0 / 2f64.sqrt();
+        assert!((aw / analytic - 1.0).abs() < 1e-9, "a_w {aw} vs {analytic}");
+        // SEAT of a seat sine of amplitude 0.7 over a floor sine of 2 at 5 Hz: 0.35.
+        let y = sine(0.7, 5.0, fs, 60.0);
+        assert!((seat_value(&y, &x, fs) - 0.35).abs() < 1e-9);
+        // Another frequency on the seat: the weighting no longer cancels.
+        let z = sine(0.7, 2.0, fs, 60.0);
+        let expected = 0.7 * w_k(2.0).norm() / (2.0 * w_k(5.0).norm());
+        assert!((seat_value(&z, &x, fs) / expected - 1.0).abs() < 1e-9);
+        // VDV of a sine: (T * 3/8 a_w,peak^4)^(1/4).
+        let peak = w_k(5.0).norm() * 2.0;
+        let vdv_analytic = (60.0 * 0.375 * peak.powi(4)).powf(0.25);
+        assert!(
+            (vdv(&x, fs) / vdv_analytic - 1.0).abs() < 1e-6,
+            "{} vs {vdv_analytic}",
+            vdv(&x, fs)
+        );
+    }
+
+    #[test]
+    fn transmissibility_of_a_known_filter() {
+        // y = 0.5 x delayed by one sample: |H| = 0.5 at every frequency.
+        let fs = 200.0;
+        let x: Vec<f64> = (0..40_000u64)
+            .map(|i| ((i.wrapping_mul(2_654_435_761) % 1000) as f64 / 500.0) - 1.0)
+            .collect();
+        let y: Vec<f64> = (0..x.len())
+            .map(|i| if i == 0 { 0.0 } else { 0.5 * x[i - 1] })
+            .collect();
+        let (f, h) = transmissibility(&x, &y, fs, 400);
+        for (fi, hi) in f.iter().zip(&h) {
+            if *fi > 0.5 && *fi < 20.0 {
+                assert!((hi - 0.5).abs() < 0.01, "|H({fi})| = {hi}");
+            }
+        }
+        assert_eq!(tfe(&y, &x), rms(&y) / rms(&x));
+        assert_eq!(s_tz(&[0.01, -0.02, 0.005]), 0.03);
+    }
+}
