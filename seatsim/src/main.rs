@@ -1,14 +1,22 @@
 //! `seatsim`: the project's command-line tool.
 //!
-//! `seatsim excitation --class 5 --seed 1 --duration 60 --step 0.001 --out em5.csv` writes an
-//! ISO 7096 floor signal as `time,q_s,v_s,a_s` (for fmpy's `input=` or any tabulated source).
+//! - `seatsim table1`: the paper's Table 1 (3 seats x EM3, EM5, EM6 x 55, 98 kg) through the
+//!   FMUs, beside the paper's values, written to `results/table1.{csv,json,md}`;
+//! - `seatsim iso7096`: TFE_z, s_tz, SEAT and VDV of one seat, class and body mass;
+//! - `seatsim run`: one system with parameter overrides, as a CSV time series;
+//! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
+//! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`.
+
+mod experiments;
 
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
+use experiments::{Case, Settings, KINDS};
 use floor_excitation::{Generator, CLASSES};
+use fmi_master::Value;
 
 #[derive(Parser)]
 #[command(
@@ -21,8 +29,126 @@ struct Cli {
     command: Command,
 }
 
+/// Options shared by the simulation commands.
+#[derive(Args, Clone)]
+struct Sim {
+    /// Where the packaged FMUs and <kind>.ssp systems are (made by `cargo xtask fmu`).
+    #[arg(long, default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    /// Simulated time per run [s] (the first --settle seconds are not evaluated).
+    #[arg(long, default_value_t = 182.0)]
+    duration: f64,
+    /// Start of the observation period [s].
+    #[arg(long, default_value_t = 2.0)]
+    settle: f64,
+    /// Communication step [s].
+    #[arg(long, default_value_t = 0.001)]
+    step: f64,
+    /// Seed of the floor excitation.
+    #[arg(long, default_value_t = 1)]
+    seed: i32,
+    /// Parameter override COMPONENT.NAME=VALUE (components: floor, seat, control); repeatable.
+    #[arg(long = "set", value_name = "COMPONENT.NAME=VALUE")]
+    overrides: Vec<String>,
+    /// Parallel runs (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+impl Sim {
+    fn settings(&self) -> Result<Settings, String> {
+        if !(self.step > 0.0 && self.duration > self.settle && self.settle >= 0.0) {
+            return Err("need --step > 0 and --duration > --settle >= 0".into());
+        }
+        let mut s = Settings::new(&self.fmu_dir);
+        s.duration = self.duration;
+        s.settle = self.settle;
+        s.step = self.step;
+        s.seed = self.seed;
+        for o in &self.overrides {
+            let (path, value) = o
+                .split_once('=')
+                .ok_or_else(|| format!("--set {o}: expected COMPONENT.NAME=VALUE"))?;
+            let (comp, name) = path
+                .split_once('.')
+                .ok_or_else(|| format!("--set {o}: expected COMPONENT.NAME=VALUE"))?;
+            let value = if let Ok(i) = value.parse::<i32>() {
+                Value::Integer(i)
+            } else if let Ok(x) = value.parse::<f64>() {
+                Value::Real(x)
+            } else if let Ok(b) = value.parse::<bool>() {
+                Value::Boolean(b)
+            } else {
+                Value::String(value.to_owned())
+            };
+            s.overrides.push((comp.to_owned(), name.to_owned(), value));
+        }
+        Ok(s)
+    }
+
+    fn threads(&self) -> usize {
+        self.threads.unwrap_or_else(|| {
+            std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1)
+        })
+    }
+}
+
+fn kind_name(kind: &str) -> Result<&'static str, String> {
+    KINDS
+        .iter()
+        .find(|k| **k == kind)
+        .copied()
+        .ok_or_else(|| format!("--kind {kind}: one of passive, semi-active, active"))
+}
+
 #[derive(Subcommand)]
 enum Command {
+    /// Reproduce the paper's Table 1 (18 runs, in parallel) and write results/table1.*.
+    Table1 {
+        #[command(flatten)]
+        sim: Sim,
+        /// Output directory.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+    },
+    /// ISO 7096 test of one seat: TFE_z, s_tz, SEAT (W_k) and VDV.
+    Iso7096 {
+        #[command(flatten)]
+        sim: Sim,
+        /// passive, semi-active or active.
+        #[arg(long, default_value = "passive")]
+        kind: String,
+        /// Input spectral class 1..9 (EM1..EM9).
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(i32).range(1..=9))]
+        class: i32,
+        /// Operator body mass [kg].
+        #[arg(long, default_value_t = 75.0)]
+        mass: f64,
+    },
+    /// Run one seat system and write its time series (floor.a_s, seat.a_1, seat.r) as CSV.
+    Run {
+        #[command(flatten)]
+        sim: Sim,
+        #[arg(long, default_value = "passive")]
+        kind: String,
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(i32).range(1..=9))]
+        class: i32,
+        #[arg(long, default_value_t = 75.0)]
+        mass: f64,
+        /// Output CSV.
+        #[arg(long, default_value = "results/run.csv")]
+        out: PathBuf,
+    },
+    /// Seat/floor acceleration transmissibility (Fig. 8): EM5, 55 and 98 kg, the three seats.
+    Transmissibility {
+        #[command(flatten)]
+        sim: Sim,
+        /// Output directory.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+    },
     /// Write an ISO 7096 floor excitation (EM1-EM9) as CSV: time,q_s,v_s,a_s.
     Excitation {
         /// Input spectral class: 1..9 for EM1..EM9 (the paper uses 3, 5, 6).
@@ -93,9 +219,162 @@ fn excitation(
     Ok(())
 }
 
+fn progress_bar(n: usize) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(n as u64);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} {msg} ({elapsed})")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+fn table1(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
+    let settings = sim.settings()?;
+    let cases = experiments::table1_cases();
+    let bar = progress_bar(cases.len());
+    bar.set_prefix("table1");
+    let start = std::time::Instant::now();
+    let results = experiments::run_parallel(&cases, &settings, sim.threads(), &|c: &Case| {
+        bar.set_message(format!("{} EM{} {} kg", c.kind, c.class, c.body_mass));
+        bar.inc(1);
+    })?;
+    bar.finish_and_clear();
+    let rows = experiments::rows(&cases, &results);
+    experiments::write_table1(out, &rows)?;
+    println!("{}", experiments::markdown(&rows));
+    eprintln!(
+        "18 runs of {} s simulated in {:.1} s wall on {} threads; wrote {}/table1.{{csv,json,md}}",
+        settings.duration,
+        start.elapsed().as_secs_f64(),
+        sim.threads(),
+        out.display()
+    );
+    Ok(())
+}
+
+fn iso7096(sim: &Sim, kind: &str, class: i32, mass: f64) -> Result<(), String> {
+    let case = Case {
+        kind: kind_name(kind)?,
+        class,
+        body_mass: mass,
+    };
+    let (c, _) = experiments::run_case(&case, &sim.settings()?)?;
+    println!(
+        "{} seat, EM{class}, {mass} kg, {} s:",
+        case.kind,
+        sim.duration - sim.settle
+    );
+    println!("  TFE_z     {:.4}", c.tfe);
+    println!("  s_tz      {:.1} mm", c.s_tz_mm);
+    println!("  SEAT      {:.4}  (W_k weighted, ISO 2631-1)", c.seat);
+    println!(
+        "  VDV seat  {:.3} m/s^1.75   floor {:.3} m/s^1.75",
+        c.vdv_seat, c.vdv_floor
+    );
+    println!(
+        "  rms       seat {:.3} m/s2   floor {:.3} m/s2",
+        c.a_rms_seat, c.a_rms_floor
+    );
+    Ok(())
+}
+
+fn run(sim: &Sim, kind: &str, class: i32, mass: f64, out: &std::path::Path) -> Result<(), String> {
+    let case = Case {
+        kind: kind_name(kind)?,
+        class,
+        body_mass: mass,
+    };
+    let (c, rec) = experiments::run_case(&case, &sim.settings()?)?;
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    rec.write_csv(out).map_err(|e| e.to_string())?;
+    eprintln!(
+        "wrote {} ({} rows); TFE_z {:.4}, s_tz {:.1} mm",
+        out.display(),
+        rec.time.len(),
+        c.tfe,
+        c.s_tz_mm
+    );
+    Ok(())
+}
+
+fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
+    let settings = sim.settings()?;
+    let mut curves: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
+    let cases: Vec<Case> = [55.0, 98.0]
+        .iter()
+        .flat_map(|&m| {
+            KINDS.iter().map(move |&k| Case {
+                kind: k,
+                class: 5,
+                body_mass: m,
+            })
+        })
+        .collect();
+    let bar = progress_bar(cases.len());
+    bar.set_prefix("transmissibility");
+    for case in &cases {
+        let (_, rec) = experiments::run_case(case, &settings)?;
+        let i0 = rec
+            .time
+            .iter()
+            .position(|&t| t >= settings.settle)
+            .unwrap_or(0);
+        let x = &rec.column("floor.a_s").expect("recorded")[i0..];
+        let y = &rec.column("seat.a_1").expect("recorded")[i0..];
+        // 0.1 Hz resolution.
+        let n = ((1.0 / settings.step) / 0.1).round() as usize;
+        let (f, h) = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
+        curves.push((format!("{} {} kg", case.kind, case.body_mass), f, h));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let path = out.join("transmissibility.csv");
+    let mut w = csv::Writer::from_path(&path).map_err(|e| e.to_string())?;
+    let mut header = vec!["f_hz".to_owned()];
+    header.extend(curves.iter().map(|c| c.0.clone()));
+    w.write_record(&header).map_err(|e| e.to_string())?;
+    for (i, f) in curves[0].1.iter().enumerate() {
+        if (0.5..=20.0).contains(f) {
+            let mut row = vec![format!("{f}")];
+            row.extend(curves.iter().map(|c| format!("{:.5}", c.2[i])));
+            w.write_record(&row).map_err(|e| e.to_string())?;
+        }
+    }
+    w.flush().map_err(|e| e.to_string())?;
+    for (name, f, h) in &curves {
+        let (fp, hp) = f
+            .iter()
+            .zip(h)
+            .filter(|(f, _)| (0.5..=20.0).contains(*f))
+            .fold((0.0, 0.0), |b, (f, h)| if *h > b.1 { (*f, *h) } else { b });
+        println!("{name:>22}: peak {hp:.2} at {fp:.1} Hz");
+    }
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Table1 { sim, out } => table1(&sim, &out),
+        Command::Iso7096 {
+            sim,
+            kind,
+            class,
+            mass,
+        } => iso7096(&sim, &kind, class, mass),
+        Command::Run {
+            sim,
+            kind,
+            class,
+            mass,
+            out,
+        } => run(&sim, &kind, class, mass, &out),
+        Command::Transmissibility { sim, out } => transmissibility(&sim, &out),
         Command::Excitation {
             class,
             seed,

@@ -28,7 +28,24 @@ fn main() -> ExitCode {
                 println!("wrote {}", p.display());
             }
         }),
-        _ => Err("usage: cargo xtask fmu | cargo xtask model-descriptions".into()),
+        // The main job: build everything it needs, then reproduce Table 1.
+        Some("table1") => xtask::package(&build_dir, &xtask::default_out_dir()).and_then(|_| {
+            let tool = xtask::build_tool(&build_dir)?;
+            let status = std::process::Command::new(tool)
+                .current_dir(xtask::workspace_root())
+                .arg("table1")
+                .arg("--fmu-dir")
+                .arg(xtask::default_out_dir())
+                .args(&args[1..])
+                .status()
+                .map_err(|e| format!("cannot run seatsim: {e}"))?;
+            if status.success() {
+                Ok(())
+            } else {
+                Err(format!("seatsim table1 failed ({status})"))
+            }
+        }),
+        _ => Err("usage: cargo xtask fmu | cargo xtask table1 [seatsim options] | cargo xtask model-descriptions".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

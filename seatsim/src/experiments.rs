@@ -1,0 +1,314 @@
+//! Seat experiments through the packaged FMUs and the SSP systems: one case, or Table 1.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+use fmi_master::{Recording, SspSystem, Value};
+use serde::Serialize;
+
+/// The seat kinds, as named in the SSP files and Table 1.
+pub const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
+
+/// How a case is run.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Where `<kind>.ssp` and the FMUs are (`target/fmu`).
+    pub fmu_dir: PathBuf,
+    /// Simulated time [s].
+    pub duration: f64,
+    /// Start of the observation period [s]: the first seconds settle the start from rest.
+    pub settle: f64,
+    /// Communication step [s].
+    pub step: f64,
+    pub seed: i32,
+    /// Extra parameter values, `(component, variable, value)`, after the SSP bindings.
+    pub overrides: Vec<(String, String, Value)>,
+}
+
+impl Settings {
+    pub fn new(fmu_dir: impl Into<PathBuf>) -> Settings {
+        Settings {
+            fmu_dir: fmu_dir.into(),
+            duration: 182.0,
+            settle: 2.0,
+            step: 1e-3,
+            seed: 1,
+            overrides: Vec::new(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Case {
+    pub kind: &'static str,
+    /// ISO 7096 class, 1..9 for EM1..EM9.
+    pub class: i32,
+    pub body_mass: f64,
+}
+
+/// The criteria of one run, over the observation period.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Criteria {
+    pub tfe: f64,
+    pub s_tz_mm: f64,
+    pub seat: f64,
+    pub vdv_seat: f64,
+    pub vdv_floor: f64,
+    pub a_rms_floor: f64,
+    pub a_rms_seat: f64,
+}
+
+pub fn ssp_path(fmu_dir: &Path, kind: &str) -> PathBuf {
+    fmu_dir.join(format!("{kind}.ssp"))
+}
+
+/// Runs one case and returns its criteria and the recording (floor.a_s, seat.a_1, seat.r).
+pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), String> {
+    let path = ssp_path(&s.fmu_dir, case.kind);
+    let mut ssp = SspSystem::open(&path).map_err(|e| {
+        format!("{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)")
+    })?;
+    let sys = &mut ssp.system;
+    let set = |sys: &mut fmi_master::System, c: &str, v: &str, x: Value| {
+        sys.parameter(c, v, x).map_err(|e| e.to_string())
+    };
+    set(sys, "floor", "spectralClass", Value::Integer(case.class))?;
+    set(sys, "floor", "seed", Value::Integer(s.seed))?;
+    set(sys, "seat", "bodyMass", Value::Real(case.body_mass))?;
+    for (c, v, x) in &s.overrides {
+        set(sys, c, v, x.clone())?;
+    }
+    let rec = sys
+        .run(
+            0.0,
+            s.duration,
+            s.step,
+            &["floor.a_s", "seat.a_1", "seat.r"],
+        )
+        .map_err(|e| {
+            format!(
+                "{} seat, EM{}, {} kg: {e}",
+                case.kind, case.class, case.body_mass
+            )
+        })?;
+    Ok((criteria(&rec, s.settle, s.step), rec))
+}
+
+pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
+    let i0 = rec
+        .time
+        .iter()
+        .position(|&t| t >= settle - 1e-9)
+        .unwrap_or(0);
+    let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
+    let (a_s, a_1, r) = (col("floor.a_s"), col("seat.a_1"), col("seat.r"));
+    let fs = 1.0 / step;
+    Criteria {
+        tfe: seat_criteria::tfe(a_1, a_s),
+        s_tz_mm: 1e3 * seat_criteria::s_tz(r),
+        seat: seat_criteria::seat_value(a_1, a_s, fs),
+        vdv_seat: seat_criteria::vdv(a_1, fs),
+        vdv_floor: seat_criteria::vdv(a_s, fs),
+        a_rms_floor: seat_criteria::rms(a_s),
+        a_rms_seat: seat_criteria::rms(a_1),
+    }
+}
+
+/// Table 1 of the paper: simulated and measured TFE_z and s_tz [mm], per (kind, class, mass).
+pub fn paper(kind: &str, class: i32, mass: f64) -> Option<(f64, f64, f64, f64)> {
+    const T: [(&str, i32, [(f64, f64, f64, f64); 2]); 9] = [
+        (
+            "passive",
+            3,
+            [(0.891, 83.0, 0.953, 79.0), (0.783, 102.0, 0.852, 96.0)],
+        ),
+        (
+            "passive",
+            5,
+            [(0.547, 48.0, 0.585, 47.0), (0.472, 54.0, 0.496, 60.0)],
+        ),
+        (
+            "passive",
+            6,
+            [(0.576, 8.0, 0.579, 9.0), (0.432, 10.0, 0.447, 11.0)],
+        ),
+        (
+            "semi-active",
+            3,
+            [(0.787, 80.0, 0.795, 79.0), (0.659, 81.0, 0.693, 77.0)],
+        ),
+        (
+            "semi-active",
+            5,
+            [(0.498, 46.0, 0.492, 49.0), (0.406, 44.0, 0.401, 48.0)],
+        ),
+        (
+            "semi-active",
+            6,
+            [(0.505, 14.0, 0.555, 16.0), (0.399, 12.0, 0.406, 14.0)],
+        ),
+        (
+            "active",
+            3,
+            [(0.444, 77.0, 0.481, 81.0), (0.465, 80.0, 0.515, 85.0)],
+        ),
+        (
+            "active",
+            5,
+            [(0.332, 40.0, 0.329, 42.0), (0.381, 47.0, 0.349, 43.0)],
+        ),
+        (
+            "active",
+            6,
+            [(0.384, 12.0, 0.356, 14.0), (0.322, 15.0, 0.366, 16.0)],
+        ),
+    ];
+    let m = if mass == 55.0 {
+        0
+    } else if mass == 98.0 {
+        1
+    } else {
+        return None;
+    };
+    T.iter()
+        .find(|(k, c, _)| *k == kind && *c == class)
+        .map(|(_, _, v)| v[m])
+}
+
+/// One row of `results/table1.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    pub suspension: String,
+    pub input: String,
+    pub body_mass_kg: f64,
+    pub tfe: f64,
+    pub s_tz_mm: f64,
+    pub paper_sim_tfe: f64,
+    pub paper_sim_s_tz_mm: f64,
+    pub paper_meas_tfe: f64,
+    pub paper_meas_s_tz_mm: f64,
+    pub seat: f64,
+    pub vdv_seat: f64,
+}
+
+/// The 18 cases of Table 1, in the paper's order.
+pub fn table1_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    for kind in KINDS {
+        for class in [3, 5, 6] {
+            for body_mass in [55.0, 98.0] {
+                cases.push(Case {
+                    kind,
+                    class,
+                    body_mass,
+                });
+            }
+        }
+    }
+    cases
+}
+
+/// Runs `cases` on `threads` threads; `progress` is called after each case.
+pub fn run_parallel(
+    cases: &[Case],
+    s: &Settings,
+    threads: usize,
+    progress: &(dyn Fn(&Case) + Sync),
+) -> Result<Vec<Criteria>, String> {
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<Criteria, String>>>> = Mutex::new(vec![None; cases.len()]);
+    std::thread::scope(|scope| {
+        for _ in 0..threads.max(1).min(cases.len().max(1)) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(case) = cases.get(i) else { break };
+                let r = run_case(case, s).map(|(c, _)| c);
+                results.lock().expect("no thread panics holding the lock")[i] = Some(r);
+                progress(case);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("threads joined")
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| Err("case not run".into())))
+        .collect()
+}
+
+pub fn rows(cases: &[Case], results: &[Criteria]) -> Vec<Row> {
+    cases
+        .iter()
+        .zip(results)
+        .map(|(c, r)| {
+            let (ps, pss, pm, pms) = paper(c.kind, c.class, c.body_mass).unwrap_or((
+                f64::NAN,
+                f64::NAN,
+                f64::NAN,
+                f64::NAN,
+            ));
+            Row {
+                suspension: c.kind.to_owned(),
+                input: format!("EM{}", c.class),
+                body_mass_kg: c.body_mass,
+                tfe: r.tfe,
+                s_tz_mm: r.s_tz_mm,
+                paper_sim_tfe: ps,
+                paper_sim_s_tz_mm: pss,
+                paper_meas_tfe: pm,
+                paper_meas_s_tz_mm: pms,
+                seat: r.seat,
+                vdv_seat: r.vdv_seat,
+            }
+        })
+        .collect()
+}
+
+fn pct(x: f64, reference: f64) -> String {
+    format!("{:+.1} %", 100.0 * (x / reference - 1.0))
+}
+
+/// The table as Markdown, with the deviation from the paper's simulation.
+pub fn markdown(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "| suspension | input | mass [kg] | TFE_z | paper sim | dev | paper meas | s_tz [mm] | paper sim | dev | paper meas | SEAT | VDV seat |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.1} | {:.0} | {} | {:.0} | {:.3} | {:.2} |\n",
+            r.suspension,
+            r.input,
+            r.body_mass_kg,
+            r.tfe,
+            r.paper_sim_tfe,
+            pct(r.tfe, r.paper_sim_tfe),
+            r.paper_meas_tfe,
+            r.s_tz_mm,
+            r.paper_sim_s_tz_mm,
+            pct(r.s_tz_mm, r.paper_sim_s_tz_mm),
+            r.paper_meas_s_tz_mm,
+            r.seat,
+            r.vdv_seat
+        ));
+    }
+    s
+}
+
+/// Writes `table1.csv`, `table1.json` and `table1.md` into `dir`.
+pub fn write_table1(dir: &Path, rows: &[Row]) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let io = |p: &Path, e: &dyn std::fmt::Display| format!("{}: {e}", p.display());
+    let csv_path = dir.join("table1.csv");
+    let mut w = csv::Writer::from_path(&csv_path).map_err(|e| io(&csv_path, &e))?;
+    for r in rows {
+        w.serialize(r).map_err(|e| io(&csv_path, &e))?;
+    }
+    w.flush().map_err(|e| io(&csv_path, &e))?;
+    let json_path = dir.join("table1.json");
+    let json = serde_json::to_string_pretty(rows).map_err(|e| io(&json_path, &e))?;
+    std::fs::write(&json_path, json + "\n").map_err(|e| io(&json_path, &e))?;
+    let md_path = dir.join("table1.md");
+    std::fs::write(&md_path, markdown(rows)).map_err(|e| io(&md_path, &e))
+}

@@ -1,0 +1,134 @@
+//! The command-line tool end to end, on shortened runs (the same code path as the full ones).
+
+use std::process::Command;
+
+use integration_tests::{fmu_path, run_command, scratch_dir, seatsim};
+
+fn sim_args(duration: &str) -> Vec<String> {
+    let dir = fmu_path("SeatPlant")
+        .parent()
+        .unwrap()
+        .display()
+        .to_string();
+    ["--fmu-dir", &dir, "--duration", duration, "--settle", "2"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+#[test]
+fn table1_writes_csv_json_and_markdown_for_all_18_rows() {
+    let out = scratch_dir("table1");
+    let printed = run_command(
+        Command::new(seatsim())
+            .arg("table1")
+            .args(sim_args("12"))
+            .arg("--out")
+            .arg(&out),
+    );
+    assert!(printed.contains("| passive | EM3 | 55 |"), "{printed}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("table1.json")).unwrap()).unwrap();
+    let rows = json.as_array().unwrap();
+    assert_eq!(rows.len(), 18);
+    let keys = [
+        "suspension",
+        "input",
+        "body_mass_kg",
+        "tfe",
+        "s_tz_mm",
+        "paper_sim_tfe",
+        "paper_sim_s_tz_mm",
+        "paper_meas_tfe",
+        "paper_meas_s_tz_mm",
+    ];
+    for r in rows {
+        for k in keys {
+            assert!(r.get(k).is_some(), "row lacks {k}: {r}");
+        }
+        assert!(
+            r["tfe"].as_f64().unwrap() > 0.05 && r["tfe"].as_f64().unwrap() < 2.0,
+            "{r}"
+        );
+    }
+    let row = |s: &str, i: &str, m: f64| {
+        rows.iter()
+            .find(|r| {
+                r["suspension"] == s && r["input"] == i && r["body_mass_kg"].as_f64() == Some(m)
+            })
+            .unwrap_or_else(|| panic!("no row {s} {i} {m}"))
+    };
+    assert_eq!(
+        row("semi-active", "EM5", 98.0)["paper_sim_tfe"].as_f64(),
+        Some(0.406)
+    );
+    assert_eq!(
+        row("active", "EM6", 55.0)["paper_meas_s_tz_mm"].as_f64(),
+        Some(14.0)
+    );
+    let csv = std::fs::read_to_string(out.join("table1.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 19);
+    let md = std::fs::read_to_string(out.join("table1.md")).unwrap();
+    assert_eq!(md.lines().count(), 20);
+}
+
+#[test]
+fn iso7096_run_and_transmissibility_commands() {
+    let out = scratch_dir("cli");
+    let printed = run_command(
+        Command::new(seatsim())
+            .args([
+                "iso7096",
+                "--kind",
+                "semi-active",
+                "--class",
+                "6",
+                "--mass",
+                "98",
+            ])
+            .args(sim_args("10")),
+    );
+    for needle in ["TFE_z", "s_tz", "SEAT", "VDV"] {
+        assert!(printed.contains(needle), "{printed}");
+    }
+    let csv = out.join("run.csv");
+    run_command(
+        Command::new(seatsim())
+            .args([
+                "run",
+                "--kind",
+                "active",
+                "--set",
+                "control.K_a2=-3000",
+                "--out",
+            ])
+            .arg(&csv)
+            .args(sim_args("5")),
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("time,floor.a_s,seat.a_1,seat.r"));
+    assert_eq!(text.lines().count(), 5002);
+    run_command(
+        Command::new(seatsim())
+            .arg("transmissibility")
+            .arg("--out")
+            .arg(&out)
+            .args(sim_args("40")),
+    );
+    let tr = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
+    assert!(tr.lines().next().unwrap().contains("semi-active 98 kg"));
+    assert!(tr.lines().count() > 150);
+    // Errors say what to do.
+    let bad = Command::new(seatsim())
+        .args(["iso7096", "--kind", "rocket"])
+        .args(sim_args("5"))
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("one of passive, semi-active, active"));
+    let missing = Command::new(seatsim())
+        .args(["iso7096", "--fmu-dir", "/nonexistent"])
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("cargo xtask fmu"));
+}
