@@ -115,9 +115,12 @@ pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
     }
 }
 
-/// Table 1 of the paper: simulated and measured TFE_z and s_tz [mm], per (kind, class, mass).
-pub fn paper(kind: &str, class: i32, mass: f64) -> Option<(f64, f64, f64, f64)> {
-    const T: [(&str, i32, [(f64, f64, f64, f64); 2]); 9] = [
+/// One row of the paper's Table 1: simulated TFE_z, s_tz [mm], measured TFE_z, s_tz [mm].
+pub type PaperRow = (f64, f64, f64, f64);
+
+/// Table 1 of the paper, per (kind, class, mass).
+pub fn paper(kind: &str, class: i32, mass: f64) -> Option<PaperRow> {
+    const T: [(&str, i32, [PaperRow; 2]); 9] = [
         (
             "passive",
             3,
