@@ -7,6 +7,7 @@
 //! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
 //! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`.
 
+mod calibrate;
 mod experiments;
 
 use std::io::Write;
@@ -139,6 +140,21 @@ enum Command {
         mass: f64,
         /// Output CSV.
         #[arg(long, default_value = "results/run.csv")]
+        out: PathBuf,
+    },
+    /// Identify each seat kind's free parameters from the paper's simulated Table 1 values and
+    /// write calibration/<kind>.json (then `cargo xtask fmu` puts them into the .ssp files).
+    Calibrate {
+        #[command(flatten)]
+        sim: Sim,
+        /// Seat kinds to calibrate (default: all three).
+        #[arg(long)]
+        kind: Vec<String>,
+        /// Largest number of cost evaluations (6 runs each) per kind.
+        #[arg(long, default_value_t = 80)]
+        evaluations: usize,
+        /// Output directory.
+        #[arg(long, default_value = "calibration")]
         out: PathBuf,
     },
     /// Seat/floor acceleration transmissibility (Fig. 8): EM5, 55 and 98 kg, the three seats.
@@ -375,6 +391,36 @@ fn main() -> ExitCode {
             out,
         } => run(&sim, &kind, class, mass, &out),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out),
+        Command::Calibrate {
+            sim,
+            kind,
+            evaluations,
+            out,
+        } => (|| {
+            let kinds: Vec<&'static str> = if kind.is_empty() {
+                KINDS.to_vec()
+            } else {
+                kind.iter()
+                    .map(|k| kind_name(k))
+                    .collect::<Result<_, _>>()?
+            };
+            let settings = sim.settings()?;
+            for k in kinds {
+                eprintln!("calibrating the {k} seat ({} free parameters, at most {evaluations} evaluations)", calibrate::free_parameters(k).len());
+                let f = calibrate::calibrate(k, &settings, sim.threads(), evaluations, &out)?;
+                println!(
+                    "{k}: cost {:.5} after {} evaluations",
+                    f.cost, f.evaluations
+                );
+                for p in &f.parameters {
+                    println!(
+                        "  {:<6} = {:.5e} {} (bounds {} .. {}, default {})",
+                        p.name, p.value, p.unit, p.lower, p.upper, p.default
+                    );
+                }
+            }
+            Ok(())
+        })(),
         Command::Excitation {
             class,
             seed,

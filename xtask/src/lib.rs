@@ -178,11 +178,83 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
 /// The seat systems, `ssp/<name>.ssd`, packaged as `<out_dir>/<name>.ssp`.
 pub const SYSTEMS: &[&str] = &["passive", "semi-active", "active"];
 
-/// Zips `ssp/<name>.ssd` as `SystemStructure.ssd` with the FMUs it names under `resources/`.
+/// Sets `component.variable = value` in the component's inline parameter binding of `ssd`,
+/// replacing a binding of that name or adding one.
+pub fn bind_parameter(
+    ssd: &str,
+    component: &str,
+    variable: &str,
+    value: f64,
+) -> Result<String, String> {
+    let start = ssd
+        .find(&format!("<ssd:Component name=\"{component}\""))
+        .ok_or_else(|| format!("no component {component}"))?;
+    let end = start
+        + ssd[start..]
+            .find("</ssd:Component>")
+            .ok_or("unterminated component")?;
+    let block = &ssd[start..end];
+    let line =
+        format!("<ssv:Parameter name=\"{variable}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>");
+    let open = format!("<ssv:Parameter name=\"{variable}\">");
+    let new_block = if let Some(i) = block.find(&open) {
+        let j = i
+            + block[i..]
+                .find("</ssv:Parameter>")
+                .ok_or("unterminated parameter")?
+            + "</ssv:Parameter>".len();
+        format!("{}{line}{}", &block[..i], &block[j..])
+    } else {
+        let i = block
+            .find("</ssv:Parameters>")
+            .ok_or_else(|| format!("component {component} has no parameter binding"))?;
+        format!("{}  {line}\n                {}", &block[..i], &block[i..])
+    };
+    Ok(format!("{}{new_block}{}", &ssd[..start], &ssd[end..]))
+}
+
+/// The SSD of a seat system with the calibrated parameters of `calibration/<name>.json`, if
+/// that file exists, written into its parameter bindings.
+pub fn calibrated_ssd(name: &str) -> Result<String, String> {
+    let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
+    let mut ssd =
+        std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    let cal_path = workspace_root()
+        .join("calibration")
+        .join(format!("{name}.json"));
+    let Ok(text) = std::fs::read_to_string(&cal_path) else {
+        return Ok(ssd);
+    };
+    let cal: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", cal_path.display()))?;
+    let bad = |what: &str| format!("{}: {what}", cal_path.display());
+    for p in cal["parameters"]
+        .as_array()
+        .ok_or_else(|| bad("no parameters"))?
+    {
+        let value = p["value"]
+            .as_f64()
+            .ok_or_else(|| bad("a parameter has no value"))?;
+        for target in p["sets"]
+            .as_array()
+            .ok_or_else(|| bad("a parameter sets nothing"))?
+        {
+            let path = target[0].as_str().ok_or_else(|| bad("bad target"))?;
+            let factor = target[1].as_f64().ok_or_else(|| bad("bad factor"))?;
+            let (component, variable) = path
+                .split_once('.')
+                .ok_or_else(|| bad("target is not component.variable"))?;
+            ssd = bind_parameter(&ssd, component, variable, value * factor).map_err(|e| bad(&e))?;
+        }
+    }
+    Ok(ssd)
+}
+
+/// Zips `ssp/<name>.ssd` (with its calibration) as `SystemStructure.ssd` with the FMUs it names
+/// under `resources/`.
 pub fn package_system(out_dir: &Path, name: &str) -> Result<PathBuf, String> {
     let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
-    let ssd =
-        std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    let ssd = calibrated_ssd(name)?;
     let path = out_dir.join(format!("{name}.ssp"));
     let tmp = out_dir.join(format!(".{name}.ssp.{}", std::process::id()));
     let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
@@ -237,4 +309,27 @@ pub fn update_descriptions(build_dir: &Path) -> Result<Vec<PathBuf>, String> {
         written.push(path);
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_calibrated_value_replaces_or_extends_a_binding() {
+        let ssd =
+            std::fs::read_to_string(workspace_root().join("ssp").join("semi-active.ssd")).unwrap();
+        let replaced = bind_parameter(&ssd, "control", "K_a2", -1234.5).unwrap();
+        assert!(replaced.contains(
+            "<ssv:Parameter name=\"K_a2\"><ssv:Real value=\"-1234.5\"/></ssv:Parameter>"
+        ));
+        assert_eq!(replaced.matches("name=\"K_a2\"").count(), 1);
+        let added = bind_parameter(&replaced, "seat", "F_c", 55.0).unwrap();
+        let seat = &added[added.find("<ssd:Component name=\"seat\"").unwrap()..];
+        let seat = &seat[..seat.find("</ssd:Component>").unwrap()];
+        assert!(
+            seat.contains("<ssv:Parameter name=\"F_c\"><ssv:Real value=\"55\"/></ssv:Parameter>")
+        );
+        assert!(bind_parameter(&ssd, "nobody", "x", 1.0).is_err());
+    }
 }
