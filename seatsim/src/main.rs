@@ -9,6 +9,7 @@
 
 mod calibrate;
 mod experiments;
+mod plot;
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -157,6 +158,13 @@ enum Command {
         #[arg(long, default_value = "calibration")]
         out: PathBuf,
     },
+    /// Table 1, the transmissibility plots and results/report.md with a reading of them.
+    Report {
+        #[command(flatten)]
+        sim: Sim,
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+    },
     /// Seat/floor acceleration transmissibility (Fig. 8): EM5, 55 and 98 kg, the three seats.
     Transmissibility {
         #[command(flatten)]
@@ -245,7 +253,7 @@ fn progress_bar(n: usize) -> indicatif::ProgressBar {
     bar
 }
 
-fn table1(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
+fn table1(sim: &Sim, out: &std::path::Path) -> Result<Vec<experiments::Row>, String> {
     let settings = sim.settings()?;
     let cases = experiments::table1_cases();
     let bar = progress_bar(cases.len());
@@ -266,7 +274,8 @@ fn table1(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
         sim.threads(),
         out.display()
     );
-    Ok(())
+    println!("{}", experiments::agreement(&rows));
+    Ok(rows)
 }
 
 fn iso7096(sim: &Sim, kind: &str, class: i32, mass: f64) -> Result<(), String> {
@@ -316,7 +325,7 @@ fn run(sim: &Sim, kind: &str, class: i32, mass: f64, out: &std::path::Path) -> R
     Ok(())
 }
 
-fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
+fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<(String, f64, f64)>, String> {
     let settings = sim.settings()?;
     let mut curves: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
     let cases: Vec<Case> = [55.0, 98.0]
@@ -340,8 +349,8 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
             .unwrap_or(0);
         let x = &rec.column("floor.a_s").expect("recorded")[i0..];
         let y = &rec.column("seat.a_1").expect("recorded")[i0..];
-        // 0.1 Hz resolution.
-        let n = ((1.0 / settings.step) / 0.1).round() as usize;
+        // 0.2 Hz resolution: about 70 averages in 180 s.
+        let n = ((1.0 / settings.step) / 0.2).round() as usize;
         let (f, h) = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
         curves.push((format!("{} {} kg", case.kind, case.body_mass), f, h));
         bar.inc(1);
@@ -361,6 +370,21 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
         }
     }
     w.flush().map_err(|e| e.to_string())?;
+    for mass in ["55", "98"] {
+        let png = out.join(format!("transmissibility_{mass}kg.png"));
+        let mine: Vec<plot::Curve> = curves
+            .iter()
+            .filter(|c| c.0.contains(&format!(" {mass} kg")))
+            .cloned()
+            .collect();
+        plot::transmissibility_png(
+            &png,
+            &format!("Transmissibility, EM5, {mass} kg operator"),
+            &mine,
+        )?;
+        eprintln!("wrote {}", png.display());
+    }
+    let mut peaks = Vec::new();
     for (name, f, h) in &curves {
         let (fp, hp) = f
             .iter()
@@ -368,15 +392,16 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<(), String> {
             .filter(|(f, _)| (0.5..=20.0).contains(*f))
             .fold((0.0, 0.0), |b, (f, h)| if *h > b.1 { (*f, *h) } else { b });
         println!("{name:>22}: peak {hp:.2} at {fp:.1} Hz");
+        peaks.push((name.clone(), fp, hp));
     }
     eprintln!("wrote {}", path.display());
-    Ok(())
+    Ok(peaks)
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Table1 { sim, out } => table1(&sim, &out),
+        Command::Table1 { sim, out } => table1(&sim, &out).map(|_| ()),
         Command::Iso7096 {
             sim,
             kind,
@@ -390,7 +415,15 @@ fn main() -> ExitCode {
             mass,
             out,
         } => run(&sim, &kind, class, mass, &out),
-        Command::Transmissibility { sim, out } => transmissibility(&sim, &out),
+        Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
+        Command::Report { sim, out } => table1(&sim, &out).and_then(|rows| {
+            let peaks = transmissibility(&sim, &out)?;
+            let path = out.join("report.md");
+            std::fs::write(&path, experiments::report(&rows, &peaks, &sim.settings()?))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            eprintln!("wrote {}", path.display());
+            Ok(())
+        }),
         Command::Calibrate {
             sim,
             kind,
