@@ -10,6 +10,8 @@ and s_tz; --out writes CSV.
 """
 import argparse
 import os
+import xml.etree.ElementTree as ET
+import zipfile
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -23,10 +25,25 @@ def load(path, name):
     return fmu, {v.name: v.valueReference for v in md.modelVariables}
 
 
+def ssp_bindings(path):
+    """(component, parameter, value) of the inline parameter bindings of an SSP 1.0 file."""
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    for comp in root.iter("{%s}Component" % ns["ssd"]):
+        for p in comp.iter("{%s}Parameter" % ns["ssv"]):
+            for kind, cast in (("Real", float), ("Integer", int)):
+                v = p.find("ssv:" + kind, ns)
+                if v is not None:
+                    yield comp.get("name"), p.get("name"), cast(v.get("value"))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--fmu-dir", default="target/fmu")
     p.add_argument("--kind", default="passive", choices=["passive", "semi-active", "active"])
+    p.add_argument("--ssp", help="apply the parameter bindings of this .ssp (e.g. target/fmu/semi-active.ssp)")
     p.add_argument("--set", action="append", default=[], metavar="FMU.NAME=VALUE",
                    help="a Real parameter, e.g. control.K_a2=-800 (repeatable)")
     p.add_argument("--class", dest="cls", type=int, default=5, help="EM1..EM9 as 1..9")
@@ -53,6 +70,11 @@ def main():
     floor.setInteger([fv["spectralClass"], fv["seed"]], [a.cls, a.seed])
     seat.setInteger([sv["suspension"]], [{"passive": 1, "semi-active": 2, "active": 3}[a.kind]])
     seat.setReal([sv["bodyMass"]], [a.mass])
+    if a.ssp:
+        for comp, name, value in ssp_bindings(a.ssp):
+            if comp in fmus and name not in ("spectralClass", "seed", "suspension", "bodyMass"):
+                fmu, vr = fmus[comp]
+                (fmu.setInteger if isinstance(value, int) else fmu.setReal)([vr[name]], [value])
     for item in a.set:
         target, value = item.split("=")
         comp, var = target.split(".")

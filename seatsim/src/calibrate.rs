@@ -100,9 +100,9 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 name: "K_a1",
                 unit: "N/m",
                 lower: -20000.0,
-                upper: 0.0,
+                upper: -2000.0,
                 start: -10000.0,
-                meaning: "controller gain on the relative displacement",
+                meaning: "controller gain on the relative displacement (at least 2000 N/m: the active spring must hold the ride height)",
                 targets: &[("control.K_a1", 1.0)],
             },
             FreeParameter {

@@ -112,7 +112,9 @@ fn fmpy_runs_the_semi_active_closed_loop_like_the_rust_master() {
                 "30",
                 "--out",
             ])
-            .arg(&out),
+            .arg(&out)
+            .arg("--ssp")
+            .arg(xtask::default_out_dir().join("semi-active.ssp")),
     );
     let mut reader = csv::Reader::from_path(&out).unwrap();
     let rows: Vec<Vec<f64>> = reader
@@ -134,12 +136,12 @@ fn gauss_seidel_stepping_converges_to_the_jacobi_result() {
     fmu_path("SeatPlant");
     // Under Gauss-Seidel the plant holds the floor at t + h over [t, t + h] (first order,
     // derivatives unused); Jacobi passes the floor's derivatives. Both converge together.
+    // The FMUs' default parameters: this is about the stepping, not the calibration.
     let run = |stepping: fmi_master::Stepping, h: f64| {
-        let mut ssp = SspSystem::open(xtask::default_out_dir().join("semi-active.ssp")).unwrap();
-        ssp.system.stepping = stepping;
+        let mut sys = integration_tests::seat_system("semi-active", 75.0, 5, 1);
+        sys.stepping = stepping;
         criteria(
-            &ssp.system
-                .run(0.0, 20.0, h, &["floor.a_s", "seat.a_1", "seat.r"])
+            &sys.run(0.0, 20.0, h, &["floor.a_s", "seat.a_1", "seat.r"])
                 .unwrap(),
         )
         .0

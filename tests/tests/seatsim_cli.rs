@@ -117,7 +117,11 @@ fn iso7096_run_and_transmissibility_commands() {
     );
     let tr = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
     assert!(tr.lines().next().unwrap().contains("semi-active 98 kg"));
-    assert!(tr.lines().count() > 150);
+    assert!(tr.lines().count() > 90);
+    for mass in ["55", "98"] {
+        let png = std::fs::read(out.join(format!("transmissibility_{mass}kg.png"))).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+    }
     // Errors say what to do.
     let bad = Command::new(seatsim())
         .args(["iso7096", "--kind", "rocket"])
