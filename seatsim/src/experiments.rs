@@ -24,6 +24,8 @@ pub struct Settings {
     pub seed: i32,
     /// Extra parameter values, `(component, variable, value)`, after the SSP bindings.
     pub overrides: Vec<(String, String, Value)>,
+    /// An SSP file to run instead of `<fmu_dir>/<kind>.ssp` (components `floor` and `seat`).
+    pub system: Option<PathBuf>,
 }
 
 impl Settings {
@@ -35,6 +37,7 @@ impl Settings {
             step: 1e-3,
             seed: 1,
             overrides: Vec::new(),
+            system: None,
         }
     }
 }
@@ -65,7 +68,10 @@ pub fn ssp_path(fmu_dir: &Path, kind: &str) -> PathBuf {
 
 /// Runs one case and returns its criteria and the recording (floor.a_s, seat.a_1, seat.r).
 pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), String> {
-    let path = ssp_path(&s.fmu_dir, case.kind);
+    let path = s
+        .system
+        .clone()
+        .unwrap_or_else(|| ssp_path(&s.fmu_dir, case.kind));
     let mut ssp = SspSystem::open(&path).map_err(|e| {
         format!("{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)")
     })?;

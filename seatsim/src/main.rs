@@ -142,6 +142,9 @@ enum Command {
         /// Output CSV.
         #[arg(long, default_value = "results/run.csv")]
         out: PathBuf,
+        /// An SSP file to run instead of <fmu-dir>/<kind>.ssp (with components floor and seat).
+        #[arg(long)]
+        system: Option<PathBuf>,
     },
     /// Identify each seat kind's free parameters from the paper's simulated Table 1 values and
     /// write calibration/<kind>.json (then `cargo xtask fmu` puts them into the .ssp files).
@@ -304,13 +307,22 @@ fn iso7096(sim: &Sim, kind: &str, class: i32, mass: f64) -> Result<(), String> {
     Ok(())
 }
 
-fn run(sim: &Sim, kind: &str, class: i32, mass: f64, out: &std::path::Path) -> Result<(), String> {
+fn run(
+    sim: &Sim,
+    kind: &str,
+    class: i32,
+    mass: f64,
+    out: &std::path::Path,
+    system: Option<PathBuf>,
+) -> Result<(), String> {
     let case = Case {
         kind: kind_name(kind)?,
         class,
         body_mass: mass,
     };
-    let (c, rec) = experiments::run_case(&case, &sim.settings()?)?;
+    let mut settings = sim.settings()?;
+    settings.system = system;
+    let (c, rec) = experiments::run_case(&case, &settings)?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
@@ -414,7 +426,8 @@ fn main() -> ExitCode {
             class,
             mass,
             out,
-        } => run(&sim, &kind, class, mass, &out),
+            system,
+        } => run(&sim, &kind, class, mass, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
         Command::Report { sim, out } => table1(&sim, &out).and_then(|rows| {
             let peaks = transmissibility(&sim, &out)?;

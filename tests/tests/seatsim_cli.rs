@@ -100,8 +100,10 @@ fn iso7096_run_and_transmissibility_commands() {
                 "active",
                 "--set",
                 "control.K_a2=-3000",
-                "--out",
+                "--system",
             ])
+            .arg(xtask::default_out_dir().join("active.ssp"))
+            .arg("--out")
             .arg(&csv)
             .args(sim_args("5")),
     );
