@@ -200,6 +200,8 @@ pub struct LogMessage {
 #[derive(Default)]
 struct LogSink {
     messages: Mutex<Vec<LogMessage>>,
+    /// The number of messages, read on every call without taking the lock.
+    count: std::sync::atomic::AtomicUsize,
 }
 
 /// # Safety
@@ -238,6 +240,8 @@ unsafe extern "C" fn fmi_master_log(
             let sink = unsafe { &*(env as *const LogSink) };
             if let Ok(mut v) = sink.messages.lock() {
                 v.push(m);
+                sink.count
+                    .store(v.len(), std::sync::atomic::Ordering::Release);
             }
         }
     });
@@ -368,7 +372,7 @@ impl Instance {
     }
 
     fn message_count(&self) -> usize {
-        self.sink.messages.lock().map(|m| m.len()).unwrap_or(0)
+        self.sink.count.load(std::sync::atomic::Ordering::Acquire)
     }
 
     /// Turns a status into a Result, with the messages logged since `mark`.

@@ -12,6 +12,10 @@ fn step_cost(id: &str, inputs: &[&str]) -> f64 {
     let mut inst: Instance = instance(&fmu, "bench");
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
+    if id == "ActiveController" {
+        inst.set_by_name("p_as", &fmi_master::Value::Real(2.8e5))
+            .unwrap();
+    }
     inst.exit_initialization_mode().unwrap();
     let vrs: Vec<u32> = inputs
         .iter()
