@@ -51,6 +51,47 @@ impl PdPredictor {
     }
 }
 
+/// When a controller samples: at every communication point (`period` 0) or every `period`
+/// seconds. A sample taken at t (and retaken while the inputs at t change) becomes final when
+/// the step from t begins.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Sampler<T> {
+    period: f64,
+    next: f64,
+    pending: Option<(f64, T)>,
+}
+
+impl<T: Copy> Sampler<T> {
+    pub fn new(period: f64) -> Self {
+        Sampler {
+            period,
+            next: f64::NEG_INFINITY,
+            pending: None,
+        }
+    }
+
+    /// Is a sample due at `t`? Between samples the outputs are held.
+    pub fn due(&self, t: f64) -> bool {
+        self.period == 0.0 || t >= self.next - 1e-9 * self.period.max(1.0)
+    }
+
+    pub fn take(&mut self, t: f64, value: T) {
+        self.pending = Some((t, value));
+    }
+
+    /// The step from `t` begins: returns the sample taken at `t`, now final.
+    pub fn commit(&mut self, t: f64) -> Option<(f64, T)> {
+        let (ts, value) = self.pending.take()?;
+        if (ts - t).abs() > 1e-9 * t.abs().max(1.0) {
+            return None;
+        }
+        if self.period > 0.0 {
+            self.next = ts + self.period;
+        }
+        Some((ts, value))
+    }
+}
+
 /// Semi-active law: the MR current that makes the damper give F_az where it can (eq. 12-13).
 /// Returns (F_az, i_ref).
 pub fn semi_active(

@@ -7,7 +7,7 @@
 //! and are part of the FMU state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
-use seat_physics::control::{active, Gains, PdPredictor};
+use seat_physics::control::{active, Gains, PdPredictor, Sampler};
 use seat_physics::{Pneumatics, SpringGeometry};
 use serde::{Deserialize, Serialize};
 
@@ -79,11 +79,9 @@ pub struct ActiveController {
     gains: Gains,
     p_as0: f64,
     k_p: f64,
-    sample_time: f64,
+    sampler: Sampler<(f64, f64)>,
     pd_i: PdPredictor,
     pd_e: PdPredictor,
-    pending: Option<(f64, f64, f64)>,
-    next_sample: f64,
 }
 
 impl ActiveController {
@@ -114,11 +112,9 @@ impl ActiveController {
             },
             p_as0: store.real(v::p_as0),
             k_p: store.real(v::K_p),
-            sample_time: store.real(v::sampleTime),
+            sampler: Sampler::new(store.real(v::sampleTime)),
             pd_i: PdPredictor::default(),
             pd_e: PdPredictor::default(),
-            pending: None,
-            next_sample: f64::NEG_INFINITY,
         }
     }
 }
@@ -175,9 +171,7 @@ impl Model for ActiveController {
     }
 
     fn calculate(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
-        let due =
-            self.sample_time == 0.0 || t >= self.next_sample - 1e-9 * self.sample_time.max(1.0);
-        if !due {
+        if !self.sampler.due(t) {
             return Ok(());
         }
         let (f_az, a_i, a_e) = active(
@@ -206,19 +200,14 @@ impl Model for ActiveController {
         store.set_real(v::A_E, a_e);
         store.set_real(v::u_I, u_i);
         store.set_real(v::u_E, u_e);
-        self.pending = Some((t, a_i, a_e));
+        self.sampler.take(t, (a_i, a_e));
         Ok(())
     }
 
     fn do_step(&mut self, _store: &mut Store, t: f64, _h: f64) -> Result<(), ModelError> {
-        if let Some((ts, a_i, a_e)) = self.pending.take() {
-            if (ts - t).abs() <= 1e-9 * t.abs().max(1.0) {
-                self.pd_i.commit(ts, a_i);
-                self.pd_e.commit(ts, a_e);
-                if self.sample_time > 0.0 {
-                    self.next_sample = ts + self.sample_time;
-                }
-            }
+        if let Some((ts, (a_i, a_e))) = self.sampler.commit(t) {
+            self.pd_i.commit(ts, a_i);
+            self.pd_e.commit(ts, a_e);
         }
         Ok(())
     }

@@ -6,7 +6,7 @@
 //! and is part of the FMU state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
-use seat_physics::control::{semi_active, Gains, PdPredictor};
+use seat_physics::control::{semi_active, Gains, PdPredictor, Sampler};
 use seat_physics::MrDamper;
 use serde::{Deserialize, Serialize};
 
@@ -63,11 +63,8 @@ pub struct SemiActiveController {
     mr: MrDamper,
     delta_d: f64,
     gains: Gains,
-    sample_time: f64,
+    sampler: Sampler<f64>,
     pd: PdPredictor,
-    /// The sample taken at the current time, committed when the step from it is taken.
-    pending: Option<(f64, f64)>,
-    next_sample: f64,
 }
 
 impl SemiActiveController {
@@ -90,10 +87,8 @@ impl SemiActiveController {
                 k_a1: store.real(v::K_a1),
                 k_a2: store.real(v::K_a2),
             },
-            sample_time: store.real(v::sampleTime),
+            sampler: Sampler::new(store.real(v::sampleTime)),
             pd: PdPredictor::default(),
-            pending: None,
-            next_sample: f64::NEG_INFINITY,
         }
     }
 }
@@ -131,9 +126,7 @@ impl Model for SemiActiveController {
     }
 
     fn calculate(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
-        let due =
-            self.sample_time == 0.0 || t >= self.next_sample - 1e-9 * self.sample_time.max(1.0);
-        if !due {
+        if !self.sampler.due(t) {
             return Ok(());
         }
         let (f_az, i_ref) = semi_active(
@@ -151,18 +144,13 @@ impl Model for SemiActiveController {
         store.set_real(v::F_az, f_az);
         store.set_real(v::i_mr_ref, i_ref);
         store.set_real(v::u_mr, u);
-        self.pending = Some((t, i_ref));
+        self.sampler.take(t, i_ref);
         Ok(())
     }
 
     fn do_step(&mut self, _store: &mut Store, t: f64, _h: f64) -> Result<(), ModelError> {
-        if let Some((ts, i)) = self.pending.take() {
-            if (ts - t).abs() <= 1e-9 * t.abs().max(1.0) {
-                self.pd.commit(ts, i);
-                if self.sample_time > 0.0 {
-                    self.next_sample = ts + self.sample_time;
-                }
-            }
+        if let Some((ts, i)) = self.sampler.commit(t) {
+            self.pd.commit(ts, i);
         }
         Ok(())
     }
