@@ -94,6 +94,15 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 meaning: "linkage friction",
                 targets: &[("seat.F_c", 1.0)],
             },
+            FreeParameter {
+                name: "l_s0",
+                unit: "m",
+                lower: 0.06,
+                upper: 0.3,
+                start: 0.115,
+                meaning: "air spring length at ride height (its stiffness: the natural frequency)",
+                targets: &[("seat.l_s0", 1.0)],
+            },
         ],
         "active" => vec![
             FreeParameter {
