@@ -158,3 +158,28 @@ fn gauss_seidel_stepping_converges_to_the_jacobi_result() {
     // floor's timing, so Jacobi with derivatives is the default.
     assert!(fine < coarse && fine < 0.06, "{coarse} then {fine}");
 }
+
+#[test]
+fn halving_the_communication_step_changes_tfe_by_under_one_percent() {
+    // The SSP files fix the controllers' sample period at 1 ms, so a finer communication step
+    // refines only the coupling; the semi-active seat on EM6 was the most sensitive row.
+    fmu_path("SeatPlant");
+    let run = |h: f64| {
+        let mut ssp = SspSystem::open(xtask::default_out_dir().join("semi-active.ssp")).unwrap();
+        ssp.system
+            .parameter("floor", "spectralClass", Value::Integer(6))
+            .unwrap();
+        ssp.system
+            .parameter("seat", "bodyMass", Value::Real(98.0))
+            .unwrap();
+        criteria(
+            &ssp.system
+                .run(0.0, 40.0, h, &["floor.a_s", "seat.a_1", "seat.r"])
+                .unwrap(),
+        )
+        .0
+    };
+    let (coarse, fine) = (run(1e-3), run(5e-4));
+    println!("semi-active, EM6, 98 kg, 40 s: TFE_z {coarse:.5} at 1 ms, {fine:.5} at 0.5 ms");
+    assert!((fine / coarse - 1.0).abs() < 0.01, "{coarse} vs {fine}");
+}
