@@ -421,6 +421,16 @@ impl Store {
         self.values[vr.index()] = Value::Real(x);
     }
 
+    /// The Real named `name` in `table` (for reading parameter sets by their FMU names at
+    /// initialization; a name the table lacks is a programming error).
+    pub fn real_by_name(&self, table: &[Variable], name: &str) -> f64 {
+        let v = table
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable named {name}"));
+        self.real(v.vr)
+    }
+
     pub fn integer(&self, vr: Vr) -> i32 {
         match self.values[vr.index()] {
             Value::Integer(x) => x,

@@ -36,6 +36,23 @@ impl MrDamper {
         v_eps: 0.005,
     };
 
+    /// The damper from parameters under their FMU names (`a1_mr` ... `b0_mr`, `i_max`, `k_mr`,
+    /// `t_mr`, `u_mr_max`, `v_eps`), as the plant and the controller both declare them.
+    pub fn from_parameters(p: impl Fn(&str) -> f64) -> MrDamper {
+        MrDamper {
+            a1: p("a1_mr"),
+            a0: p("a0_mr"),
+            b2: p("b2_mr"),
+            b1: p("b1_mr"),
+            b0: p("b0_mr"),
+            i_max: p("i_max"),
+            k_mr: p("k_mr"),
+            t_mr: p("t_mr"),
+            u_max: p("u_mr_max"),
+            v_eps: p("v_eps"),
+        }
+    }
+
     /// Element force, eq. 9 with sgn as tanh: F_d = -(d_mr l_d' + f_mr tanh(l_d'/v_eps)).
     pub fn force(&self, i: f64, l_dot: f64) -> f64 {
         -self.resistance(i, l_dot)

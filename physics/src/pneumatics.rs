@@ -37,6 +37,25 @@ impl Pneumatics {
         t_e: 0.01,
     };
 
+    /// The valves and air from parameters under their FMU names (`R`, `T_0`, `kappa`, `p_s`,
+    /// `p_0`, `A_max`, `u_max`, `k_I`, `k_E`, `t_I`, `t_E`), as the plant and the controller
+    /// both declare them.
+    pub fn from_parameters(p: impl Fn(&str) -> f64) -> Pneumatics {
+        Pneumatics {
+            r_gas: p("R"),
+            t0: p("T_0"),
+            kappa: p("kappa"),
+            p_s: p("p_s"),
+            p_0: p("p_0"),
+            a_max: p("A_max"),
+            u_max: p("u_max"),
+            k_i: p("k_I"),
+            k_e: p("k_E"),
+            t_i: p("t_I"),
+            t_e: p("t_E"),
+        }
+    }
+
     /// Critical pressure ratio b = (2/(kappa+1))^(kappa/(kappa-1)).
     pub fn critical_ratio(&self) -> f64 {
         (2.0 / (self.kappa + 1.0)).powf(self.kappa / (self.kappa - 1.0))

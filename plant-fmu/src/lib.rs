@@ -262,31 +262,9 @@ fn read_plant(store: &Store) -> Plant {
         k_es: store.real(v::k_es),
         d_es: store.real(v::d_es),
     };
-    let mr = MrDamper {
-        a1: store.real(v::a1_mr),
-        a0: store.real(v::a0_mr),
-        b2: store.real(v::b2_mr),
-        b1: store.real(v::b1_mr),
-        b0: store.real(v::b0_mr),
-        i_max: store.real(v::i_max),
-        k_mr: store.real(v::k_mr),
-        t_mr: store.real(v::t_mr),
-        u_max: store.real(v::u_mr_max),
-        v_eps: store.real(v::v_eps),
-    };
-    let pn = Pneumatics {
-        r_gas: store.real(v::R),
-        t0: store.real(v::T_0),
-        kappa: store.real(v::kappa),
-        p_s: store.real(v::p_s),
-        p_0: store.real(v::p_0),
-        a_max: store.real(v::A_max),
-        u_max: store.real(v::u_max),
-        k_i: store.real(v::k_I),
-        k_e: store.real(v::k_E),
-        t_i: store.real(v::t_I),
-        t_e: store.real(v::t_E),
-    };
+    let named = |name: &str| store.real_by_name(v::VARIABLES, name);
+    let mr = MrDamper::from_parameters(named);
+    let pn = Pneumatics::from_parameters(named);
     let kind = Kind::from_code(store.integer(v::suspension)).unwrap_or(Kind::Passive);
     Plant::new(
         susp,

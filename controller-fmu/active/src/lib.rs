@@ -87,19 +87,7 @@ pub struct ActiveController {
 impl ActiveController {
     fn read(store: &Store) -> Self {
         ActiveController {
-            pn: Pneumatics {
-                r_gas: store.real(v::R),
-                t0: store.real(v::T_0),
-                kappa: store.real(v::kappa),
-                p_s: store.real(v::p_s),
-                p_0: store.real(v::p_0),
-                a_max: store.real(v::A_max),
-                u_max: store.real(v::u_max),
-                k_i: store.real(v::k_I),
-                k_e: store.real(v::k_E),
-                t_i: store.real(v::t_I),
-                t_e: store.real(v::t_E),
-            },
+            pn: Pneumatics::from_parameters(|name| store.real_by_name(v::VARIABLES, name)),
             geom: SpringGeometry {
                 a_ef: store.real(v::A_ef),
                 delta_s: store.real(v::delta_s),

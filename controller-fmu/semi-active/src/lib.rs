@@ -70,18 +70,7 @@ pub struct SemiActiveController {
 impl SemiActiveController {
     fn read(store: &Store) -> Self {
         SemiActiveController {
-            mr: MrDamper {
-                a1: store.real(v::a1_mr),
-                a0: store.real(v::a0_mr),
-                b2: store.real(v::b2_mr),
-                b1: store.real(v::b1_mr),
-                b0: store.real(v::b0_mr),
-                i_max: store.real(v::i_max),
-                k_mr: store.real(v::k_mr),
-                t_mr: store.real(v::t_mr),
-                u_max: store.real(v::u_mr_max),
-                v_eps: store.real(v::v_eps),
-            },
+            mr: MrDamper::from_parameters(|name| store.real_by_name(v::VARIABLES, name)),
             delta_d: store.real(v::delta_d),
             gains: Gains {
                 k_a1: store.real(v::K_a1),
