@@ -86,6 +86,15 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 targets: &[("seat.a0_mr", 1.0), ("control.a0_mr", 1.0)],
             },
             FreeParameter {
+                name: "b0_mr",
+                unit: "N",
+                lower: 0.0,
+                upper: 60.0,
+                start: 10.0,
+                meaning: "MR yield force at zero current (plant and controller model)",
+                targets: &[("seat.b0_mr", 1.0), ("control.b0_mr", 1.0)],
+            },
+            FreeParameter {
                 name: "F_c",
                 unit: "N",
                 lower: 0.0,
@@ -197,28 +206,56 @@ pub struct CalibrationFile {
     pub parameters: Vec<CalibratedParameter>,
 }
 
-/// Cost: over the kind's six rows, (TFE / TFE_paper - 1)^2 + 0.25 (s_tz / s_tz_paper - 1)^2,
-/// against the paper's simulated values.
-pub const OBJECTIVE: &str = "sum over EM3, EM5, EM6 x 55, 98 kg of (TFE_z/TFE_z,paper,sim - 1)^2 + 0.25 (s_tz/s_tz,paper,sim - 1)^2";
+/// What the search minimizes, over the kind's six rows against the paper's simulated values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Objective {
+    /// Relative least squares, s_tz at a quarter weight.
+    LeastSquares,
+    /// The targets as a smooth function: each error in units of its tolerance (TFE_z 10 %,
+    /// s_tz 15 % or 5 mm), squared, s_tz at half weight, plus a penalty that dominates once an
+    /// error passes 0.9 of its tolerance, so that the search trades a good row for a failing one.
+    Targets,
+}
 
-pub fn cost(kind: &'static str, s: &Settings, threads: usize) -> Result<f64, String> {
-    let cases: Vec<Case> = [3, 5, 6]
-        .iter()
-        .flat_map(|&class| {
-            [55.0, 98.0].map(|body_mass| Case {
-                kind,
-                class,
-                body_mass,
-            })
-        })
-        .collect();
+impl Objective {
+    /// The formula, as recorded in the calibration file.
+    pub fn text(self) -> &'static str {
+        match self {
+            Objective::LeastSquares => "sum over EM3, EM5, EM6 x 55, 98 kg of (TFE_z/TFE_z,paper,sim - 1)^2 + 0.25 (s_tz/s_tz,paper,sim - 1)^2",
+            Objective::Targets => "sum over EM3, EM5, EM6 x 55, 98 kg of e_T^2 + 0.5 e_s^2 + 200 (max(0, |e_T| - 0.9)^2 + max(0, |e_s| - 0.9)^2), e_T = (TFE_z/TFE_z,paper,sim - 1)/0.10, e_s = (s_tz - s_tz,paper,sim)/max(0.15 s_tz,paper,sim, 5 mm)",
+        }
+    }
+
+    /// One row's share of the cost, from its TFE_z and s_tz [mm] and the paper's values.
+    pub fn row_cost(self, tfe: f64, s_tz_mm: f64, paper_tfe: f64, paper_s_tz_mm: f64) -> f64 {
+        match self {
+            Objective::LeastSquares => {
+                (tfe / paper_tfe - 1.0).powi(2) + 0.25 * (s_tz_mm / paper_s_tz_mm - 1.0).powi(2)
+            }
+            Objective::Targets => {
+                let e_t = (tfe / paper_tfe - 1.0) / 0.10;
+                let e_s = (s_tz_mm - paper_s_tz_mm) / (0.15 * paper_s_tz_mm).max(5.0);
+                let hinge = |e: f64| (e.abs() - 0.9).max(0.0).powi(2);
+                e_t * e_t + 0.5 * e_s * e_s + 200.0 * (hinge(e_t) + hinge(e_s))
+            }
+        }
+    }
+}
+
+pub fn cost(
+    kind: &'static str,
+    s: &Settings,
+    threads: usize,
+    objective: Objective,
+) -> Result<f64, String> {
+    let cases = kind_cases(kind);
     let results = run_parallel(&cases, s, threads, &|_: &Case| {})?;
     Ok(cases
         .iter()
         .zip(&results)
         .map(|(c, r)| {
             let (tfe, s_tz, _, _) = paper(c.kind, c.class, c.body_mass).expect("Table 1 row");
-            (r.tfe / tfe - 1.0).powi(2) + 0.25 * (r.s_tz_mm / s_tz - 1.0).powi(2)
+            objective.row_cost(r.tfe, r.s_tz_mm, tfe, s_tz)
         })
         .sum())
 }
@@ -300,28 +337,60 @@ pub fn nelder_mead(
     Ok((to_unit(&z), fz, evals))
 }
 
-/// Calibrates `kind` and writes `dir/<kind>.json`.
+/// The values of `free` in an earlier `dir/<kind>.json`, by name; a parameter it lacks takes
+/// its default.
+pub fn earlier_values(kind: &str, free: &[FreeParameter], dir: &Path) -> Result<Vec<f64>, String> {
+    let path = dir.join(format!("{kind}.json"));
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        format!(
+            "{}: {e} (calibrate without --restart first)",
+            path.display()
+        )
+    })?;
+    let file: CalibrationFile =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(free
+        .iter()
+        .map(|p| {
+            file.parameters
+                .iter()
+                .find(|q| q.name == p.name)
+                .map_or(p.start, |q| q.value.clamp(p.lower, p.upper))
+        })
+        .collect())
+}
+
+/// Calibrates `kind` and writes `dir/<kind>.json`. `restart` starts the search from the
+/// values already in that file, with a smaller simplex, instead of from the defaults.
 pub fn calibrate(
     kind: &'static str,
     s: &Settings,
     threads: usize,
     max_evaluations: usize,
     dir: &Path,
+    restart: bool,
+    objective: Objective,
 ) -> Result<CalibrationFile, String> {
     let free = free_parameters(kind);
     if free.is_empty() {
         return Err(format!("no free parameters for {kind}"));
     }
     let to_value = |p: &FreeParameter, u: f64| p.lower + u * (p.upper - p.lower);
+    let start: Vec<f64> = if restart {
+        earlier_values(kind, &free, dir)?
+    } else {
+        free.iter().map(|p| p.start).collect()
+    };
     let x0: Vec<f64> = free
         .iter()
-        .map(|p| (p.start - p.lower) / (p.upper - p.lower))
+        .zip(&start)
+        .map(|(p, v)| (v - p.lower) / (p.upper - p.lower))
         .collect();
     let mut f = |u: &[f64]| {
         let values: Vec<f64> = free.iter().zip(u).map(|(p, &x)| to_value(p, x)).collect();
         let mut settings = s.clone();
         settings.overrides.extend(assignments(&free, &values));
-        let c = cost(kind, &settings, threads)?;
+        let c = cost(kind, &settings, threads, objective)?;
         eprintln!(
             "  {kind}: {} -> cost {c:.5}",
             free.iter()
@@ -332,11 +401,12 @@ pub fn calibrate(
         );
         Ok(c)
     };
-    let (u, best, evaluations) = nelder_mead(&mut f, &x0, 0.4, max_evaluations)?;
+    let simplex = if restart { 0.15 } else { 0.4 };
+    let (u, best, evaluations) = nelder_mead(&mut f, &x0, simplex, max_evaluations)?;
     let file = CalibrationFile {
         format: 1,
         kind: kind.to_owned(),
-        objective: OBJECTIVE.to_owned(),
+        objective: objective.text().to_owned(),
         simulated_seconds: s.duration - s.settle,
         seed: s.seed,
         evaluations,
@@ -363,6 +433,183 @@ pub fn calibrate(
     Ok(file)
 }
 
+/// The six Table 1 cases of `kind`.
+pub fn kind_cases(kind: &'static str) -> Vec<Case> {
+    [3, 5, 6]
+        .iter()
+        .flat_map(|&class| {
+            [55.0, 98.0].map(|body_mass| Case {
+                kind,
+                class,
+                body_mass,
+            })
+        })
+        .collect()
+}
+
+/// A number with four significant digits, for parameter tables.
+fn sig(x: f64) -> String {
+    if x != 0.0 && (x.abs() < 0.01 || x.abs() >= 1e5) {
+        format!("{x:.3e}")
+    } else {
+        format!("{x:.4}")
+    }
+}
+
+/// The linearized rows: `base` deviations (TFE_z [%], s_tz [mm]) plus, per parameter, the
+/// change from its low to its high value; `t` in [0, 1] places each parameter between them
+/// (`t0` is the calibrated point). Returns how many rows meet both targets.
+pub fn rows_within_targets_linear(
+    base: &[(f64, f64)],
+    tolerance_mm: &[f64],
+    jacobian: &[Vec<(f64, f64)>],
+    t0: &[f64],
+    t: &[f64],
+) -> usize {
+    (0..base.len())
+        .filter(|&r| {
+            let (mut dt, mut ds) = base[r];
+            for (k, col) in jacobian.iter().enumerate() {
+                dt += col[r].0 * (t[k] - t0[k]);
+                ds += col[r].1 * (t[k] - t0[k]);
+            }
+            dt.abs() <= 10.0 && ds.abs() <= tolerance_mm[r]
+        })
+        .count()
+}
+
+/// The largest number of rows the linear model lets meet both targets, over a grid of
+/// `levels` points per parameter in [0, 1], and the first grid point that reaches it.
+pub fn best_linear_count(
+    base: &[(f64, f64)],
+    tolerance_mm: &[f64],
+    jacobian: &[Vec<(f64, f64)>],
+    t0: &[f64],
+    levels: usize,
+) -> (usize, Vec<f64>) {
+    let n = jacobian.len();
+    let total = levels.pow(n as u32);
+    let mut best = (0, t0.to_vec());
+    let mut t = vec![0.0; n];
+    for index in 0..total {
+        let mut k = index;
+        for x in t.iter_mut() {
+            *x = (k % levels) as f64 / (levels - 1) as f64;
+            k /= levels;
+        }
+        let c = rows_within_targets_linear(base, tolerance_mm, jacobian, t0, &t);
+        if c > best.0 {
+            best = (c, t.clone());
+        }
+    }
+    best
+}
+
+/// How each row of `kind` answers each free parameter around the values in `dir/<kind>.json`:
+/// every parameter is moved down and up by `delta` of its value (at least 1 % of its range,
+/// within its bounds), and the change of each row's TFE_z deviation [percentage points] and
+/// s_tz [mm] is tabulated, as Markdown, with what a linear model of the table can reach. This
+/// is the evidence for what one parameter set can and cannot reach.
+pub fn sensitivity(
+    kind: &'static str,
+    s: &Settings,
+    threads: usize,
+    dir: &Path,
+    delta: f64,
+) -> Result<String, String> {
+    let free = free_parameters(kind);
+    let values = earlier_values(kind, &free, dir)?;
+    let cases = kind_cases(kind);
+    let run = |values: &[f64]| {
+        let mut settings = s.clone();
+        settings.overrides.extend(assignments(&free, values));
+        run_parallel(&cases, &settings, threads, &|_: &Case| {})
+    };
+    let dev = |c: &Case, r: &crate::experiments::Criteria| {
+        let (tfe, s_tz, _, _) = paper(c.kind, c.class, c.body_mass).expect("Table 1 row");
+        (100.0 * (r.tfe / tfe - 1.0), r.s_tz_mm - s_tz)
+    };
+    let tolerance_mm: Vec<f64> = cases
+        .iter()
+        .map(|c| {
+            let (_, s_tz, _, _) = paper(c.kind, c.class, c.body_mass).expect("Table 1 row");
+            (0.15 * s_tz).max(5.0)
+        })
+        .collect();
+    let base: Vec<(f64, f64)> = cases
+        .iter()
+        .zip(&run(&values)?)
+        .map(|(c, r)| dev(c, r))
+        .collect();
+    let mut md = format!(
+        "Sensitivity of the {kind} seat around `calibration/{kind}.json` ({} s records, seed {}): each free \
+         parameter moved from {:.0} % below its value to as much above (at least 1 % of its range, within \
+         its bounds); entries are the change, from the low to the high value, of TFE_z's deviation from the \
+         paper's simulated value [percentage points] / of s_tz [mm]. Made by `seatsim sensitivity --kind \
+         {kind}`.\n\n| |",
+        s.duration - s.settle,
+        s.seed,
+        100.0 * delta
+    );
+    for c in &cases {
+        md.push_str(&format!(" EM{} {} kg |", c.class, c.body_mass));
+    }
+    md.push_str("\n|---|");
+    md.push_str(&"---|".repeat(cases.len()));
+    md.push_str("\n| deviation at the calibrated values |");
+    for (t, s) in &base {
+        md.push_str(&format!(" {t:+.1} % / {s:+.1} mm |"));
+    }
+    let mut jacobian = Vec::new();
+    let mut t0 = Vec::new();
+    let mut ranges = Vec::new();
+    for (i, p) in free.iter().enumerate() {
+        let step = (delta * values[i].abs()).max(0.01 * (p.upper - p.lower));
+        let lo = (values[i] - step).max(p.lower);
+        let hi = (values[i] + step).min(p.upper);
+        let with = |x: f64| {
+            let mut v = values.clone();
+            v[i] = x;
+            run(&v)
+        };
+        let (a, b) = (with(lo)?, with(hi)?);
+        md.push_str(&format!(
+            "\n| {} {} .. {} {} |",
+            p.name,
+            sig(lo),
+            sig(hi),
+            p.unit
+        ));
+        let mut col = Vec::new();
+        for ((c, ra), rb) in cases.iter().zip(&a).zip(&b) {
+            let ((ta, sa), (tb, sb)) = (dev(c, ra), dev(c, rb));
+            md.push_str(&format!(" {:+.1} / {:+.1} |", tb - ta, sb - sa));
+            col.push((tb - ta, sb - sa));
+        }
+        jacobian.push(col);
+        t0.push((values[i] - lo) / (hi - lo));
+        ranges.push((lo, hi));
+        eprintln!("  {kind}: {} done", p.name);
+    }
+    let now = rows_within_targets_linear(&base, &tolerance_mm, &jacobian, &t0, &t0);
+    let levels = if free.len() <= 4 { 21 } else { 11 };
+    let (best, t) = best_linear_count(&base, &tolerance_mm, &jacobian, &t0, levels);
+    let at: Vec<String> = free
+        .iter()
+        .zip(&t)
+        .zip(&ranges)
+        .map(|((p, t), (lo, hi))| format!("{} {}", p.name, sig(lo + t * (hi - lo))))
+        .collect();
+    md.push_str(&format!(
+        "\n\nRows meeting both targets: {now} of {} at the calibrated values; the linear model of this table, \
+         every parameter anywhere between its low and high value ({levels} levels each), reaches at most \
+         {best} (first at {}).\n",
+        cases.len(),
+        at.join(", ")
+    ));
+    Ok(md)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -382,6 +629,56 @@ mod tests {
         assert!(
             (x[0] - 1.0).abs() < 1e-6 && (x[1] - 0.3).abs() < 1e-3,
             "{x:?}"
+        );
+    }
+
+    #[test]
+    fn objectives_vanish_at_the_paper_and_the_targets_one_penalizes_a_failing_row() {
+        for o in [Objective::LeastSquares, Objective::Targets] {
+            assert_eq!(o.row_cost(0.5, 40.0, 0.5, 40.0), 0.0);
+        }
+        let ls = Objective::LeastSquares;
+        assert!((ls.row_cost(0.55, 40.0, 0.5, 40.0) - 0.01).abs() < 1e-12);
+        assert!((ls.row_cost(0.5, 50.0, 0.5, 40.0) - 0.25 * 0.0625).abs() < 1e-12);
+        let t = Objective::Targets;
+        // TFE_z 10 % off: one tolerance, 0.1 past the knee.
+        assert!((t.row_cost(0.55, 40.0, 0.5, 40.0) - (1.0 + 200.0 * 0.01)).abs() < 1e-9);
+        // s_tz 8 mm off where the tolerance is 5 mm (15 % of 12 mm is less).
+        let e: f64 = 8.0 / 5.0;
+        let want = 0.5 * e * e + 200.0 * (e - 0.9).powi(2);
+        assert!((t.row_cost(0.5, 20.0, 0.5, 12.0) - want).abs() < 1e-9);
+        // Inside 0.9 of both tolerances, only the squares count.
+        assert!((t.row_cost(0.54, 40.0, 0.5, 40.0) - 0.64).abs() < 1e-9);
+    }
+
+    #[test]
+    fn linear_search_counts_rows_within_targets() {
+        // Two rows; one parameter lowers row 0's TFE_z deviation and raises row 1's.
+        let base = [(12.0, 0.0), (4.0, 0.0)];
+        let tol = [5.0, 5.0];
+        let j = vec![vec![(-8.0, 0.0), (8.0, 0.0)]];
+        assert_eq!(
+            rows_within_targets_linear(&base, &tol, &j, &[0.0], &[0.0]),
+            1
+        );
+        // t = 0.5: 8 % and 8 %, both inside.
+        assert_eq!(
+            rows_within_targets_linear(&base, &tol, &j, &[0.0], &[0.5]),
+            2
+        );
+        let (best, t) = best_linear_count(&base, &tol, &j, &[0.0], 11);
+        assert_eq!(best, 2);
+        assert!((0.25..=0.75).contains(&t[0]), "{t:?}");
+        // A conflict no setting resolves: both rows need opposite moves past their room.
+        let base = [(15.0, 0.0), (-15.0, 0.0)];
+        let j = vec![vec![(-1.0, 0.0), (-1.0, 0.0)]];
+        assert_eq!(best_linear_count(&base, &tol, &j, &[0.5], 21).0, 0);
+        // s_tz uses the row's tolerance in mm.
+        let j = vec![vec![(0.0, -10.0), (0.0, 0.0)]];
+        let base = [(0.0, 8.0), (0.0, 0.0)];
+        assert_eq!(
+            rows_within_targets_linear(&base, &[5.0, 5.0], &j, &[0.0], &[0.5]),
+            2
         );
     }
 

@@ -5,11 +5,15 @@
 //! - `seatsim iso7096`: TFE_z, s_tz, SEAT and VDV of one seat, class and body mass;
 //! - `seatsim run`: one system with parameter overrides, as a CSV time series;
 //! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
-//! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`.
+//! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`;
+//! - `seatsim calibrate`: the seat parameters identified from the paper's simulated Table 1;
+//! - `seatsim report`: `results/report.md` (Table 1, its spread over seeds, convergence,
+//!   calibration, Fig. 8, a reading).
 
 mod calibrate;
 mod experiments;
 mod plot;
+mod report;
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -38,7 +42,7 @@ struct Sim {
     #[arg(long, default_value = "target/fmu")]
     fmu_dir: PathBuf,
     /// Simulated time per run [s] (the first --settle seconds are not evaluated).
-    #[arg(long, default_value_t = 182.0)]
+    #[arg(long, default_value_t = 362.0)]
     duration: f64,
     /// Start of the observation period [s].
     #[arg(long, default_value_t = 2.0)]
@@ -94,6 +98,15 @@ impl Sim {
                 .map(|n| n.get())
                 .unwrap_or(1)
         })
+    }
+}
+
+/// The seat kinds named, or all three.
+fn kinds(names: &[String]) -> Result<Vec<&'static str>, String> {
+    if names.is_empty() {
+        Ok(KINDS.to_vec())
+    } else {
+        names.iter().map(|k| kind_name(k)).collect()
     }
 }
 
@@ -160,6 +173,29 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "calibration")]
         out: PathBuf,
+        /// Start from the values already in <out>/<kind>.json (a local polish) instead of the
+        /// defaults.
+        #[arg(long)]
+        restart: bool,
+        /// What the search minimizes.
+        #[arg(long, value_enum, default_value_t = calibrate::Objective::LeastSquares)]
+        objective: calibrate::Objective,
+    },
+    /// How each Table 1 row of a seat kind answers each free parameter, around its calibrated
+    /// values: writes <calibration-dir>/<kind>-sensitivity.md.
+    Sensitivity {
+        #[command(flatten)]
+        sim: Sim,
+        /// Seat kinds (default: all three).
+        #[arg(long)]
+        kind: Vec<String>,
+        /// Where the calibration files are, and the tables go.
+        #[arg(long, default_value = "calibration")]
+        calibration_dir: PathBuf,
+        /// Each parameter moves by this fraction of its value down and up (at least 1 % of
+        /// its range).
+        #[arg(long, default_value_t = 0.2)]
+        delta: f64,
     },
     /// Table 1, the transmissibility plots and results/report.md with a reading of them.
     Report {
@@ -167,6 +203,12 @@ enum Command {
         sim: Sim,
         #[arg(long, default_value = "results")]
         out: PathBuf,
+        /// Seeds to show Table 1's spread over (--seed and the next ones).
+        #[arg(long, default_value_t = 5)]
+        seeds: usize,
+        /// Where the calibration files (and their README.md) are.
+        #[arg(long, default_value = "calibration")]
+        calibration_dir: PathBuf,
     },
     /// Seat/floor acceleration transmissibility (Fig. 8): EM5, 55 and 98 kg, the three seats.
     Transmissibility {
@@ -337,9 +379,8 @@ fn run(
     Ok(())
 }
 
-fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<(String, f64, f64)>, String> {
+fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<report::CurveSummary>, String> {
     let settings = sim.settings()?;
-    let mut curves: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
     let cases: Vec<Case> = [55.0, 98.0]
         .iter()
         .flat_map(|&m| {
@@ -352,21 +393,25 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<(String, f64
         .collect();
     let bar = progress_bar(cases.len());
     bar.set_prefix("transmissibility");
-    for case in &cases {
-        let (_, rec) = experiments::run_case(case, &settings)?;
-        let i0 = rec
-            .time
-            .iter()
-            .position(|&t| t >= settings.settle)
-            .unwrap_or(0);
-        let x = &rec.column("floor.a_s").expect("recorded")[i0..];
-        let y = &rec.column("seat.a_1").expect("recorded")[i0..];
-        // 0.2 Hz resolution: about 70 averages in 180 s.
-        let n = ((1.0 / settings.step) / 0.2).round() as usize;
-        let (f, h) = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
-        curves.push((format!("{} {} kg", case.kind, case.body_mass), f, h));
-        bar.inc(1);
-    }
+    let curves: Vec<plot::Curve> = experiments::parallel_map(
+        &cases,
+        sim.threads(),
+        &|case: &Case| {
+            let (_, rec) = experiments::run_case(case, &settings)?;
+            let i0 = rec
+                .time
+                .iter()
+                .position(|&t| t >= settings.settle)
+                .unwrap_or(0);
+            let x = &rec.column("floor.a_s").expect("recorded")[i0..];
+            let y = &rec.column("seat.a_1").expect("recorded")[i0..];
+            // 0.2 Hz resolution: about 140 averages (Hann, half overlap) in 360 s.
+            let n = ((1.0 / settings.step) / 0.2).round() as usize;
+            let (f, h) = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
+            Ok((format!("{} {} kg", case.kind, case.body_mass), f, h))
+        },
+        &|_: &Case| bar.inc(1),
+    )?;
     bar.finish_and_clear();
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("transmissibility.csv");
@@ -396,18 +441,90 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<(String, f64
         )?;
         eprintln!("wrote {}", png.display());
     }
-    let mut peaks = Vec::new();
-    for (name, f, h) in &curves {
-        let (fp, hp) = f
-            .iter()
-            .zip(h)
-            .filter(|(f, _)| (0.5..=20.0).contains(*f))
-            .fold((0.0, 0.0), |b, (f, h)| if *h > b.1 { (*f, *h) } else { b });
-        println!("{name:>22}: peak {hp:.2} at {fp:.1} Hz");
-        peaks.push((name.clone(), fp, hp));
+    let mut summaries = Vec::new();
+    for (case, (name, f, h)) in cases.iter().zip(&curves) {
+        let c = report::CurveSummary::new(case.kind, case.body_mass, f, h);
+        println!(
+            "{name:>22}: peak {:.2} at {:.1} Hz, mean {:.2} over 0.5-4 Hz, {:.2} over 4-20 Hz",
+            c.peak, c.peak_hz, c.mean_low, c.mean_high
+        );
+        summaries.push(c);
     }
     eprintln!("wrote {}", path.display());
-    Ok(peaks)
+    Ok(summaries)
+}
+
+/// Table 1, its spread over `seeds` seeds, the convergence runs, the transmissibility and
+/// the calibration files, as results/report.md.
+fn write_report(
+    sim: &Sim,
+    out: &std::path::Path,
+    seeds: usize,
+    calibration_dir: &std::path::Path,
+) -> Result<(), String> {
+    let rows = table1(sim, out)?;
+    let settings = sim.settings()?;
+    let cases = experiments::table1_cases();
+    let mut variants: Vec<(String, Settings)> = Vec::new();
+    for k in 1..seeds.max(1) {
+        let mut s = settings.clone();
+        s.seed = settings.seed.wrapping_add(k as i32);
+        variants.push((format!("seed {}", s.seed), s));
+    }
+    let mut half = settings.clone();
+    half.step *= 0.5;
+    variants.push(("half step".into(), half));
+    let mut double = settings.clone();
+    double.duration = settings.settle + 2.0 * (settings.duration - settings.settle);
+    variants.push(("double period".into(), double));
+    let mut results = Vec::new();
+    for (name, s) in &variants {
+        let bar = progress_bar(cases.len());
+        bar.set_prefix(name.clone());
+        results.push(experiments::run_parallel(
+            &cases,
+            s,
+            sim.threads(),
+            &|_: &Case| bar.inc(1),
+        )?);
+        bar.finish_and_clear();
+    }
+    let double_duration = results.pop().expect("double period run");
+    let half_step = results.pop().expect("half step run");
+    let other_seeds = variants.iter().map(|(_, s)| s.seed).zip(results).collect();
+    let curves = transmissibility(sim, out)?;
+    let mut calibrations = Vec::new();
+    for kind in KINDS {
+        let path = calibration_dir.join(format!("{kind}.json"));
+        if let Ok(text) = std::fs::read_to_string(&path) {
+            calibrations
+                .push(serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?);
+        }
+    }
+    let study = report::Study {
+        settings,
+        rows,
+        other_seeds,
+        half_step,
+        double_duration,
+        curves,
+        calibrations,
+        calibration_notes: std::fs::read_to_string(calibration_dir.join("README.md")).ok(),
+        sensitivities: KINDS
+            .iter()
+            .filter_map(|k| {
+                let path = calibration_dir.join(format!("{k}-sensitivity.md"));
+                std::fs::read_to_string(path)
+                    .ok()
+                    .map(|t| (k.to_string(), t))
+            })
+            .collect(),
+    };
+    println!("{}", study.convergence());
+    let path = out.join("report.md");
+    std::fs::write(&path, study.markdown()).map_err(|e| format!("{}: {e}", path.display()))?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
 }
 
 fn main() -> ExitCode {
@@ -429,31 +546,54 @@ fn main() -> ExitCode {
             system,
         } => run(&sim, &kind, class, mass, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
-        Command::Report { sim, out } => table1(&sim, &out).and_then(|rows| {
-            let peaks = transmissibility(&sim, &out)?;
-            let path = out.join("report.md");
-            std::fs::write(&path, experiments::report(&rows, &peaks, &sim.settings()?))
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            eprintln!("wrote {}", path.display());
+        Command::Report {
+            sim,
+            out,
+            seeds,
+            calibration_dir,
+        } => write_report(&sim, &out, seeds, &calibration_dir),
+        Command::Sensitivity {
+            sim,
+            kind,
+            calibration_dir,
+            delta,
+        } => (|| {
+            if !(delta > 0.0 && delta <= 0.5) {
+                return Err(format!(
+                    "--delta {delta}: give a fraction of the value in (0, 0.5]"
+                ));
+            }
+            let settings = sim.settings()?;
+            for k in kinds(&kind)? {
+                let md =
+                    calibrate::sensitivity(k, &settings, sim.threads(), &calibration_dir, delta)?;
+                let path = calibration_dir.join(format!("{k}-sensitivity.md"));
+                std::fs::write(&path, &md).map_err(|e| format!("{}: {e}", path.display()))?;
+                println!("{md}");
+                eprintln!("wrote {}", path.display());
+            }
             Ok(())
-        }),
+        })(),
         Command::Calibrate {
             sim,
             kind,
             evaluations,
             out,
+            restart,
+            objective,
         } => (|| {
-            let kinds: Vec<&'static str> = if kind.is_empty() {
-                KINDS.to_vec()
-            } else {
-                kind.iter()
-                    .map(|k| kind_name(k))
-                    .collect::<Result<_, _>>()?
-            };
             let settings = sim.settings()?;
-            for k in kinds {
+            for k in kinds(&kind)? {
                 eprintln!("calibrating the {k} seat ({} free parameters, at most {evaluations} evaluations)", calibrate::free_parameters(k).len());
-                let f = calibrate::calibrate(k, &settings, sim.threads(), evaluations, &out)?;
+                let f = calibrate::calibrate(
+                    k,
+                    &settings,
+                    sim.threads(),
+                    evaluations,
+                    &out,
+                    restart,
+                    objective,
+                )?;
                 println!(
                     "{k}: cost {:.5} after {} evaluations",
                     f.cost, f.evaluations

@@ -87,7 +87,7 @@ fn main() {
         .unwrap();
     assert!(status.success());
     println!(
-        "\nseatsim table1 (18 runs x 182 s, all cores): {:.1} s wall",
+        "\nseatsim table1 (18 runs x 362 s, all cores): {:.1} s wall",
         start.elapsed().as_secs_f64()
     );
 }

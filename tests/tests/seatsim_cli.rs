@@ -138,3 +138,52 @@ fn iso7096_run_and_transmissibility_commands() {
         .unwrap();
     assert!(String::from_utf8_lossy(&missing.stderr).contains("cargo xtask fmu"));
 }
+
+#[test]
+fn report_has_table_spread_convergence_calibration_and_reading() {
+    let out = scratch_dir("report");
+    let printed = run_command(
+        Command::new(seatsim())
+            .args(["report", "--seeds", "2", "--calibration-dir"])
+            .arg(xtask::workspace_root().join("calibration"))
+            .arg("--out")
+            .arg(&out)
+            .args(sim_args("12")),
+    );
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let agreement = printed
+        .lines()
+        .find(|l| l.starts_with("TFE_z within 10 %"))
+        .expect("agreement line");
+    assert!(report.contains(agreement), "{report}");
+    let convergence = printed
+        .lines()
+        .find(|l| l.starts_with("Halving the communication step"))
+        .expect("convergence line");
+    assert!(report.contains(convergence), "{report}");
+    for needle in [
+        "## Table 1",
+        "### Rows outside the targets",
+        "## Spread over floor seeds",
+        "Table 1 again with seeds 1, 2",
+        "## Convergence",
+        "## Calibration",
+        "**passive** (`calibration/passive.json`)",
+        "**semi-active** (`calibration/semi-active.json`)",
+        "**active** (`calibration/active.json`)",
+        "### Provenance and limits",
+        "## Fig. 8",
+        "## Reading",
+        "- 98 kg: the passive seat peaks at",
+    ] {
+        assert!(
+            report.contains(needle),
+            "report lacks {needle:?}:\n{report}"
+        );
+    }
+    // One line per row in the spread and convergence tables.
+    assert_eq!(report.matches("| semi-active EM5 98 kg |").count(), 2);
+    for png in ["transmissibility_55kg.png", "transmissibility_98kg.png"] {
+        assert!(out.join(png).exists());
+    }
+}
