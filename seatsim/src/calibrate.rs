@@ -447,13 +447,25 @@ pub fn kind_cases(kind: &'static str) -> Vec<Case> {
         .collect()
 }
 
-/// A number with four significant digits, for parameter tables.
-fn sig(x: f64) -> String {
-    if x != 0.0 && (x.abs() < 0.01 || x.abs() >= 1e5) {
-        format!("{x:.3e}")
-    } else {
-        format!("{x:.4}")
+/// A number with four significant digits and no trailing zeros, for parameter tables.
+pub fn sig(x: f64) -> String {
+    fn trim(s: String) -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            s
+        }
     }
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    if x.abs() < 0.01 || x.abs() >= 1e5 {
+        let text = format!("{x:.3e}");
+        let (mantissa, exponent) = text.split_once('e').expect("exponent form");
+        return format!("{}e{exponent}", trim(mantissa.to_owned()));
+    }
+    let decimals = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    trim(format!("{x:.decimals$}"))
 }
 
 /// The linearized rows: `base` deviations (TFE_z [%], s_tz [mm]) plus, per parameter, the
@@ -649,6 +661,18 @@ mod tests {
         assert!((t.row_cost(0.5, 20.0, 0.5, 12.0) - want).abs() < 1e-9);
         // Inside 0.9 of both tolerances, only the squares count.
         assert!((t.row_cost(0.54, 40.0, 0.5, 40.0) - 0.64).abs() < 1e-9);
+    }
+
+    #[test]
+    fn sig_keeps_four_significant_digits() {
+        assert_eq!(sig(2547.5185), "2548");
+        assert_eq!(sig(-14925.02), "-14925");
+        assert_eq!(sig(0.12353774), "0.1235");
+        assert_eq!(sig(0.06), "0.06");
+        assert_eq!(sig(2.6764232688e-5), "2.676e-5");
+        assert_eq!(sig(2e-6), "2e-6");
+        assert_eq!(sig(1400.0), "1400");
+        assert_eq!(sig(0.0), "0");
     }
 
     #[test]

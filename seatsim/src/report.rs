@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use crate::calibrate::CalibrationFile;
+use crate::calibrate::{sig, CalibrationFile};
 use crate::experiments::{agreement, markdown, within_targets, Criteria, Row, Settings};
 
 /// A transmissibility curve, reduced to what the reading needs.
@@ -311,21 +311,25 @@ impl Study {
         for c in &self.calibrations {
             let _ = write!(
                 r,
-                "**{}** (`calibration/{}.json`): cost {:.4} after {} evaluations on {} s records, seed {}.\n\n\
+                "**{}** (`calibration/{}.json`): cost {:.4} after {} evaluations on {} s records, seed {}; \
+                 objective: {}.\n\n\
                  | parameter | value | unit | bounds | default | meaning |\n|---|---|---|---|---|---|\n",
-                c.kind, c.kind, c.cost, c.evaluations, c.simulated_seconds, c.seed
+                c.kind, c.kind, c.cost, c.evaluations, c.simulated_seconds, c.seed, c.objective
             );
             for p in &c.parameters {
                 let _ = writeln!(
                     r,
-                    "| {} | {:.5} | {} | {} .. {} | {} | {} |",
-                    p.name, p.value, p.unit, p.lower, p.upper, p.default, p.meaning
+                    "| {} | {} | {} | {} .. {} | {} | {} |",
+                    p.name,
+                    sig(p.value),
+                    p.unit,
+                    sig(p.lower),
+                    sig(p.upper),
+                    sig(p.default),
+                    p.meaning
                 );
             }
             r.push('\n');
-        }
-        if let Some(c) = self.calibrations.first() {
-            let _ = write!(r, "Objective: {}.\n\n", c.objective);
         }
         if let Some(notes) = &self.calibration_notes {
             r.push_str("### Provenance and limits (calibration/README.md)\n\n");
