@@ -4,12 +4,14 @@
 //! search. The result is a versioned parameter file, `calibration/<kind>.json`, which
 //! `cargo xtask fmu` writes into the parameter bindings of `<kind>.ssp`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use fmi_master::Value;
 use serde::{Deserialize, Serialize};
 
-use crate::experiments::{paper, run_parallel, Case, Settings};
+use crate::experiments::{
+    kind_cases, paper, run_parallel, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE,
+};
 
 /// One free parameter: its bounds, and the FMU variables it sets (with a factor, so that one
 /// physical quantity can set the plant's and the controller's copy, or a valve's gain with its
@@ -25,6 +27,28 @@ pub struct FreeParameter {
     pub targets: &'static [(&'static str, f64)],
 }
 
+/// Linkage friction, free in the passive and the semi-active seat.
+const FRICTION: FreeParameter = FreeParameter {
+    name: "F_c",
+    unit: "N",
+    lower: 0.0,
+    upper: 200.0,
+    start: 40.0,
+    meaning: "linkage friction",
+    targets: &[("seat.F_c", 1.0)],
+};
+
+/// Air spring length, free in the passive and the semi-active seat.
+const SPRING_LENGTH: FreeParameter = FreeParameter {
+    name: "l_s0",
+    unit: "m",
+    lower: 0.06,
+    upper: 0.3,
+    start: 0.115,
+    meaning: "air spring length at ride height (its stiffness: the natural frequency)",
+    targets: &[("seat.l_s0", 1.0)],
+};
+
 /// The free parameters of each seat kind.
 pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
     match kind {
@@ -38,24 +62,8 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 meaning: "hydraulic damper coefficient at the element (compression = rebound)",
                 targets: &[("seat.c_d", 1.0), ("seat.c_d_rebound", 1.0)],
             },
-            FreeParameter {
-                name: "F_c",
-                unit: "N",
-                lower: 0.0,
-                upper: 200.0,
-                start: 40.0,
-                meaning: "linkage friction",
-                targets: &[("seat.F_c", 1.0)],
-            },
-            FreeParameter {
-                name: "l_s0",
-                unit: "m",
-                lower: 0.06,
-                upper: 0.3,
-                start: 0.115,
-                meaning: "air spring length at ride height (its stiffness: the natural frequency)",
-                targets: &[("seat.l_s0", 1.0)],
-            },
+            FRICTION,
+            SPRING_LENGTH,
         ],
         "semi-active" => vec![
             FreeParameter {
@@ -94,24 +102,8 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 meaning: "MR yield force at zero current (plant and controller model)",
                 targets: &[("seat.b0_mr", 1.0), ("control.b0_mr", 1.0)],
             },
-            FreeParameter {
-                name: "F_c",
-                unit: "N",
-                lower: 0.0,
-                upper: 200.0,
-                start: 40.0,
-                meaning: "linkage friction",
-                targets: &[("seat.F_c", 1.0)],
-            },
-            FreeParameter {
-                name: "l_s0",
-                unit: "m",
-                lower: 0.06,
-                upper: 0.3,
-                start: 0.115,
-                meaning: "air spring length at ride height (its stiffness: the natural frequency)",
-                targets: &[("seat.l_s0", 1.0)],
-            },
+            FRICTION,
+            SPRING_LENGTH,
         ],
         "active" => vec![
             FreeParameter {
@@ -233,8 +225,8 @@ impl Objective {
                 (tfe / paper_tfe - 1.0).powi(2) + 0.25 * (s_tz_mm / paper_s_tz_mm - 1.0).powi(2)
             }
             Objective::Targets => {
-                let e_t = (tfe / paper_tfe - 1.0) / 0.10;
-                let e_s = (s_tz_mm - paper_s_tz_mm) / (0.15 * paper_s_tz_mm).max(5.0);
+                let e_t = (tfe / paper_tfe - 1.0) / TFE_TOLERANCE;
+                let e_s = (s_tz_mm - paper_s_tz_mm) / s_tz_tolerance_mm(paper_s_tz_mm);
                 let hinge = |e: f64| (e.abs() - 0.9).max(0.0).powi(2);
                 e_t * e_t + 0.5 * e_s * e_s + 200.0 * (hinge(e_t) + hinge(e_s))
             }
@@ -337,18 +329,38 @@ pub fn nelder_mead(
     Ok((to_unit(&z), fz, evals))
 }
 
+/// `dir/<kind>.json`.
+pub fn file_path(kind: &str, dir: &Path) -> PathBuf {
+    dir.join(format!("{kind}.json"))
+}
+
+/// `dir/<kind>-sensitivity.md`, written by `seatsim sensitivity`.
+pub fn sensitivity_path(kind: &str, dir: &Path) -> PathBuf {
+    dir.join(format!("{kind}-sensitivity.md"))
+}
+
+/// The calibration file of `kind` in `dir`, or `None` if there is none.
+pub fn read_file(kind: &str, dir: &Path) -> Result<Option<CalibrationFile>, String> {
+    let path = file_path(kind, dir);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(format!("{}: {e}", path.display())),
+    };
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
 /// The values of `free` in an earlier `dir/<kind>.json`, by name; a parameter it lacks takes
 /// its default.
 pub fn earlier_values(kind: &str, free: &[FreeParameter], dir: &Path) -> Result<Vec<f64>, String> {
-    let path = dir.join(format!("{kind}.json"));
-    let text = std::fs::read_to_string(&path).map_err(|e| {
+    let file = read_file(kind, dir)?.ok_or_else(|| {
         format!(
-            "{}: {e} (calibrate without --restart first)",
-            path.display()
+            "{}: not found (calibrate without --restart first)",
+            file_path(kind, dir).display()
         )
     })?;
-    let file: CalibrationFile =
-        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(free
         .iter()
         .map(|p| {
@@ -427,24 +439,10 @@ pub fn calibrate(
             .collect(),
     };
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let path = dir.join(format!("{kind}.json"));
+    let path = file_path(kind, dir);
     let json = serde_json::to_string_pretty(&file).map_err(|e| e.to_string())?;
     std::fs::write(&path, json + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(file)
-}
-
-/// The six Table 1 cases of `kind`.
-pub fn kind_cases(kind: &'static str) -> Vec<Case> {
-    [3, 5, 6]
-        .iter()
-        .flat_map(|&class| {
-            [55.0, 98.0].map(|body_mass| Case {
-                kind,
-                class,
-                body_mass,
-            })
-        })
-        .collect()
 }
 
 /// A number with four significant digits and no trailing zeros, for parameter tables.
@@ -485,7 +483,7 @@ pub fn rows_within_targets_linear(
                 dt += col[r].0 * (t[k] - t0[k]);
                 ds += col[r].1 * (t[k] - t0[k]);
             }
-            dt.abs() <= 10.0 && ds.abs() <= tolerance_mm[r]
+            dt.abs() <= 100.0 * TFE_TOLERANCE && ds.abs() <= tolerance_mm[r]
         })
         .count()
 }
@@ -545,7 +543,7 @@ pub fn sensitivity(
         .iter()
         .map(|c| {
             let (_, s_tz, _, _) = paper(c.kind, c.class, c.body_mass).expect("Table 1 row");
-            (0.15 * s_tz).max(5.0)
+            s_tz_tolerance_mm(s_tz)
         })
         .collect();
     let base: Vec<(f64, f64)> = cases

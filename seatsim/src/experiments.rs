@@ -201,21 +201,23 @@ pub struct Row {
     pub vdv_seat: f64,
 }
 
+/// The six Table 1 cases of `kind`: EM3, EM5, EM6 x 55, 98 kg.
+pub fn kind_cases(kind: &'static str) -> Vec<Case> {
+    [3, 5, 6]
+        .iter()
+        .flat_map(|&class| {
+            [55.0, 98.0].map(|body_mass| Case {
+                kind,
+                class,
+                body_mass,
+            })
+        })
+        .collect()
+}
+
 /// The 18 cases of Table 1, in the paper's order.
 pub fn table1_cases() -> Vec<Case> {
-    let mut cases = Vec::new();
-    for kind in KINDS {
-        for class in [3, 5, 6] {
-            for body_mass in [55.0, 98.0] {
-                cases.push(Case {
-                    kind,
-                    class,
-                    body_mass,
-                });
-            }
-        }
-    }
-    cases
+    KINDS.iter().flat_map(|&kind| kind_cases(kind)).collect()
 }
 
 /// Runs `cases` on `threads` threads; `progress` is called after each case.
@@ -338,12 +340,25 @@ pub fn write_table1(dir: &Path, rows: &[Row]) -> Result<(), String> {
     std::fs::write(&md_path, markdown(rows)).map_err(|e| io(&md_path, &e))
 }
 
-/// Whether a row meets the targets: TFE_z within 10 % of the paper's simulation, s_tz within
-/// 15 % or 5 mm, whichever is larger.
+/// The TFE_z target: within this fraction of the reference value.
+pub const TFE_TOLERANCE: f64 = 0.10;
+
+/// The s_tz target around a reference [mm]: 15 % or 5 mm, whichever is larger.
+pub fn s_tz_tolerance_mm(reference_mm: f64) -> f64 {
+    (0.15 * reference_mm).max(5.0)
+}
+
+/// Whether TFE_z and s_tz [mm] meet the targets against reference values.
+pub fn within(tfe: f64, s_tz_mm: f64, reference_tfe: f64, reference_s_tz_mm: f64) -> (bool, bool) {
+    (
+        (tfe / reference_tfe - 1.0).abs() <= TFE_TOLERANCE,
+        (s_tz_mm - reference_s_tz_mm).abs() <= s_tz_tolerance_mm(reference_s_tz_mm),
+    )
+}
+
+/// Whether a row meets the targets against the paper's simulation.
 pub fn within_targets(r: &Row) -> (bool, bool) {
-    let tfe_ok = (r.tfe / r.paper_sim_tfe - 1.0).abs() <= 0.10;
-    let s_ok = (r.s_tz_mm - r.paper_sim_s_tz_mm).abs() <= (0.15 * r.paper_sim_s_tz_mm).max(5.0);
-    (tfe_ok, s_ok)
+    within(r.tfe, r.s_tz_mm, r.paper_sim_tfe, r.paper_sim_s_tz_mm)
 }
 
 /// For each input and mass: is active < semi-active < passive?

@@ -101,6 +101,30 @@ impl Sim {
     }
 }
 
+/// One seat, input class and operator.
+#[derive(Args, Clone)]
+struct CaseArgs {
+    /// passive, semi-active or active.
+    #[arg(long, default_value = "passive")]
+    kind: String,
+    /// Input spectral class 1..9 (EM1..EM9).
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(i32).range(1..=9))]
+    class: i32,
+    /// Operator body mass [kg].
+    #[arg(long, default_value_t = 75.0)]
+    mass: f64,
+}
+
+impl CaseArgs {
+    fn case(&self) -> Result<Case, String> {
+        Ok(Case {
+            kind: kind_name(&self.kind)?,
+            class: self.class,
+            body_mass: self.mass,
+        })
+    }
+}
+
 /// The seat kinds named, or all three.
 fn kinds(names: &[String]) -> Result<Vec<&'static str>, String> {
     if names.is_empty() {
@@ -132,26 +156,15 @@ enum Command {
     Iso7096 {
         #[command(flatten)]
         sim: Sim,
-        /// passive, semi-active or active.
-        #[arg(long, default_value = "passive")]
-        kind: String,
-        /// Input spectral class 1..9 (EM1..EM9).
-        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(i32).range(1..=9))]
-        class: i32,
-        /// Operator body mass [kg].
-        #[arg(long, default_value_t = 75.0)]
-        mass: f64,
+        #[command(flatten)]
+        case: CaseArgs,
     },
     /// Run one seat system and write its time series (floor.a_s, seat.a_1, seat.r) as CSV.
     Run {
         #[command(flatten)]
         sim: Sim,
-        #[arg(long, default_value = "passive")]
-        kind: String,
-        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(i32).range(1..=9))]
-        class: i32,
-        #[arg(long, default_value_t = 75.0)]
-        mass: f64,
+        #[command(flatten)]
+        case: CaseArgs,
         /// Output CSV.
         #[arg(long, default_value = "results/run.csv")]
         out: PathBuf,
@@ -323,16 +336,14 @@ fn table1(sim: &Sim, out: &std::path::Path) -> Result<Vec<experiments::Row>, Str
     Ok(rows)
 }
 
-fn iso7096(sim: &Sim, kind: &str, class: i32, mass: f64) -> Result<(), String> {
-    let case = Case {
-        kind: kind_name(kind)?,
-        class,
-        body_mass: mass,
-    };
+fn iso7096(sim: &Sim, case: &CaseArgs) -> Result<(), String> {
+    let case = case.case()?;
     let (c, _) = experiments::run_case(&case, &sim.settings()?)?;
     println!(
-        "{} seat, EM{class}, {mass} kg, {} s:",
+        "{} seat, EM{}, {} kg, {} s:",
         case.kind,
+        case.class,
+        case.body_mass,
         sim.duration - sim.settle
     );
     println!("  TFE_z     {:.4}", c.tfe);
@@ -351,17 +362,11 @@ fn iso7096(sim: &Sim, kind: &str, class: i32, mass: f64) -> Result<(), String> {
 
 fn run(
     sim: &Sim,
-    kind: &str,
-    class: i32,
-    mass: f64,
+    case: &CaseArgs,
     out: &std::path::Path,
     system: Option<PathBuf>,
 ) -> Result<(), String> {
-    let case = Case {
-        kind: kind_name(kind)?,
-        class,
-        body_mass: mass,
-    };
+    let case = case.case()?;
     let mut settings = sim.settings()?;
     settings.system = system;
     let (c, rec) = experiments::run_case(&case, &settings)?;
@@ -495,11 +500,7 @@ fn write_report(
     let curves = transmissibility(sim, out)?;
     let mut calibrations = Vec::new();
     for kind in KINDS {
-        let path = calibration_dir.join(format!("{kind}.json"));
-        if let Ok(text) = std::fs::read_to_string(&path) {
-            calibrations
-                .push(serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?);
-        }
+        calibrations.extend(calibrate::read_file(kind, calibration_dir)?);
     }
     let study = report::Study {
         settings,
@@ -513,7 +514,7 @@ fn write_report(
         sensitivities: KINDS
             .iter()
             .filter_map(|k| {
-                let path = calibration_dir.join(format!("{k}-sensitivity.md"));
+                let path = calibrate::sensitivity_path(k, calibration_dir);
                 std::fs::read_to_string(path)
                     .ok()
                     .map(|t| (k.to_string(), t))
@@ -531,20 +532,13 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Table1 { sim, out } => table1(&sim, &out).map(|_| ()),
-        Command::Iso7096 {
-            sim,
-            kind,
-            class,
-            mass,
-        } => iso7096(&sim, &kind, class, mass),
+        Command::Iso7096 { sim, case } => iso7096(&sim, &case),
         Command::Run {
             sim,
-            kind,
-            class,
-            mass,
+            case,
             out,
             system,
-        } => run(&sim, &kind, class, mass, &out, system),
+        } => run(&sim, &case, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
         Command::Report {
             sim,
@@ -567,7 +561,7 @@ fn main() -> ExitCode {
             for k in kinds(&kind)? {
                 let md =
                     calibrate::sensitivity(k, &settings, sim.threads(), &calibration_dir, delta)?;
-                let path = calibration_dir.join(format!("{k}-sensitivity.md"));
+                let path = calibrate::sensitivity_path(k, &calibration_dir);
                 std::fs::write(&path, &md).map_err(|e| format!("{}: {e}", path.display()))?;
                 println!("{md}");
                 eprintln!("wrote {}", path.display());

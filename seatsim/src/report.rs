@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use crate::calibrate::{sig, CalibrationFile};
-use crate::experiments::{agreement, markdown, within_targets, Criteria, Row, Settings};
+use crate::experiments::{agreement, markdown, within, within_targets, Criteria, Row, Settings};
 
 /// A transmissibility curve, reduced to what the reading needs.
 #[derive(Debug, Clone, PartialEq)]
@@ -171,12 +171,12 @@ impl Study {
                 continue;
             }
             n += 1;
-            let measured = Row {
-                paper_sim_tfe: row.paper_meas_tfe,
-                paper_sim_s_tz_mm: row.paper_meas_s_tz_mm,
-                ..row.clone()
-            };
-            let (mt, ms) = within_targets(&measured);
+            let (mt, ms) = within(
+                row.tfe,
+                row.s_tz_mm,
+                row.paper_meas_tfe,
+                row.paper_meas_s_tz_mm,
+            );
             if (t_ok || mt) && (s_ok || ms) {
                 near_measured += 1;
             }
