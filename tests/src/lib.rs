@@ -19,6 +19,27 @@ pub fn fmu_path(model_identifier: &str) -> PathBuf {
     xtask::default_out_dir().join(format!("{model_identifier}.fmu"))
 }
 
+/// The directory of the packaged FMUs and seat systems (packaging them first).
+pub fn fmu_dir() -> PathBuf {
+    fmu_path("SeatPlant")
+        .parent()
+        .expect("the FMUs sit in a directory")
+        .to_owned()
+}
+
+/// `examples/fmpy_seat.py` on the packaged FMUs, ready for its other arguments.
+pub fn fmpy_seat_example() -> Command {
+    let mut cmd = Command::new(python());
+    cmd.arg(
+        xtask::workspace_root()
+            .join("examples")
+            .join("fmpy_seat.py"),
+    )
+    .arg("--fmu-dir")
+    .arg(fmu_dir());
+    cmd
+}
+
 /// The release `seatsim` binary, built once per process from the current source.
 pub fn seatsim() -> PathBuf {
     static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();

@@ -91,18 +91,9 @@ fn an_ssp_file_that_asks_for_unsupported_features_is_refused() {
 
 #[test]
 fn fmpy_runs_the_semi_active_closed_loop_like_the_rust_master() {
-    use std::process::Command;
     let out = integration_tests::scratch_dir("ssp").join("fmpy_semi_active.csv");
-    let fmu_dir = fmu_path("SeatPlant").parent().unwrap().to_owned();
     integration_tests::run_command(
-        Command::new(integration_tests::python())
-            .arg(
-                xtask::workspace_root()
-                    .join("examples")
-                    .join("fmpy_seat.py"),
-            )
-            .arg("--fmu-dir")
-            .arg(&fmu_dir)
+        integration_tests::fmpy_seat_example()
             .args([
                 "--kind",
                 "semi-active",

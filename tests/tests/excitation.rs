@@ -270,16 +270,8 @@ fn seat_excitation_drives_seat_plant_for_60_s_of_em5() {
 fn the_fmpy_wiring_example_matches_the_rust_system() {
     let dir = scratch_dir("excitation");
     let out = dir.join("fmpy_wired.csv");
-    let fmu_dir = fmu_path("SeatPlant").parent().unwrap().to_owned();
     let printed = run_command(
-        Command::new(python())
-            .arg(
-                xtask::workspace_root()
-                    .join("examples")
-                    .join("fmpy_seat.py"),
-            )
-            .arg("--fmu-dir")
-            .arg(&fmu_dir)
+        integration_tests::fmpy_seat_example()
             .args([
                 "--class", "5", "--seed", "2", "--mass", "98", "--stop", "5", "--out",
             ])

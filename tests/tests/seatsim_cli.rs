@@ -2,14 +2,10 @@
 
 use std::process::Command;
 
-use integration_tests::{fmu_path, run_command, scratch_dir, seatsim};
+use integration_tests::{fmu_dir, run_command, scratch_dir, seatsim};
 
 fn sim_args(duration: &str) -> Vec<String> {
-    let dir = fmu_path("SeatPlant")
-        .parent()
-        .unwrap()
-        .display()
-        .to_string();
+    let dir = fmu_dir().display().to_string();
     ["--fmu-dir", &dir, "--duration", duration, "--settle", "2"]
         .iter()
         .map(|s| s.to_string())
