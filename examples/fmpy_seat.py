@@ -6,7 +6,8 @@ Each step copies the floor's outputs at t (and their time derivatives, which Sea
 provides and SeatPlant can interpolate) into the seat, the seat's measurements into the
 controller and the controller's signals into the seat, then steps every FMU from t to t + h:
 the same Jacobi scheme as the Rust master's System (and the ssp/*.ssd wiring). Prints TFE_z
-and s_tz; --out writes CSV.
+and s_tz; --out writes CSV. --ssp applies a system's parameter set (resources/parameters.ssv);
+the floor class, seed, seat kind and body mass come from the command line.
 """
 import argparse
 import os
@@ -26,17 +27,17 @@ def load(path, name):
 
 
 def ssp_bindings(path):
-    """(component, parameter, value) of the inline parameter bindings of an SSP 1.0 file."""
-    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    """(component, parameter, value) of the parameter set an SSP file of this project binds
+    (resources/parameters.ssv, names component.variable)."""
+    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
     with zipfile.ZipFile(path) as z:
-        root = ET.fromstring(z.read("SystemStructure.ssd"))
-    for comp in root.iter("{%s}Component" % ns["ssd"]):
-        for p in comp.iter("{%s}Parameter" % ns["ssv"]):
-            for kind, cast in (("Real", float), ("Integer", int)):
-                v = p.find("ssv:" + kind, ns)
-                if v is not None:
-                    yield comp.get("name"), p.get("name"), cast(v.get("value"))
+        root = ET.fromstring(z.read("resources/parameters.ssv"))
+    for p in root.iter("{%s}Parameter" % ns["ssv"]):
+        comp, name = p.get("name").split(".", 1)
+        for kind, cast in (("Real", float), ("Integer", int)):
+            v = p.find("ssv:" + kind, ns)
+            if v is not None:
+                yield comp, name, cast(v.get("value"))
 
 
 def main():
@@ -61,7 +62,7 @@ def main():
     if a.kind != "passive":
         name = "SemiActiveController" if a.kind == "semi-active" else "ActiveController"
         fmus["control"] = load(os.path.join(a.fmu_dir, name + ".fmu"), "control")
-        measured = ["r", "r_dot", "v_1", "a_1"] + (["p_as"] if a.kind == "active" else [])
+        measured = ["r", "r_dot", "v_1", "a_1", "seatKind"] + (["p_as"] if a.kind == "active" else [])
         signals = ["u_mr"] if a.kind == "semi-active" else ["u_I", "u_E"]
     for fmu, _ in fmus.values():
         fmu.instantiate()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveController" guid="{54dd6674-93f5-0be0-9532-18729e9b81f1}" description="Active seat controller: desired force (eq. 8), air-spring inverse model, valve PD predictors" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveController" guid="{c44341fc-37c1-67e0-be3c-c453550873c7}" description="Active seat controller: desired force (eq. 8), air-spring inverse model, valve PD predictors" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -71,100 +71,104 @@
     <ScalarVariable name="p_as" valueReference="4" description="Air spring absolute pressure" causality="input" variability="continuous">
       <Real unit="Pa" start="101325"/>
     </ScalarVariable>
-    <ScalarVariable name="u_I" valueReference="5" description="Inlet valve control voltage (PD predictor, eq. 22)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="seatKind" valueReference="5" description="The plant's seatKind output: 0 (not connected) is not checked; anything but 3 (active) is refused" causality="input" variability="discrete">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_I" valueReference="6" description="Inlet valve control voltage (PD predictor, eq. 22), from the sample one period earlier" causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="u_E" valueReference="6" description="Exhaust valve control voltage (PD predictor, eq. 23)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_E" valueReference="7" description="Exhaust valve control voltage (PD predictor, eq. 23), from the sample one period earlier" causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="F_az" valueReference="7" description="Desired control force on the seat, eq. 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_az" valueReference="8" description="Desired control force on the seat, eq. 8, from the sample one period earlier" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="A_I" valueReference="8" description="Inlet valve effective area asked for" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="A_I" valueReference="9" description="Inlet valve effective area asked for, from the sample one period earlier" causality="output" variability="discrete" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
-    <ScalarVariable name="A_E" valueReference="9" description="Exhaust valve effective area asked for" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="A_E" valueReference="10" description="Exhaust valve effective area asked for, from the sample one period earlier" causality="output" variability="discrete" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
-    <ScalarVariable name="K_a1" valueReference="10" description="Gain on the relative displacement (negative: restoring)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_a1" valueReference="11" description="Gain on the relative displacement (negative: restoring)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="-10000"/>
     </ScalarVariable>
-    <ScalarVariable name="K_a2" valueReference="11" description="Gain on the absolute seat velocity (negative: skyhook damping)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_a2" valueReference="12" description="Gain on the absolute seat velocity (negative: skyhook damping)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="-8000"/>
     </ScalarVariable>
-    <ScalarVariable name="A_ef" valueReference="12" description="Air spring effective area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_ef" valueReference="13" description="Air spring effective area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0.00001" max="1" start="0.0065"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_s" valueReference="13" description="Spring leverage" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_s" valueReference="14" description="Spring leverage" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="l_s0" valueReference="14" description="Air spring length at ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_s0" valueReference="15" description="Air spring length at ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.115"/>
     </ScalarVariable>
-    <ScalarVariable name="V_res" valueReference="15" description="Additional fixed reservoir volume" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_res" valueReference="16" description="Additional fixed reservoir volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_0" valueReference="16" description="Atmospheric pressure" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_0" valueReference="17" description="Atmospheric pressure" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" max="10000000" start="101325"/>
     </ScalarVariable>
-    <ScalarVariable name="p_s" valueReference="17" description="Supply pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_s" valueReference="18" description="Supply pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" max="100000000" start="800000"/>
     </ScalarVariable>
-    <ScalarVariable name="R" valueReference="18" description="Gas constant of air" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R" valueReference="19" description="Gas constant of air" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J/(kg.K)" min="1" max="10000" start="287"/>
     </ScalarVariable>
-    <ScalarVariable name="T_0" valueReference="19" description="Air temperature" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_0" valueReference="20" description="Air temperature" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="1" max="10000" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="kappa" valueReference="20" description="Isentropic exponent" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kappa" valueReference="21" description="Isentropic exponent" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.01" max="2" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="A_max" valueReference="21" description="Largest valve effective area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_max" valueReference="22" description="Largest valve effective area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="1" start="0.00002"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max" valueReference="22" description="Largest valve control voltage" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_max" valueReference="23" description="Largest valve control voltage" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="k_I" valueReference="23" description="Inlet valve static gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_I" valueReference="24" description="Inlet valve static gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/V" min="0.000000000001" start="0.0000020000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="k_E" valueReference="24" description="Exhaust valve static gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_E" valueReference="25" description="Exhaust valve static gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/V" min="0.000000000001" start="0.0000020000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="t_I" valueReference="25" description="Inlet valve time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_I" valueReference="26" description="Inlet valve time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="t_E" valueReference="26" description="Exhaust valve time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_E" valueReference="27" description="Exhaust valve time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="p_as0" valueReference="27" description="Static air spring pressure; 0 takes the p_as input at initialization" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_as0" valueReference="28" description="Static air spring pressure; 0 takes the first sample of the p_as input between p_0 and p_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_p" valueReference="28" description="Pressure feedback on p* - p_as against drift (0: the paper's pure inverse model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_p" valueReference="29" description="Pressure feedback on p* - p_as against drift (0: the paper's pure inverse model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="sampleTime" valueReference="29" description="Controller sample period; 0 samples at every communication point" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sampleTime" valueReference="30" description="Controller sample period (the outputs follow each sample one period later); 0 samples at every communication point" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_ref" valueReference="30" description="The static pressure in use (p_as0, or p_as at initialization)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="p_ref" valueReference="31" description="The static pressure in use: p_as0, or the first valid sample of p_as (0 until then)" causality="output" variability="discrete" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies="1 2 3 4 5"/>
-      <Unknown index="7" dependencies="1 2 3 4 5"/>
-      <Unknown index="8" dependencies="1 3"/>
-      <Unknown index="9" dependencies="1 2 3 4 5"/>
-      <Unknown index="10" dependencies="1 2 3 4 5"/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="6" dependencies="1 2 3 4 5 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29"/>
-      <Unknown index="7" dependencies="1 2 3 4 5 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 28 29"/>
-      <Unknown index="8" dependencies="1 3 11 12"/>
-      <Unknown index="9" dependencies="1 2 3 4 5 11 12 13 14 15 16 17 18 19 20 21 22 28 29"/>
-      <Unknown index="10" dependencies="1 2 3 4 5 11 12 13 14 15 16 17 18 19 20 21 22 28 29"/>
-      <Unknown index="31" dependencies="5 28"/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="32" dependencies="29"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

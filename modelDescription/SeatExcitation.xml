@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatExcitation" guid="{7078a5c2-1939-fe3a-0544-39b73629c505}" description="ISO 7096 cabin-floor vibration, input spectral classes EM1-EM9" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatExcitation" guid="{78ba5cf7-34f5-e846-3206-81dafde096bb}" description="ISO 7096 cabin-floor vibration, input spectral classes EM1-EM9" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatExcitation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -10,6 +10,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -38,7 +41,10 @@
     <ScalarVariable name="gain" valueReference="5" description="Amplitude factor on the class's signal (PSD scales with its square)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="a_P" valueReference="6" description="The class's unweighted rms acceleration a_P* in its band, times gain" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="fadeIn" valueReference="6" description="The signal fades in from rest over this time after the start time (a smooth quintic ramp; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_P" valueReference="7" description="The class's unweighted rms acceleration a_P* in its band, times gain" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -49,10 +55,10 @@
       <Unknown index="3" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="1" dependencies="4 5 6"/>
-      <Unknown index="2" dependencies="4 5 6"/>
-      <Unknown index="3" dependencies="4 5 6"/>
-      <Unknown index="7" dependencies="4 6"/>
+      <Unknown index="1" dependencies="4 5 6 7"/>
+      <Unknown index="2" dependencies="4 5 6 7"/>
+      <Unknown index="3" dependencies="4 5 6 7"/>
+      <Unknown index="8" dependencies="4 6"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 //! 7), from the `floor-excitation` generator. Its outputs are a function of time, class, seed
 //! and gain only, whatever communication steps the master takes.
 
-use floor_excitation::{Generator, GeneratorState, CLASSES};
+use floor_excitation::{FloorSample, Generator, GeneratorState, CLASSES};
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable, Vr};
 use serde::{Deserialize, Serialize};
 
@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 pub mod vars {
     use fmu_src::{Variable, Vr};
 
-    const KNOWN: &[Vr] = &[spectralClass, seed, gain];
+    const KNOWN: &[Vr] = &[spectralClass, seed, gain, fadeIn];
     const NONE: &[Vr] = &[];
 
     fmu_src::variables! {
@@ -20,6 +20,7 @@ pub mod vars {
         spectralClass = Variable::integer_parameter(5, "ISO 7096 input spectral class: 1..9 for EM1..EM9").range(1.0, 9.0);
         seed = Variable::integer_parameter(1, "Seed of the random source; the same seed gives the same signal everywhere");
         gain = Variable::real_parameter(1.0, "Amplitude factor on the class's signal (PSD scales with its square)").min(0.0);
+        fadeIn = Variable::real_parameter(1.0, "The signal fades in from rest over this time after the start time (a smooth quintic ramp; 0: none)").unit("s").range(0.0, 100.0);
         a_P = Variable::real_calculated_parameter("The class's unweighted rms acceleration a_P* in its band, times gain").unit("m/s2").initially_depends_on(&[spectralClass, gain]);
     }
 }
@@ -32,7 +33,12 @@ ISO 7096 input spectral class: G(f) = G<sub>0</sub> |H<sub>HP</sub>|<sup>2</sup>
 random source (ChaCha8, 500 Hz, linear between samples) drives the shaping filter, solved \
 exactly between samples. Displacement and velocity are states of the last high-pass stage: \
 exact integrals of the acceleration, stationary and without drift. The filter runs 30 s before \
-t = 0, so the signal is stationary from the start.</p>\n<p>EM3: wheeled loaders over 4 500 kg; \
+t = 0, so the signal is stationary from the start.</p>\n<p>The signal fades in from rest over \
+<code>fadeIn</code> seconds (default 1 s) after the start time: it is multiplied by a quintic \
+smoothstep, with velocity, acceleration and jerk by the product rule, so they stay exact \
+derivatives of one another. At the start time the floor is at rest at q = 0, as on a test rig; \
+a master that propagates no outputs in initialization mode, or sets its inputs to 0 before the \
+first step, then gives the plant the true floor from the start.</p>\n<p>EM3: wheeled loaders over 4 500 kg; \
 EM5: wheeled bulldozers; EM6: tracked bulldozers and loaders (the classes of the paper).</p>";
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -41,15 +47,18 @@ pub struct SeatExcitation {
     generator: Option<Generator>,
     /// The time of the current outputs.
     t: f64,
+    /// The start time and the fade-in duration.
+    start: f64,
+    fade_in: f64,
 }
 
 /// What the FMU state stores: the generator's position, from which it is rebuilt exactly.
 #[derive(Serialize, Deserialize)]
-struct Saved(Option<GeneratorState>, f64);
+struct Saved(Option<GeneratorState>, f64, f64, f64);
 
 impl From<SeatExcitation> for Saved {
     fn from(m: SeatExcitation) -> Saved {
-        Saved(m.generator.map(|g| g.state()), m.t)
+        Saved(m.generator.map(|g| g.state()), m.t, m.start, m.fade_in)
     }
 }
 
@@ -59,17 +68,23 @@ impl TryFrom<Saved> for SeatExcitation {
         Ok(SeatExcitation {
             generator: s.0.as_ref().map(Generator::from_state).transpose()?,
             t: s.1,
+            start: s.2,
+            fade_in: s.3,
         })
     }
 }
 
 impl SeatExcitation {
-    fn write(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+    fn sample(&mut self, t: f64) -> Result<FloorSample, ModelError> {
         let g = self
             .generator
             .as_mut()
             .ok_or("the excitation was not initialized")?;
-        let s = g.sample(t)?;
+        Ok(g.sample(t)?.faded_in(t - self.start, self.fade_in))
+    }
+
+    fn write(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+        let s = self.sample(t)?;
         store.set_real(v::q_s, s.q);
         store.set_real(v::v_s, s.v);
         store.set_real(v::a_s, s.a);
@@ -103,6 +118,8 @@ impl Model for SeatExcitation {
         SeatExcitation {
             generator: None,
             t: 0.0,
+            start: 0.0,
+            fade_in: 0.0,
         }
     }
 
@@ -117,6 +134,8 @@ impl Model for SeatExcitation {
         let g = Generator::new(class, seed, gain).map_err(|e| format!("spectralClass: {e}"))?;
         store.set_real(v::a_P, gain * CLASSES[(class - 1) as usize].a_p);
         self.generator = Some(g);
+        self.start = start_time;
+        self.fade_in = store.real(v::fadeIn);
         self.write(store, start_time)
     }
 
@@ -129,13 +148,7 @@ impl Model for SeatExcitation {
         match vr {
             v::q_s => Ok(store.real(v::v_s)),
             v::v_s => Ok(store.real(v::a_s)),
-            _ => {
-                let g = self
-                    .generator
-                    .as_mut()
-                    .ok_or("the excitation was not initialized")?;
-                Ok(g.sample(self.t)?.j)
-            }
+            _ => Ok(self.sample(self.t)?.j),
         }
     }
 }

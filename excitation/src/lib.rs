@@ -327,6 +327,39 @@ pub struct FloorSample {
     pub j: f64,
 }
 
+impl FloorSample {
+    /// The sample faded in over `duration` seconds from rest: the signal times a quintic
+    /// smoothstep w(tau / duration), with the product rule for velocity, acceleration and
+    /// jerk, so the four stay exact derivatives of one another and the floor starts at
+    /// q = v = a = 0. A test rig starts from rest too; and a master that sets its inputs to 0
+    /// before the first step (as fmpy's SSP simulation does) then sees the true floor.
+    pub fn faded_in(self, tau: f64, duration: f64) -> FloorSample {
+        if tau >= duration {
+            return self;
+        }
+        if tau <= 0.0 {
+            return FloorSample {
+                q: 0.0,
+                v: 0.0,
+                a: 0.0,
+                j: 60.0 * self.q / duration.powi(3),
+            };
+        }
+        let x = tau / duration;
+        let w0 = x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+        let w1 = 30.0 * x * x * (1.0 - x) * (1.0 - x) / duration;
+        let w2 = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (duration * duration);
+        let w3 = 60.0 * (1.0 + x * (-6.0 + 6.0 * x)) / duration.powi(3);
+        let FloorSample { q, v, a, j } = self;
+        FloorSample {
+            q: w0 * q,
+            v: w1 * q + w0 * v,
+            a: w2 * q + 2.0 * w1 * v + w0 * a,
+            j: w3 * q + 3.0 * w2 * v + 3.0 * w1 * a + w0 * j,
+        }
+    }
+}
+
 /// What fully determines a generator's position: enough to rebuild it exactly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GeneratorState {
@@ -534,6 +567,36 @@ impl Generator {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn the_fade_in_keeps_the_signal_consistent_and_starts_from_rest() {
+        let mut g = Generator::new(5, 3, 1.0).unwrap();
+        let fade = 1.0;
+        let at = |g: &mut Generator, t: f64| g.sample(t).unwrap().faded_in(t, fade);
+        let s0 = at(&mut g, 0.0);
+        assert_eq!((s0.q, s0.v, s0.a), (0.0, 0.0, 0.0));
+        // Central differences of each quantity give the next one within the step's error.
+        let d = 1e-5;
+        // (Between the source's 2 ms samples, where the raw jerk is continuous.)
+        for &t in &[0.1007, 0.3709, 0.5011, 0.8303, 0.9891] {
+            let (m, c, p) = (at(&mut g, t - d), at(&mut g, t), at(&mut g, t + d));
+            // Errors against the signals' own scale (EM5: v ~ 0.1 m/s, a ~ 2 m/s2, j ~ 100 m/s3).
+            let dv = (p.q - m.q) / (2.0 * d) - c.v;
+            let da = (p.v - m.v) / (2.0 * d) - c.a;
+            let dj = (p.a - m.a) / (2.0 * d) - c.j;
+            assert!(
+                dv.abs() < 1e-7 && da.abs() < 2e-5 && dj.abs() < 1e-2,
+                "{t}: {dv} {da} {dj}"
+            );
+        }
+        // Past the fade the signal is the generator's own; at its end it joins smoothly.
+        let raw = g.sample(1.0 + 1e-9).unwrap();
+        let end = at(&mut g, 1.0 - 1e-9);
+        assert!((end.q - raw.q).abs() < 1e-9 && (end.v - raw.v).abs() < 1e-7);
+        assert!((end.a - raw.a).abs() < 1e-5);
+        assert_eq!(at(&mut g, 2.0), g.sample(2.0).unwrap());
+    }
+
     use super::*;
 
     #[test]

@@ -379,6 +379,8 @@ pub struct Store {
     values: Vec<Value>,
     /// `[first, second]` time derivative of each Real input, zero where none was set.
     input_derivatives: Vec<[f64; 2]>,
+    /// Whether the master set any derivative of the input for the coming step.
+    derivatives_set: Vec<bool>,
 }
 
 impl Store {
@@ -399,6 +401,7 @@ impl Store {
         Store {
             values,
             input_derivatives: vec![[0.0; 2]; table.len()],
+            derivatives_set: vec![false; table.len()],
         }
     }
 
@@ -458,10 +461,18 @@ impl Store {
 
     pub fn set_input_derivative(&mut self, vr: Vr, order: usize, x: f64) {
         self.input_derivatives[vr.index()][order - 1] = x;
+        self.derivatives_set[vr.index()] = true;
     }
 
     pub fn clear_input_derivatives(&mut self, vr: Vr) {
         self.input_derivatives[vr.index()] = [0.0; 2];
+        self.derivatives_set[vr.index()] = false;
+    }
+
+    /// Did the master set a derivative of this input for the coming step? (A derivative that
+    /// is set to zero counts: it says the input is constant.)
+    pub fn has_input_derivatives(&self, vr: Vr) -> bool {
+        self.derivatives_set[vr.index()]
     }
 
     /// The input's Taylor polynomial from the last communication point, `tau` seconds on:

@@ -1,11 +1,13 @@
 //! System Structure and Parameterization (SSP 1.0): a `.ssp` archive (its
 //! `SystemStructure.ssd` and the FMUs under `resources/`) becomes a [`System`].
 //!
-//! Read: the components of the top-level system (FMUs, by `source`), their inline parameter
-//! bindings (`ssv:ParameterSet` with Real, Integer, Boolean or String values), the connections
-//! and the `DefaultExperiment`. Not read: nested systems, signal dictionaries, external
-//! parameter files, parameter mappings and units; a file that needs them is refused with the
-//! element named, rather than run differently from what it says.
+//! Read: the components of the top-level system (FMUs, by `source`), the parameter bindings of
+//! the system and of its components (an inline `ssv:ParameterSet`, or a `.ssv` file inside the
+//! archive named by the binding's `source`, with Real, Integer, Boolean or String values; at
+//! system level the names are `component.variable`), the connections and the
+//! `DefaultExperiment`. Vendor annotations are skipped, as SSP asks. Not read: nested systems,
+//! signal dictionaries, parameter mappings and units; a file that needs them is refused with
+//! the element named, rather than run differently from what it says.
 
 use std::path::{Path, PathBuf};
 
@@ -51,6 +53,8 @@ struct SsdExperiment {
 
 #[derive(Deserialize)]
 struct SsdSystem {
+    #[serde(rename = "ParameterBindings")]
+    bindings: Option<ParameterBindings>,
     #[serde(rename = "Elements")]
     elements: Option<Elements>,
     #[serde(rename = "Connections")]
@@ -198,6 +202,51 @@ fn strip_prefixes(xml: &str) -> String {
     out
 }
 
+/// The (name, value) pairs of a binding: its inline set, or the `.ssv` its `source` names
+/// (relative to the archive's root, where the SSD sits).
+fn binding_parameters(
+    path: &Path,
+    root: &Path,
+    owner: &str,
+    b: &ParameterBinding,
+) -> Result<Vec<(String, Value)>, Error> {
+    if b.mapping.is_some() {
+        return Err(bad(
+            path,
+            format!("{owner}: parameter mappings are not supported"),
+        ));
+    }
+    let from_file;
+    let set = match (&b.source, &b.values) {
+        (Some(_), Some(_)) => {
+            return Err(bad(
+                path,
+                format!("{owner}: a binding with both a source and inline values"),
+            ))
+        }
+        (Some(source), None) => {
+            let file = root.join(source);
+            if source.contains("..") || !file.is_file() {
+                return Err(bad(
+                    path,
+                    format!("{owner}: the parameter file {source} is not in the archive"),
+                ));
+            }
+            let xml = std::fs::read_to_string(&file).map_err(|e| Error::io(&file, e))?;
+            from_file = quick_xml::de::from_str::<ParameterSet>(&strip_prefixes(&xml))
+                .map_err(|e| bad(path, format!("{source}: {e}")))?;
+            &from_file
+        }
+        (None, Some(values)) => &values.set,
+        (None, None) => return Ok(Vec::new()),
+    };
+    set.parameters
+        .parameters
+        .iter()
+        .map(|p| Ok((p.name.clone(), parameter_value(path, p)?)))
+        .collect()
+}
+
 impl SspSystem {
     /// Reads `path` (a `.ssp` archive) and instantiates every component.
     pub fn open(path: impl AsRef<Path>) -> Result<SspSystem, Error> {
@@ -242,19 +291,22 @@ impl SspSystem {
             let fmu = Fmu::open(&fmu_path)?;
             system.add(&c.name, Instance::new(&fmu, &c.name, false)?)?;
             for b in c.bindings.iter().flat_map(|b| &b.bindings) {
-                if b.source.is_some() || b.mapping.is_some() {
-                    return Err(bad(
+                let owner = format!("component {}", c.name);
+                for (name, value) in binding_parameters(path, dir.path(), &owner, b)? {
+                    system.parameter(&c.name, &name, value)?;
+                }
+            }
+        }
+        // The system's own bindings come after the components' and so take precedence.
+        for b in ssd.system.bindings.iter().flat_map(|b| &b.bindings) {
+            for (name, value) in binding_parameters(path, dir.path(), "the system", b)? {
+                let (component, variable) = name.split_once('.').ok_or_else(|| {
+                    bad(
                         path,
-                        format!(
-                            "component {}: external parameter files and mappings are not supported",
-                            c.name
-                        ),
-                    ));
-                }
-                let Some(values) = &b.values else { continue };
-                for p in &values.set.parameters.parameters {
-                    system.parameter(&c.name, &p.name, parameter_value(path, p)?)?;
-                }
+                        format!("system parameter {name}: expected component.variable"),
+                    )
+                })?;
+                system.parameter(component, variable, value)?;
             }
         }
         for c in ssd.system.connections.iter().flat_map(|c| &c.connections) {

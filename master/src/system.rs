@@ -9,6 +9,17 @@
 //! the plant follows the floor within the step. Gauss-Seidel converges at first order only
 //! (measured on the semi-active seat, EM5: TFE_z 6.6 % off Jacobi at 1 ms, 4.9 % at 0.25 ms).
 //!
+//! **Coupling** (how the master treats initialization, derivatives and the order of its
+//! transfers; [`Coupling`]). `Propagating`, the default, is the most a master can do:
+//! outputs propagated to inputs in initialization mode, input derivatives passed, and every
+//! connection copied (through any chain of direct feedthrough) before each step. The two
+//! `Plain` variants behave like other masters, so that tests here see what users of them see:
+//! `Plain` (most production masters) sets nothing in initialization mode, passes no derivatives
+//! and copies each connection once before each step; `PlainStepFirst` (fmpy's `simulate_ssp`)
+//! sets every connected input to 0 for the first step, then each step steps every component
+//! and afterwards copies all outputs into the inputs at once (all read, then all written).
+//! The seat FMUs give the same answer under all three (measured in the README).
+//!
 //! **Input derivatives** (Jacobi only: under Gauss-Seidel a component may see its source's
 //! outputs at t + h, and a derivative there does not describe its input over [t, t + h]).
 //! With `derivatives` on, a connection whose source declares
@@ -24,6 +35,44 @@ use crate::Error;
 pub enum Stepping {
     Jacobi,
     GaussSeidel,
+}
+
+/// How the master couples its components; see the module documentation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Coupling {
+    /// Outputs propagated in initialization mode, derivatives passed, transfers before steps.
+    #[default]
+    Propagating,
+    /// Nothing set in initialization mode, no derivatives, each input set once before a step.
+    Plain,
+    /// Inputs 0 for the first step; step every component, then copy all outputs at once.
+    PlainStepFirst,
+}
+
+impl Coupling {
+    pub const ALL: [Coupling; 3] = [
+        Coupling::Propagating,
+        Coupling::Plain,
+        Coupling::PlainStepFirst,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Coupling::Propagating => "default",
+            Coupling::Plain => "plain",
+            Coupling::PlainStepFirst => "plain-step-first",
+        }
+    }
+}
+
+impl std::str::FromStr for Coupling {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Coupling::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| format!("{s:?}: expected default, plain or plain-step-first"))
+    }
 }
 
 struct Component {
@@ -44,7 +93,7 @@ pub struct System {
     components: Vec<Component>,
     connections: Vec<Connection>,
     pub stepping: Stepping,
-    pub derivatives: bool,
+    pub coupling: Coupling,
 }
 
 impl Default for System {
@@ -59,7 +108,7 @@ impl System {
             components: Vec::new(),
             connections: Vec::new(),
             stepping: Stepping::Jacobi,
-            derivatives: true,
+            coupling: Coupling::Propagating,
         }
     }
 
@@ -166,12 +215,13 @@ impl System {
         Ok(())
     }
 
-    /// Copies the connections into `target` (all if None); derivatives only in step mode.
-    /// With all targets, as many passes as components, so that values settle through any
-    /// chain of direct feedthrough (a controller between plant outputs and plant inputs).
+    /// Copies the connections into `target` (all if None); derivatives only in step mode and
+    /// in the propagating coupling. With all targets and that coupling, as many passes as
+    /// components, so that values settle through any chain of direct feedthrough.
     fn transfer_into(&mut self, target: Option<usize>, stepping: bool) -> Result<(), Error> {
-        let derivatives = stepping && self.derivatives;
-        let passes = if target.is_none() {
+        let propagating = self.coupling == Coupling::Propagating;
+        let derivatives = stepping && propagating;
+        let passes = if target.is_none() && propagating {
             self.components.len().max(1)
         } else {
             1
@@ -183,6 +233,27 @@ impl System {
                     self.transfer(c, derivatives)?;
                 }
             }
+        }
+        Ok(())
+    }
+
+    /// Reads every connection's source, then writes every target (a transfer "at once"); with
+    /// `zero`, writes 0 instead, as fmpy does before the first step.
+    fn transfer_at_once(&mut self, zero: bool) -> Result<(), Error> {
+        let mut values = vec![0.0; self.connections.len()];
+        if !zero {
+            for (y, c) in values.iter_mut().zip(&self.connections) {
+                let mut v = [0.0];
+                self.components[c.from.0]
+                    .instance
+                    .get_real(&[c.from.1], &mut v)?;
+                *y = v[0];
+            }
+        }
+        for (y, c) in values.iter().zip(&self.connections) {
+            self.components[c.to.0]
+                .instance
+                .set_real(&[c.to.1], &[*y])?;
         }
         Ok(())
     }
@@ -214,9 +285,19 @@ impl System {
                 c.instance.set_by_name(name, value)?;
             }
         }
-        self.transfer_into(None, false)?;
+        if self.coupling == Coupling::Propagating {
+            self.transfer_into(None, false)?;
+        }
         for c in &mut self.components {
             c.instance.exit_initialization_mode()?;
+        }
+        if self.coupling == Coupling::PlainStepFirst {
+            if self.stepping != Stepping::Jacobi {
+                return Err(Error::System(
+                    "the plain-step-first coupling steps every component together (Jacobi)".into(),
+                ));
+            }
+            self.transfer_at_once(true)?;
         }
         let mut row = vec![0.0; probes.len()];
         self.sample(&probes, &mut row)?;
@@ -225,6 +306,12 @@ impl System {
             let t = start + k as f64 * step;
             let h = start + (k + 1) as f64 * step - t;
             match self.stepping {
+                Stepping::Jacobi if self.coupling == Coupling::PlainStepFirst => {
+                    for c in &mut self.components {
+                        c.instance.do_step(t, h)?;
+                    }
+                    self.transfer_at_once(false)?;
+                }
                 Stepping::Jacobi => {
                     self.transfer_into(None, true)?;
                     for c in &mut self.components {

@@ -51,45 +51,73 @@ impl PdPredictor {
     }
 }
 
-/// When a controller samples: at every communication point (`period` 0) or every `period`
-/// seconds. A sample taken at t (and retaken while the inputs at t change) becomes final when
-/// the step from t begins.
+/// A digital controller's timing. It samples its inputs at a communication point when a
+/// sample is due (every `period` seconds, or at every communication point for `period` 0)
+/// and publishes what it computed from them one sample later (for `period` 0: at the end of
+/// that step), holding its outputs in between. So no output depends on an input at the same
+/// instant: the loop is the same whichever way a master orders its transfers, and it is the
+/// one-sample computation latency of a real digital controller.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Sampler<T> {
+pub struct Clock<T> {
     period: f64,
     next: f64,
     pending: Option<(f64, T)>,
 }
 
-impl<T: Copy> Sampler<T> {
+impl<T: Copy> Clock<T> {
     pub fn new(period: f64) -> Self {
-        Sampler {
+        Clock {
             period,
             next: f64::NEG_INFINITY,
             pending: None,
         }
     }
 
-    /// Is a sample due at `t`? Between samples the outputs are held.
+    fn tolerance(&self, t: f64) -> f64 {
+        1e-9 * t.abs().max(self.period).max(1.0)
+    }
+
+    /// Is a sample due at `t`?
     pub fn due(&self, t: f64) -> bool {
-        self.period == 0.0 || t >= self.next - 1e-9 * self.period.max(1.0)
+        t >= self.next - self.tolerance(t)
     }
 
-    pub fn take(&mut self, t: f64, value: T) {
-        self.pending = Some((t, value));
+    /// The result of the sample taken at `t`, at the start of a step of `h`: published one
+    /// sample period later.
+    pub fn sampled(&mut self, t: f64, h: f64, result: T) {
+        let latency = if self.period > 0.0 { self.period } else { h };
+        self.pending = Some((t + latency, result));
+        self.next = t + self.period;
     }
 
-    /// The step from `t` begins: returns the sample taken at `t`, now final.
-    pub fn commit(&mut self, t: f64) -> Option<(f64, T)> {
-        let (ts, value) = self.pending.take()?;
-        if (ts - t).abs() > 1e-9 * t.abs().max(1.0) {
-            return None;
+    /// At the end of a step, at `t`: the result due for publication by now, if any.
+    pub fn publish(&mut self, t: f64) -> Option<T> {
+        match self.pending {
+            Some((at, result)) if t >= at - self.tolerance(t) => {
+                self.pending = None;
+                Some(result)
+            }
+            _ => None,
         }
-        if self.period > 0.0 {
-            self.next = ts + self.period;
-        }
-        Some((ts, value))
     }
+}
+
+/// A controller's check of the `seatKind` a plant reports: 0 (not connected, or not yet
+/// transferred) passes; any other value must be the kind the controller drives.
+pub fn check_seat_kind(value: f64, expected: crate::Kind) -> Result<(), String> {
+    if value == 0.0 || value == expected as i32 as f64 {
+        return Ok(());
+    }
+    let found = crate::Kind::from_code(value as i32)
+        .filter(|k| *k as i32 as f64 == value)
+        .map_or("an unknown kind", |k| k.name());
+    Err(format!(
+        "seatKind = {value}: the plant runs as {found}, but this controller drives a {} seat; set \
+         the plant's suspension = {} (the system file binds it: a tool that skipped that binding \
+         runs the FMU default, 1 = passive)",
+        expected.name(),
+        expected as i32
+    ))
 }
 
 /// Semi-active law: the MR current that makes the damper give F_az where it can (eq. 12-13).
@@ -259,5 +287,43 @@ mod tests {
         ] {
             assert!(n > 50, "{name} exercised {n} times");
         }
+    }
+
+    #[test]
+    fn the_clock_publishes_each_sample_one_period_later() {
+        // 1 ms samples under 0.25 ms steps: sampled at 0, 1, 2 ms, each result out 1 ms later.
+        let mut c = Clock::new(1e-3);
+        let mut out = Vec::new();
+        for k in 0..12 {
+            let t = k as f64 * 0.25e-3;
+            if c.due(t) {
+                c.sampled(t, 0.25e-3, k);
+            }
+            if let Some(x) = c.publish(t + 0.25e-3) {
+                out.push((k + 1, x));
+            }
+        }
+        assert_eq!(out, vec![(4, 0), (8, 4), (12, 8)]);
+        // Period 0: a sample at every communication point, out at the end of that step.
+        let mut c = Clock::new(0.0);
+        assert!(c.due(0.0));
+        c.sampled(0.0, 0.003, 7);
+        assert_eq!(c.publish(0.002), None);
+        assert_eq!(c.publish(0.003), Some(7));
+        assert!(c.due(0.003));
+    }
+
+    #[test]
+    fn a_plant_of_another_kind_is_refused_by_name() {
+        use crate::Kind;
+        assert!(check_seat_kind(0.0, Kind::SemiActive).is_ok());
+        assert!(check_seat_kind(2.0, Kind::SemiActive).is_ok());
+        let e = check_seat_kind(1.0, Kind::SemiActive).unwrap_err();
+        assert!(
+            e.contains("runs as passive") && e.contains("suspension = 2"),
+            "{e}"
+        );
+        let e = check_seat_kind(2.5, Kind::Active).unwrap_err();
+        assert!(e.contains("unknown kind"), "{e}");
     }
 }

@@ -3,10 +3,12 @@
 //! inverse models the controllers use. No FMI here: the FMU crates wrap these functions.
 
 pub mod control;
+pub mod floor;
 pub mod mr;
 pub mod plant;
 pub mod pneumatics;
 
+pub use floor::{FloorHistory, FloorPath};
 pub use mr::MrDamper;
 pub use plant::{
     BodyCoefficients, Controls, Floor, Forces, Kind, Plant, State, Suspension, N_MASS, N_STATE,

@@ -40,6 +40,14 @@ impl Kind {
             _ => None,
         }
     }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Passive => "passive",
+            Kind::SemiActive => "semi-active",
+            Kind::Active => "active",
+        }
+    }
 }
 
 /// The control signals of the controllable seats.
@@ -256,7 +264,7 @@ impl Suspension {
 }
 
 /// Floor motion at one instant.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Floor {
     pub q_s: f64,
     pub v_s: f64,

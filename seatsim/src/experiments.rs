@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use fmi_master::{Recording, SspSystem, Value};
+use fmi_master::{Coupling, Recording, SspSystem, Value};
 use serde::Serialize;
 
 /// The seat kinds, as named in the SSP files and Table 1.
@@ -26,6 +26,8 @@ pub struct Settings {
     pub overrides: Vec<(String, String, Value)>,
     /// An SSP file to run instead of `<fmu_dir>/<kind>.ssp` (components `floor` and `seat`).
     pub system: Option<PathBuf>,
+    /// How the master couples the FMUs.
+    pub coupling: Coupling,
 }
 
 impl Settings {
@@ -38,6 +40,7 @@ impl Settings {
             seed: 1,
             overrides: Vec::new(),
             system: None,
+            coupling: Coupling::Propagating,
         }
     }
 }
@@ -76,6 +79,7 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), Stri
         format!("{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)")
     })?;
     let sys = &mut ssp.system;
+    sys.coupling = s.coupling;
     let set = |sys: &mut fmi_master::System, c: &str, v: &str, x: Value| {
         sys.parameter(c, v, x).map_err(|e| e.to_string())
     };

@@ -59,6 +59,12 @@ struct Sim {
     /// Parallel runs (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// How the master couples the FMUs: default (outputs propagated in initialization mode,
+    /// input derivatives passed), plain (like most masters: neither, inputs set once before
+    /// each step) or plain-step-first (like fmpy's simulate_ssp: inputs 0 for the first step,
+    /// then every FMU steps and all outputs are copied at once).
+    #[arg(long, default_value = "default")]
+    master: fmi_master::Coupling,
 }
 
 impl Sim {
@@ -71,6 +77,7 @@ impl Sim {
         s.settle = self.settle;
         s.step = self.step;
         s.seed = self.seed;
+        s.coupling = self.master;
         for o in &self.overrides {
             let (path, value) = o
                 .split_once('=')
@@ -242,6 +249,9 @@ enum Command {
         /// Amplitude factor (the PSD scales with its square).
         #[arg(long, default_value_t = 1.0)]
         gain: f64,
+        /// The signal fades in from rest over this time [s], as the FMU's fadeIn (0: none).
+        #[arg(long, default_value_t = 1.0)]
+        fade_in: f64,
         /// Length of the record [s].
         #[arg(long, default_value_t = 60.0)]
         duration: f64,
@@ -256,10 +266,12 @@ enum Command {
     Classes,
 }
 
+#[allow(clippy::too_many_arguments)]
 fn excitation(
     class: i32,
     seed: i32,
     gain: f64,
+    fade_in: f64,
     duration: f64,
     step: f64,
     out: Option<PathBuf>,
@@ -271,6 +283,9 @@ fn excitation(
     }
     if !(duration >= 0.0 && duration.is_finite()) {
         return Err(format!("--duration {duration}: give a duration in seconds"));
+    }
+    if !(0.0..=100.0).contains(&fade_in) {
+        return Err(format!("--fade-in {fade_in}: give 0 to 100 seconds"));
     }
     // The FMU's Integer seed maps to the generator's seed by its 32 bits.
     let mut g = Generator::new(class, seed as u32 as u64, gain)?;
@@ -285,7 +300,7 @@ fn excitation(
     let n = (duration / step).round() as usize;
     for k in 0..=n {
         let t = k as f64 * step;
-        let s = g.sample(t)?;
+        let s = g.sample(t)?.faded_in(t, fade_in);
         w.write_record([t, s.q, s.v, s.a].map(|x| format!("{x:e}")))
             .map_err(fail)?;
     }
@@ -605,10 +620,11 @@ fn main() -> ExitCode {
             class,
             seed,
             gain,
+            fade_in,
             duration,
             step,
             out,
-        } => excitation(class, seed, gain, duration, step, out),
+        } => excitation(class, seed, gain, fade_in, duration, step, out),
         Command::Classes => {
             println!("class  machines                        high-pass (order, Hz)  low-pass (order, Hz)  G_0    a_P* [m/s2]  band [Hz]");
             for c in &CLASSES {

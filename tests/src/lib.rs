@@ -164,7 +164,7 @@ pub fn seat_system(kind: &str, body_mass: f64, class: i32, seed: i32) -> fmi_mas
     if !controller.is_empty() {
         sys.add("control", instance(&open(controller), "control"))
             .unwrap();
-        let mut measured = vec!["r", "r_dot", "v_1", "a_1"];
+        let mut measured = vec!["r", "r_dot", "v_1", "a_1", "seatKind"];
         if kind == "active" {
             measured.push("p_as");
         }

@@ -1,15 +1,48 @@
-//! The three seat systems, read from their SSP files and run in the Rust master: the
-//! controllable seats isolate better than the passive one, the active best, within the stroke.
+//! The three seat systems, read from their SSP files and run in the Rust master under each of
+//! its couplings, and in fmpy's own SSP master: the same answer everywhere; the controllable
+//! seats isolate better than the passive one, the active best, within the stroke.
 
-use fmi_master::{SspSystem, Value};
-use integration_tests::{criteria, fmu_path};
+use fmi_master::{Coupling, Recording, SspSystem, Value};
+use integration_tests::{fmu_path, python, python_script, run_command, scratch_dir};
 
-fn run_ssp(kind: &str, body_mass: f64, stop: f64) -> (f64, f64) {
+const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
+
+/// The first seconds (the floor's fade-in and the start from rest) are not evaluated.
+const SETTLE: f64 = 2.0;
+
+fn open(kind: &str) -> SspSystem {
     fmu_path("SeatPlant");
     let path = xtask::default_out_dir().join(format!("{kind}.ssp"));
-    let mut ssp = SspSystem::open(&path).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(ssp.experiment.stop_time, Some(180.0));
-    assert_eq!(ssp.name, format!("{kind}-seat"));
+    SspSystem::open(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// TFE_z and s_tz [m] from `SETTLE` on.
+fn criteria(time: &[f64], a_s: &[f64], a_1: &[f64], r: &[f64]) -> (f64, f64) {
+    let i0 = time.iter().position(|&t| t >= SETTLE - 1e-9).unwrap();
+    (
+        seat_criteria::tfe(&a_1[i0..], &a_s[i0..]),
+        seat_criteria::s_tz(&r[i0..]),
+    )
+}
+
+fn record_criteria(rec: &Recording) -> (f64, f64) {
+    let col = |n: &str| rec.column(n).unwrap();
+    criteria(&rec.time, col("floor.a_s"), col("seat.a_1"), col("seat.r"))
+}
+
+fn run_ssp(
+    kind: &str,
+    class: i32,
+    body_mass: f64,
+    stop: f64,
+    step: f64,
+    coupling: Coupling,
+) -> (f64, f64) {
+    let mut ssp = open(kind);
+    ssp.system.coupling = coupling;
+    ssp.system
+        .parameter("floor", "spectralClass", Value::Integer(class))
+        .unwrap();
     ssp.system
         .parameter("seat", "bodyMass", Value::Real(body_mass))
         .unwrap();
@@ -18,13 +51,28 @@ fn run_ssp(kind: &str, body_mass: f64, stop: f64) -> (f64, f64) {
         .run(
             0.0,
             stop,
-            1e-3,
-            &["floor.a_s", "seat.a_1", "seat.r", "seat.p_as", "seat.i_mr"],
+            step,
+            &[
+                "floor.a_s",
+                "seat.a_1",
+                "seat.r",
+                "seat.p_as",
+                "seat.i_mr",
+                "seat.seatKind",
+            ],
         )
-        .unwrap_or_else(|e| panic!("{kind}, {body_mass} kg: {e}"));
+        .unwrap_or_else(|e| panic!("{kind}, {body_mass} kg, {}: {e}", coupling.name()));
     assert!(
         rec.columns.iter().all(|c| c.iter().all(|x| x.is_finite())),
         "{kind}: non-finite output"
+    );
+    let code = KINDS.iter().position(|k| *k == kind).unwrap() + 1;
+    assert!(
+        rec.column("seat.seatKind")
+            .unwrap()
+            .iter()
+            .all(|&k| k == code as f64),
+        "{kind}: the plant does not run as suspension {code}"
     );
     if kind == "semi-active" {
         assert!(
@@ -32,17 +80,26 @@ fn run_ssp(kind: &str, body_mass: f64, stop: f64) -> (f64, f64) {
             "the MR damper was never energized"
         );
     }
-    criteria(&rec)
+    record_criteria(&rec)
+}
+
+#[test]
+fn the_system_files_name_their_systems_as_every_tool_accepts() {
+    for kind in KINDS {
+        let ssp = open(kind);
+        assert_eq!(ssp.name, format!("{}_seat", kind.replace('-', "_")));
+        assert_eq!(ssp.experiment.stop_time, Some(180.0));
+    }
 }
 
 #[test]
 fn controllable_seats_isolate_better_em5_both_masses() {
     for mass in [55.0, 98.0] {
-        let results: Vec<(f64, f64)> = ["passive", "semi-active", "active"]
+        let results: Vec<(f64, f64)> = KINDS
             .iter()
-            .map(|k| run_ssp(k, mass, 120.0))
+            .map(|k| run_ssp(k, 5, mass, 120.0, 1e-3, Coupling::Propagating))
             .collect();
-        for (k, (tfe, s)) in ["passive", "semi-active", "active"].iter().zip(&results) {
+        for (k, (tfe, s)) in KINDS.iter().zip(&results) {
             println!(
                 "EM5, {mass} kg, {k}: TFE_z {tfe:.3}, s_tz {:.1} mm",
                 1e3 * s
@@ -65,34 +122,188 @@ fn controllable_seats_isolate_better_em5_both_masses() {
 }
 
 #[test]
+fn every_coupling_gives_the_same_answer() {
+    // Held inputs and no propagation (most masters), and stepping everything before copying
+    // all outputs at once (fmpy's simulate_ssp), against our default: the issue's targets,
+    // 0.5 % TFE_z and 1 mm s_tz, on the most sensitive inputs of each seat.
+    for kind in KINDS {
+        for (class, mass) in [(5, 55.0), (6, 98.0)] {
+            let ours = run_ssp(kind, class, mass, 40.0, 1e-3, Coupling::Propagating);
+            for coupling in [Coupling::Plain, Coupling::PlainStepFirst] {
+                let other = run_ssp(kind, class, mass, 40.0, 1e-3, coupling);
+                println!(
+                    "{kind}, EM{class}, {mass} kg: TFE_z {:.5} default, {:.5} {}; s_tz {:.2} / {:.2} mm",
+                    ours.0,
+                    other.0,
+                    coupling.name(),
+                    1e3 * ours.1,
+                    1e3 * other.1
+                );
+                assert!(
+                    (other.0 / ours.0 - 1.0).abs() < 0.005,
+                    "{kind}, EM{class}, {mass} kg, {}: TFE_z {} vs {}",
+                    coupling.name(),
+                    other.0,
+                    ours.0
+                );
+                assert!(
+                    (other.1 - ours.1).abs() < 1e-3,
+                    "{kind}: s_tz {other:?} vs {ours:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn held_inputs_converge_in_the_step() {
+    // Plain coupling (no derivatives): the plant reconstructs the floor from the held inputs.
+    for (kind, class) in [("passive", 5), ("semi-active", 6), ("active", 5)] {
+        let tfe: Vec<f64> = [1e-3, 5e-4, 2.5e-4]
+            .iter()
+            .map(|&h| run_ssp(kind, class, 98.0, 30.0, h, Coupling::Plain).0)
+            .collect();
+        println!(
+            "{kind}, EM{class}, 98 kg, plain: TFE_z {:.5} (1 ms), {:.5} (0.5 ms), {:.5} (0.25 ms)",
+            tfe[0], tfe[1], tfe[2]
+        );
+        let (d1, d2) = ((tfe[0] / tfe[2] - 1.0).abs(), (tfe[1] / tfe[2] - 1.0).abs());
+        assert!(d1 < 0.005 && d2 < 0.005, "{kind}: {tfe:?}");
+        // Held inputs without reconstruction were 4-12 % off at 1 ms.
+        assert!(d2 <= d1 + 2e-4, "{kind}: no convergence {tfe:?}");
+    }
+}
+
+/// Runs `ssp` through another master's own SSP loader (a script of tests/python), 20 s at
+/// 1 ms, EM5, `mass`; returns its criteria after checking that the plant ran as `kind`.
+fn other_master(script: &str, kind: &str, mass: f64) -> (f64, f64) {
+    let ssp = xtask::default_out_dir().join(format!("{kind}.ssp"));
+    fmu_path("SeatPlant");
+    let out = scratch_dir("other_masters").join(format!("{script}_{kind}_{mass}.csv"));
+    run_command(
+        std::process::Command::new(python())
+            .arg(python_script(script))
+            .arg(&ssp)
+            .arg(&out)
+            .args(["20", "0.001", &format!("seat.bodyMass={mass}")]),
+    );
+    let mut reader = csv::Reader::from_path(&out).unwrap();
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 20_000, "{script}, {kind}");
+    let col = |i: usize| rows.iter().map(|r| r[i]).collect::<Vec<f64>>();
+    let code = (KINDS.iter().position(|k| *k == kind).unwrap() + 1) as f64;
+    assert!(
+        col(4).iter().all(|&k| k == code),
+        "{script}: {kind} ran another seat kind"
+    );
+    criteria(&col(0), &col(1), &col(2), &col(3))
+}
+
+#[test]
+fn fmpy_simulate_ssp_runs_every_system_like_the_rust_master() {
+    for kind in KINDS {
+        for mass in [55.0, 98.0] {
+            let fmpy = other_master("fmpy_ssp.py", kind, mass);
+            let ours = run_ssp(kind, 5, mass, 20.0, 1e-3, Coupling::Propagating);
+            let same_way = run_ssp(kind, 5, mass, 20.0, 1e-3, Coupling::PlainStepFirst);
+            println!(
+                "{kind}, EM5, {mass} kg, 20 s: TFE_z fmpy simulate_ssp {:.5}, ours {:.5} (plain-step-first {:.5}); s_tz {:.2} / {:.2} mm",
+                fmpy.0,
+                ours.0,
+                same_way.0,
+                1e3 * fmpy.1,
+                1e3 * ours.1
+            );
+            // The same loop as fmpy's: the same numbers.
+            assert!(
+                (fmpy.0 / same_way.0 - 1.0).abs() < 1e-9,
+                "{kind}: {fmpy:?} vs {same_way:?}"
+            );
+            assert!(
+                (fmpy.0 / ours.0 - 1.0).abs() < 0.005,
+                "{kind}: {fmpy:?} vs {ours:?}"
+            );
+            assert!(
+                (fmpy.1 - ours.1).abs() < 1e-3,
+                "{kind}: {fmpy:?} vs {ours:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn libcosim_runs_every_system_like_the_rust_master() {
+    // A production C++ master (libcosim, through libcosimpy) with its own SSP loader, which
+    // reads the components' bindings and holds the inputs over each step.
+    for kind in KINDS {
+        for mass in [55.0, 98.0] {
+            let cosim = other_master("libcosim_ssp.py", kind, mass);
+            let ours = run_ssp(kind, 5, mass, 20.0, 1e-3, Coupling::Propagating);
+            println!(
+                "{kind}, EM5, {mass} kg, 20 s: TFE_z libcosim {:.5}, ours {:.5}; s_tz {:.2} / {:.2} mm",
+                cosim.0,
+                ours.0,
+                1e3 * cosim.1,
+                1e3 * ours.1
+            );
+            assert!(
+                (cosim.0 / ours.0 - 1.0).abs() < 0.005,
+                "{kind}: {cosim:?} vs {ours:?}"
+            );
+            assert!(
+                (cosim.1 - ours.1).abs() < 1e-3,
+                "{kind}: {cosim:?} vs {ours:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn an_ssp_file_that_asks_for_unsupported_features_is_refused() {
     fmu_path("SeatPlant");
-    let dir = integration_tests::scratch_dir("ssp");
+    let dir = scratch_dir("ssp");
     let ssd =
         std::fs::read_to_string(xtask::workspace_root().join("ssp").join("passive.ssd")).unwrap();
-    let broken = ssd.replace(
-        "<ssd:ParameterBinding>",
-        "<ssd:ParameterBinding source=\"params.ssv\">",
+    let write = |name: &str, ssd: &str, ssv: bool| {
+        let path = dir.join(name);
+        let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+        let opts = zip::write::SimpleFileOptions::default();
+        zip.start_file("SystemStructure.ssd", opts).unwrap();
+        std::io::Write::write_all(&mut zip, ssd.as_bytes()).unwrap();
+        if ssv {
+            zip.start_file(xtask::PARAMETER_SET, opts).unwrap();
+            let set = xtask::calibrated_parameters("passive").unwrap();
+            std::io::Write::write_all(&mut zip, set.as_bytes()).unwrap();
+        }
+        for fmu in ["SeatExcitation", "SeatPlant"] {
+            zip.start_file(format!("resources/{fmu}.fmu"), opts)
+                .unwrap();
+            std::io::Write::write_all(&mut zip, &std::fs::read(fmu_path(fmu)).unwrap()).unwrap();
+        }
+        zip.finish().unwrap();
+        SspSystem::open(&path).err().map(|e| e.to_string())
+    };
+    assert_eq!(write("plain.ssp", &ssd, true), None);
+    let mapped = ssd.replace(
+        "source=\"resources/parameters.ssv\"/>",
+        "source=\"resources/parameters.ssv\"><ssd:ParameterMapping source=\"m.ssm\"/></ssd:ParameterBinding>",
     );
-    let path = dir.join("external.ssp");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    let opts = zip::write::SimpleFileOptions::default();
-    zip.start_file("SystemStructure.ssd", opts).unwrap();
-    std::io::Write::write_all(&mut zip, broken.as_bytes()).unwrap();
-    for fmu in ["SeatExcitation", "SeatPlant"] {
-        zip.start_file(format!("resources/{fmu}.fmu"), opts)
-            .unwrap();
-        std::io::Write::write_all(&mut zip, &std::fs::read(fmu_path(fmu)).unwrap()).unwrap();
-    }
-    zip.finish().unwrap();
-    let e = SspSystem::open(&path).err().expect("refused").to_string();
-    assert!(e.contains("external parameter files"), "{e}");
+    let e = write("mapped.ssp", &mapped, true).expect("refused");
+    assert!(e.contains("parameter mappings"), "{e}");
+    let e = write("missing.ssp", &ssd, false).expect("refused");
+    assert!(
+        e.contains("resources/parameters.ssv is not in the archive"),
+        "{e}"
+    );
 }
 
 #[test]
 fn fmpy_runs_the_semi_active_closed_loop_like_the_rust_master() {
-    let out = integration_tests::scratch_dir("ssp").join("fmpy_semi_active.csv");
-    integration_tests::run_command(
+    let out = scratch_dir("ssp").join("fmpy_semi_active.csv");
+    run_command(
         integration_tests::fmpy_seat_example()
             .args([
                 "--kind",
@@ -112,26 +323,29 @@ fn fmpy_runs_the_semi_active_closed_loop_like_the_rust_master() {
         .records()
         .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
         .collect();
-    let rms = |i: usize| (rows.iter().map(|r| r[i] * r[i]).sum::<f64>() / rows.len() as f64).sqrt();
-    let fmpy_tfe = rms(2) / rms(1);
-    let (ours, _) = run_ssp("semi-active", 98.0, 30.0);
-    println!("semi-active, EM5, 98 kg, 30 s: TFE_z fmpy {fmpy_tfe:.5}, Rust master {ours:.5}");
+    let col = |i: usize| rows.iter().map(|r| r[i]).collect::<Vec<f64>>();
+    let fmpy = criteria(&col(0), &col(1), &col(2), &col(3));
+    let ours = run_ssp("semi-active", 5, 98.0, 30.0, 1e-3, Coupling::Propagating);
+    println!(
+        "semi-active, EM5, 98 kg, 30 s: TFE_z fmpy loop {:.5}, Rust master {:.5}",
+        fmpy.0, ours.0
+    );
     assert!(
-        (fmpy_tfe / ours - 1.0).abs() < 0.01,
-        "fmpy {fmpy_tfe} vs master {ours}"
+        (fmpy.0 / ours.0 - 1.0).abs() < 1e-9,
+        "fmpy {fmpy:?} vs master {ours:?}"
     );
 }
 
 #[test]
 fn gauss_seidel_stepping_converges_to_the_jacobi_result() {
     fmu_path("SeatPlant");
-    // Under Gauss-Seidel the plant holds the floor at t + h over [t, t + h] (first order,
-    // derivatives unused); Jacobi passes the floor's derivatives. Both converge together.
+    // Under Gauss-Seidel the plant holds the floor at t + h over [t, t + h] and the
+    // controller samples the plant at t + h; both converge together.
     // The FMUs' default parameters: this is about the stepping, not the calibration.
     let run = |stepping: fmi_master::Stepping, h: f64| {
         let mut sys = integration_tests::seat_system("semi-active", 75.0, 5, 1);
         sys.stepping = stepping;
-        criteria(
+        integration_tests::criteria(
             &sys.run(0.0, 20.0, h, &["floor.a_s", "seat.a_1", "seat.r"])
                 .unwrap(),
         )
@@ -145,32 +359,15 @@ fn gauss_seidel_stepping_converges_to_the_jacobi_result() {
         100.0 * coarse,
         100.0 * fine
     );
-    // Measured: 6.6 % at 1 ms, 4.9 % at 0.25 ms: the semi-active seat is sensitive to the
-    // floor's timing, so Jacobi with derivatives is the default.
     assert!(fine < coarse && fine < 0.06, "{coarse} then {fine}");
 }
 
 #[test]
-fn halving_the_communication_step_changes_tfe_by_under_one_percent() {
+fn halving_the_communication_step_changes_tfe_by_under_half_a_percent() {
     // The SSP files fix the controllers' sample period at 1 ms, so a finer communication step
     // refines only the coupling; the semi-active seat on EM6 was the most sensitive row.
-    fmu_path("SeatPlant");
-    let run = |h: f64| {
-        let mut ssp = SspSystem::open(xtask::default_out_dir().join("semi-active.ssp")).unwrap();
-        ssp.system
-            .parameter("floor", "spectralClass", Value::Integer(6))
-            .unwrap();
-        ssp.system
-            .parameter("seat", "bodyMass", Value::Real(98.0))
-            .unwrap();
-        criteria(
-            &ssp.system
-                .run(0.0, 40.0, h, &["floor.a_s", "seat.a_1", "seat.r"])
-                .unwrap(),
-        )
-        .0
-    };
-    let (coarse, fine) = (run(1e-3), run(5e-4));
+    let coarse = run_ssp("semi-active", 6, 98.0, 40.0, 1e-3, Coupling::Propagating).0;
+    let fine = run_ssp("semi-active", 6, 98.0, 40.0, 5e-4, Coupling::Propagating).0;
     println!("semi-active, EM6, 98 kg, 40 s: TFE_z {coarse:.5} at 1 ms, {fine:.5} at 0.5 ms");
-    assert!((fine / coarse - 1.0).abs() < 0.01, "{coarse} vs {fine}");
+    assert!((fine / coarse - 1.0).abs() < 0.005, "{coarse} vs {fine}");
 }

@@ -1,4 +1,5 @@
-//! The controller FMUs on their own: direct feedthrough, sampling, FMU state.
+//! The controller FMUs on their own: one sample of latency, sampling, initialization whatever
+//! the master does in initialization mode, the seat-kind check, FMU state.
 
 use fmi_master::{Instance, Value};
 use integration_tests::{instance, open};
@@ -10,54 +11,88 @@ fn vrs(inst: &Instance, names: &[&str]) -> Vec<u32> {
         .collect()
 }
 
-/// Inputs r, r_dot, v_1, a_1 at step k: a slow sway with a fast tremor.
-fn inputs(k: usize) -> [f64; 4] {
+/// Inputs r, r_dot, v_1, a_1, p_as at step k: a slow sway with a fast tremor, the pressure
+/// of a loaded spring that breathes with the deflection.
+fn inputs(k: usize) -> [f64; 5] {
     let t = k as f64 * 1e-3;
     let w = 2.0 * std::f64::consts::PI * 1.7;
+    let r = 0.01 * (w * t).sin();
     [
-        0.01 * (w * t).sin(),
+        r,
         0.01 * w * (w * t).cos(),
         0.05 * (3.1 * w * t).cos(),
         -0.3 * (3.1 * w * t).sin(),
+        3.0e5 * (1.0 - 4.0 * r),
     ]
 }
 
-fn drive(inst: &mut Instance, from: usize, n: usize) -> Vec<[f64; 3]> {
-    let ins = vrs(inst, &["r", "r_dot", "v_1", "a_1"]);
-    let outs = vrs(inst, &["u_mr", "F_az", "i_mr_ref"]);
+const SEMI: (&str, &[&str], &[&str]) = (
+    "SemiActiveController",
+    &["r", "r_dot", "v_1", "a_1"],
+    &["u_mr", "F_az", "i_mr_ref"],
+);
+const ACTIVE: (&str, &[&str], &[&str]) = (
+    "ActiveController",
+    &["r", "r_dot", "v_1", "a_1", "p_as"],
+    &["u_I", "u_E", "F_az", "A_I", "A_E"],
+);
+
+/// Sets the inputs of step k (through `input`), records the outputs, steps; from step `from`.
+fn drive_with(
+    inst: &mut Instance,
+    (_, ins, outs): (&str, &[&str], &[&str]),
+    from: usize,
+    n: usize,
+    input: impl Fn(usize) -> [f64; 5],
+) -> Vec<Vec<f64>> {
+    let (iv, ov) = (vrs(inst, ins), vrs(inst, outs));
     let mut rec = Vec::new();
-    let mut y = [0.0; 3];
     for k in from..from + n {
         let t = k as f64 * 1e-3;
-        inst.set_real(&ins, &inputs(k)).unwrap();
-        inst.get_real(&outs, &mut y).unwrap();
+        inst.set_real(&iv, &input(k)[..ins.len()]).unwrap();
+        let mut y = vec![0.0; ov.len()];
+        inst.get_real(&ov, &mut y).unwrap();
         rec.push(y);
-        inst.do_step(t, (k + 1) as f64 * 1e-3 - t).unwrap();
+        inst.do_step(t, (k + 1) as f64 * 1e-3 - t)
+            .unwrap_or_else(|e| panic!("step {k}: {e}"));
     }
     rec
 }
 
-fn started(sample_time: f64) -> Instance {
-    let fmu = open("SemiActiveController");
+fn drive(inst: &mut Instance, c: (&str, &[&str], &[&str]), from: usize, n: usize) -> Vec<Vec<f64>> {
+    drive_with(inst, c, from, n, inputs)
+}
+
+/// A controller started with `parameters`; with `propagate`, the inputs of step 0 are set in
+/// initialization mode (our master's way), otherwise they stay at their start values.
+fn started(c: (&str, &[&str], &[&str]), parameters: &[(&str, f64)], propagate: bool) -> Instance {
+    let fmu = open(c.0);
     let mut inst = instance(&fmu, "control");
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    inst.set_by_name("sampleTime", &Value::Real(sample_time))
-        .unwrap();
-    inst.exit_initialization_mode().unwrap();
+    for (name, x) in parameters {
+        inst.set_by_name(name, &Value::Real(*x)).unwrap();
+    }
+    if propagate {
+        let iv = vrs(&inst, c.1);
+        inst.set_real(&iv, &inputs(0)[..c.1.len()]).unwrap();
+    }
+    inst.exit_initialization_mode()
+        .unwrap_or_else(|e| panic!("{}: {e}", c.0));
     inst
 }
 
 #[test]
-fn semi_active_controller_feeds_through_resists_only_and_restores_its_predictor() {
-    let mut inst = started(0.0);
-    let first = drive(&mut inst, 0, 500);
-    // Outputs follow the inputs set at the same instant (direct feedthrough).
-    for (k, y) in first.iter().enumerate() {
-        let [r, r_dot, v_1, _] = inputs(k);
+fn semi_active_outputs_follow_the_inputs_one_sample_later_and_restore_their_predictor() {
+    let mut inst = started(SEMI, &[], false);
+    let first = drive(&mut inst, SEMI, 0, 500);
+    // No sample before the first step: zero current.
+    assert_eq!(first[0], vec![0.0; 3]);
+    for (k, y) in first.iter().enumerate().skip(1) {
+        let [r, r_dot, v_1, ..] = inputs(k - 1);
         assert!(
             (y[1] - (0.0 * r - 600.0 * v_1)).abs() < 1e-9,
-            "F_az at step {k}"
+            "F_az at step {k} is not the law of the inputs one step earlier"
         );
         if y[1] * r_dot > 0.0 {
             assert_eq!(y[2], 0.0, "asked for force along the motion at step {k}");
@@ -65,24 +100,24 @@ fn semi_active_controller_feeds_through_resists_only_and_restores_its_predictor(
     }
     assert!(first.iter().any(|y| y[2] > 0.0) && first.iter().any(|y| y[0] > 0.0));
     let state = inst.get_state().unwrap();
-    let reference = drive(&mut inst, 500, 300);
+    let reference = drive(&mut inst, SEMI, 500, 300);
     inst.set_state(&state).unwrap();
     assert_eq!(
-        drive(&mut inst, 500, 300),
+        drive(&mut inst, SEMI, 500, 300),
         reference,
-        "the PD predictor's last sample is in the state"
+        "the pending result and the predictor's last sample are in the state"
     );
     let bytes = inst.serialize_state(&state).unwrap();
-    let mut other = started(0.0);
+    let mut other = started(SEMI, &[], false);
     let s = other.deserialize_state(&bytes).unwrap();
     other.set_state(&s).unwrap();
-    assert_eq!(drive(&mut other, 500, 300), reference);
+    assert_eq!(drive(&mut other, SEMI, 500, 300), reference);
 }
 
 #[test]
-fn a_sample_time_holds_the_outputs_between_samples() {
-    let mut inst = started(0.005);
-    let rec = drive(&mut inst, 0, 100);
+fn a_sample_time_holds_the_outputs_and_delays_them_one_period() {
+    let mut inst = started(SEMI, &[("sampleTime", 0.005)], false);
+    let rec = drive(&mut inst, SEMI, 0, 100);
     for (k, y) in rec.iter().enumerate() {
         if k % 5 != 0 {
             assert_eq!(
@@ -92,5 +127,91 @@ fn a_sample_time_holds_the_outputs_between_samples() {
             );
         }
     }
-    assert_ne!(rec[0], rec[5]);
+    assert_eq!(rec[0], vec![0.0; 3]);
+    // The value out at 5 ms is the sample at 0 ms.
+    let v_1 = inputs(0)[2];
+    assert!((rec[5][1] + 600.0 * v_1).abs() < 1e-9, "{:?}", rec[5]);
+    assert_ne!(rec[5], rec[10]);
+}
+
+#[test]
+fn every_controller_starts_the_same_with_or_without_propagation_in_initialization() {
+    for c in [SEMI, ACTIVE] {
+        let propagated = drive(&mut started(c, &[], true), c, 0, 400);
+        let left = drive(&mut started(c, &[], false), c, 0, 400);
+        assert_eq!(left, propagated, "{}", c.0);
+        assert!(
+            propagated[1..].iter().any(|y| y[0] > 0.0),
+            "{}: the controller never acted",
+            c.0
+        );
+    }
+}
+
+#[test]
+fn the_active_controller_takes_its_static_pressure_at_the_first_valid_sample() {
+    // fmpy's simulate_ssp sets every connected input to 0 for the first step.
+    let zero_first = |k: usize| if k == 0 { [0.0; 5] } else { inputs(k) };
+    let mut inst = started(ACTIVE, &[], false);
+    let rec = drive_with(&mut inst, ACTIVE, 0, 400, zero_first);
+    let p_ref = vrs(&inst, &["p_ref"]);
+    let mut p = [0.0];
+    inst.get_real(&p_ref, &mut p).unwrap();
+    assert_eq!(
+        p[0],
+        inputs(1)[4],
+        "p_ref is the first valid sample of p_as"
+    );
+    assert_eq!(
+        rec[1],
+        vec![0.0; 5],
+        "the valves stay shut without a static pressure"
+    );
+    assert!(rec[2..].iter().any(|y| y[0] > 0.0) && rec[2..].iter().any(|y| y[1] > 0.0));
+    // Given as a parameter, p_as0 is used from the first sample.
+    let mut inst = started(ACTIVE, &[("p_as0", 2.9e5)], false);
+    let rec = drive_with(&mut inst, ACTIVE, 0, 10, zero_first);
+    assert_ne!(rec[1], vec![0.0; 5]);
+    // A p_as that never becomes a spring pressure (not connected) fails at the third sample,
+    // naming the input.
+    let mut inst = started(ACTIVE, &[], false);
+    let iv = vrs(&inst, &["p_as"]);
+    for k in 0..3 {
+        inst.set_real(&iv, &[101325.0]).unwrap();
+        let r = inst.do_step(k as f64 * 1e-3, 1e-3);
+        assert_eq!(r.is_err(), k == 2, "step {k}: {r:?}");
+        if let Err(e) = r {
+            assert!(e.to_string().contains("p_as input"), "{e}");
+        }
+    }
+    // A bad p_as0 parameter is refused at initialization, by name.
+    let fmu = open(ACTIVE.0);
+    let mut inst = instance(&fmu, "control");
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_by_name("p_as0", &Value::Real(5e4)).unwrap();
+    let e = inst.exit_initialization_mode().unwrap_err().to_string();
+    assert!(e.contains("p_as0"), "{e}");
+}
+
+#[test]
+fn a_controller_refuses_a_plant_of_another_kind() {
+    for (c, own) in [(SEMI, 2.0), (ACTIVE, 3.0)] {
+        for (kind, ok) in [(0.0, true), (own, true), (1.0, false)] {
+            let mut inst = started(c, &[], false);
+            let iv = vrs(&inst, c.1);
+            let kv = vrs(&inst, &["seatKind"]);
+            inst.set_real(&iv, &inputs(0)[..c.1.len()]).unwrap();
+            inst.set_real(&kv, &[kind]).unwrap();
+            let r = inst.do_step(0.0, 1e-3);
+            assert_eq!(r.is_ok(), ok, "{} with seatKind {kind}: {r:?}", c.0);
+            if let Err(e) = r {
+                let e = e.to_string();
+                assert!(
+                    e.contains("runs as passive") && e.contains("suspension"),
+                    "{e}"
+                );
+            }
+        }
+    }
 }

@@ -195,8 +195,10 @@ fn bad_parameters_and_nan_inputs_are_errors_that_name_the_variable() {
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
+    // (After a first step: at the first step the seat starts on the floor it is given.)
+    inst.do_step(0.0, 1e-3).unwrap();
     inst.set_real(&[q_s], &[5.0]).unwrap();
-    expect_err(inst.do_step(0.0, 1e-3), &["air spring", "r = "]);
+    expect_err(inst.do_step(1e-3, 1e-3), &["air spring", "r = "]);
     assert!(inst.real_by_name("a_1").unwrap().is_finite());
     expect_err(inst.do_step(1e-3, 1e-3), &["state Error"]);
 }

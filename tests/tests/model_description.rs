@@ -49,9 +49,15 @@ fn zip_archive(path: &std::path::Path) -> zip::ZipArchive<std::fs::File> {
 }
 
 #[test]
-fn plant_and_excitation_outputs_declare_no_direct_feedthrough() {
-    // Their outputs depend on the state only: masters must see no algebraic loop.
-    for id in ["SeatPlant", "SeatExcitation"] {
+fn no_fmu_declares_direct_feedthrough() {
+    // Outputs depend on the state only (the controllers publish each sample one period
+    // later): no algebraic loop, and no dependence on the order of a master's transfers.
+    for id in [
+        "SeatPlant",
+        "SeatExcitation",
+        "SemiActiveController",
+        "ActiveController",
+    ] {
         let xml = std::fs::read_to_string(xtask::committed_description(id)).unwrap();
         let md = fmi_master::ModelDescription::parse(&xml).unwrap();
         let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
@@ -63,19 +69,4 @@ fn plant_and_excitation_outputs_declare_no_direct_feedthrough() {
             "{id}: {outputs}"
         );
     }
-    // The controllers' outputs depend on exactly the inputs their laws use.
-    let xml =
-        std::fs::read_to_string(xtask::committed_description("SemiActiveController")).unwrap();
-    let md = fmi_master::ModelDescription::parse(&xml).unwrap();
-    let index = |name: &str| md.variables.iter().position(|v| v.name == name).unwrap() + 1;
-    let unknown = |name: &str| {
-        let tag = format!("<Unknown index=\"{}\" dependencies=\"", index(name));
-        let start = xml.find(&tag).unwrap() + tag.len();
-        xml[start..start + xml[start..].find('"').unwrap()].to_owned()
-    };
-    assert_eq!(unknown("F_az"), format!("{} {}", index("r"), index("v_1")));
-    assert_eq!(
-        unknown("u_mr"),
-        format!("{} {} {}", index("r"), index("r_dot"), index("v_1"))
-    );
 }

@@ -132,8 +132,9 @@ fn halving_the_communication_step_changes_rms_seat_acceleration_by_under_half_a_
         100.0 * change
     );
     assert!(change < 0.005, "rms changed by {change}");
-    // Held inputs (fmpy's default) converge at first order: the held floor velocity makes a
-    // saw-tooth in the friction force. Measured, not hidden: at 1 ms the bias is about 0.8 %.
+    // Held inputs (fmpy's default): the plant extrapolates the floor velocity from the last
+    // two communication points (seat_physics::floor). Held as given, it made a saw-tooth in
+    // the friction force: first order, 0.83 % then 0.43 %. Now at least second order.
     let held: Vec<f64> = [1e-3, 5e-4, 2.5e-4]
         .iter()
         .map(|&h| run(h, false))
@@ -145,14 +146,13 @@ fn halving_the_communication_step_changes_rms_seat_acceleration_by_under_half_a_
         100.0 * c1,
         100.0 * c2
     );
+    assert!(c1 < 0.0005, "held inputs: halving 1 ms changed rms by {c1}");
     assert!(
-        c2 < 0.005,
-        "held inputs: halving 0.5 ms changed rms by {c2}"
+        c1 / c2 > 3.5,
+        "held inputs should converge at second order or better: {c1} then {c2}"
     );
-    assert!(
-        (c1 / c2 - 2.0).abs() < 0.5,
-        "held inputs should converge at first order: {c1} then {c2}"
-    );
+    // And they agree with the derivative-driven result.
+    assert!((held[0] / a05 - 1.0).abs() < 0.0005, "{held:?} vs {a05}");
 }
 
 #[test]

@@ -178,52 +178,41 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
 /// The seat systems, `ssp/<name>.ssd`, packaged as `<out_dir>/<name>.ssp`.
 pub const SYSTEMS: &[&str] = &["passive", "semi-active", "active"];
 
-/// Sets `component.variable = value` in the component's inline parameter binding of `ssd`,
-/// replacing a binding of that name or adding one.
-pub fn bind_parameter(
-    ssd: &str,
-    component: &str,
-    variable: &str,
-    value: f64,
-) -> Result<String, String> {
-    let start = ssd
-        .find(&format!("<ssd:Component name=\"{component}\""))
-        .ok_or_else(|| format!("no component {component}"))?;
-    let end = start
-        + ssd[start..]
-            .find("</ssd:Component>")
-            .ok_or("unterminated component")?;
-    let block = &ssd[start..end];
+/// Where a system's parameter set sits inside its `.ssp` (the SSD binds it at system level).
+pub const PARAMETER_SET: &str = "resources/parameters.ssv";
+
+/// Sets the Real parameter `name` (`component.variable`) in the parameter set `ssv`,
+/// replacing a parameter of that name or adding one.
+pub fn set_parameter(ssv: &str, name: &str, value: f64) -> Result<String, String> {
     let line =
-        format!("<ssv:Parameter name=\"{variable}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>");
-    let open = format!("<ssv:Parameter name=\"{variable}\">");
-    let new_block = if let Some(i) = block.find(&open) {
+        format!("<ssv:Parameter name=\"{name}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>");
+    let open = format!("<ssv:Parameter name=\"{name}\">");
+    if let Some(i) = ssv.find(&open) {
         let j = i
-            + block[i..]
+            + ssv[i..]
                 .find("</ssv:Parameter>")
                 .ok_or("unterminated parameter")?
             + "</ssv:Parameter>".len();
-        format!("{}{line}{}", &block[..i], &block[j..])
+        Ok(format!("{}{line}{}", &ssv[..i], &ssv[j..]))
     } else {
-        let i = block
-            .find("</ssv:Parameters>")
-            .ok_or_else(|| format!("component {component} has no parameter binding"))?;
-        format!("{}  {line}\n                {}", &block[..i], &block[i..])
-    };
-    Ok(format!("{}{new_block}{}", &ssd[..start], &ssd[end..]))
+        let i = ssv
+            .find("  </ssv:Parameters>")
+            .ok_or("the parameter set has no </ssv:Parameters>")?;
+        Ok(format!("{}    {line}\n{}", &ssv[..i], &ssv[i..]))
+    }
 }
 
-/// The SSD of a seat system with the calibrated parameters of `calibration/<name>.json`, if
-/// that file exists, written into its parameter bindings.
-pub fn calibrated_ssd(name: &str) -> Result<String, String> {
-    let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
-    let mut ssd =
-        std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+/// The parameter set of a seat system, `ssp/<name>.ssv`, with the calibrated parameters of
+/// `calibration/<name>.json` (if that file exists) written into it.
+pub fn calibrated_parameters(name: &str) -> Result<String, String> {
+    let ssv_path = workspace_root().join("ssp").join(format!("{name}.ssv"));
+    let mut ssv =
+        std::fs::read_to_string(&ssv_path).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
     let cal_path = workspace_root()
         .join("calibration")
         .join(format!("{name}.json"));
     let Ok(text) = std::fs::read_to_string(&cal_path) else {
-        return Ok(ssd);
+        return Ok(ssv);
     };
     let cal: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| format!("{}: {e}", cal_path.display()))?;
@@ -241,33 +230,90 @@ pub fn calibrated_ssd(name: &str) -> Result<String, String> {
         {
             let path = target[0].as_str().ok_or_else(|| bad("bad target"))?;
             let factor = target[1].as_f64().ok_or_else(|| bad("bad factor"))?;
-            let (component, variable) = path
-                .split_once('.')
-                .ok_or_else(|| bad("target is not component.variable"))?;
-            ssd = bind_parameter(&ssd, component, variable, value * factor).map_err(|e| bad(&e))?;
+            if !path.contains('.') {
+                return Err(bad("target is not component.variable"));
+            }
+            ssv = set_parameter(&ssv, path, value * factor).map_err(|e| bad(&e))?;
         }
     }
-    Ok(ssd)
+    Ok(ssv)
 }
 
-/// Zips `ssp/<name>.ssd` (with its calibration) as `SystemStructure.ssd` with the FMUs it names
-/// under `resources/`.
+/// The SSD with each component's parameters from `ssv` also bound inline at the component:
+/// tools that read only component bindings (libcosim) and tools that read the system's
+/// parameter file (OMSimulator, this project) then set the same values; fmpy takes the file.
+pub fn with_inline_bindings(ssd: &str, ssv: &str) -> Result<String, String> {
+    let mut out = String::with_capacity(ssd.len() + ssv.len());
+    let mut rest = ssd;
+    while let Some(i) = rest.find("<ssd:Component name=\"") {
+        let name_start = i + "<ssd:Component name=\"".len();
+        let name = rest[name_start..]
+            .split('"')
+            .next()
+            .ok_or("unterminated component name")?;
+        let end = i + rest[i..]
+            .find("</ssd:Component>")
+            .ok_or("unterminated component")?;
+        let prefix = format!("<ssv:Parameter name=\"{name}.");
+        let lines: Vec<String> = ssv
+            .lines()
+            .filter_map(|l| l.trim().strip_prefix(&prefix))
+            .map(|l| format!("                  <ssv:Parameter name=\"{l}"))
+            .collect();
+        out.push_str(&rest[..end]);
+        if !lines.is_empty() {
+            out.push_str(&format!(
+                "  <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            \
+                 <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" \
+                 name=\"{name}\">\n                <ssv:Parameters>\n{}\n                \
+                 </ssv:Parameters>\n              </ssv:ParameterSet>\n            \
+                 </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        \
+                 </ssd:ParameterBindings>\n      ",
+                lines.join("\n")
+            ));
+        }
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    if !out.contains("xmlns:ssv=") {
+        out = out.replacen(
+            "<ssd:SystemStructureDescription ",
+            "<ssd:SystemStructureDescription xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" ",
+            1,
+        );
+    }
+    Ok(out)
+}
+
+/// Zips `ssp/<name>.ssd` as `SystemStructure.ssd`, its calibrated parameter set as
+/// [`PARAMETER_SET`], and the FMUs it names under `resources/`.
 pub fn package_system(out_dir: &Path, name: &str) -> Result<PathBuf, String> {
     let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
-    let ssd = calibrated_ssd(name)?;
+    let ssd =
+        std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    if !ssd.contains(&format!("source=\"{PARAMETER_SET}\"")) {
+        return Err(format!(
+            "{}: does not bind {PARAMETER_SET}",
+            ssd_path.display()
+        ));
+    }
+    let ssv = calibrated_parameters(name)?;
+    let ssd = with_inline_bindings(&ssd, &ssv)?;
     let path = out_dir.join(format!("{name}.ssp"));
     let tmp = out_dir.join(format!(".{name}.ssp.{}", std::process::id()));
     let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts =
         zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
-    zip.start_file("SystemStructure.ssd", opts)
-        .map_err(|e| e.to_string())?;
-    zip.write_all(ssd.as_bytes()).map_err(|e| e.to_string())?;
+    for (entry, text) in [("SystemStructure.ssd", &ssd), (PARAMETER_SET, &ssv)] {
+        zip.start_file(entry, opts).map_err(|e| e.to_string())?;
+        zip.write_all(text.as_bytes()).map_err(|e| e.to_string())?;
+    }
     for source in ssd
         .split("source=\"")
         .skip(1)
         .filter_map(|s| s.split('"').next())
+        .filter(|s| s.ends_with(".fmu"))
     {
         let fmu = source.strip_prefix("resources/").ok_or_else(|| {
             format!(
@@ -316,20 +362,54 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_calibrated_value_replaces_or_extends_a_binding() {
-        let ssd =
-            std::fs::read_to_string(workspace_root().join("ssp").join("semi-active.ssd")).unwrap();
-        let replaced = bind_parameter(&ssd, "control", "K_a2", -1234.5).unwrap();
+    fn a_calibrated_value_replaces_or_extends_a_parameter() {
+        let ssv =
+            std::fs::read_to_string(workspace_root().join("ssp").join("semi-active.ssv")).unwrap();
+        let replaced = set_parameter(&ssv, "control.K_a2", -1234.5).unwrap();
         assert!(replaced.contains(
-            "<ssv:Parameter name=\"K_a2\"><ssv:Real value=\"-1234.5\"/></ssv:Parameter>"
+            "<ssv:Parameter name=\"control.K_a2\"><ssv:Real value=\"-1234.5\"/></ssv:Parameter>"
         ));
-        assert_eq!(replaced.matches("name=\"K_a2\"").count(), 1);
-        let added = bind_parameter(&replaced, "seat", "F_c", 55.0).unwrap();
-        let seat = &added[added.find("<ssd:Component name=\"seat\"").unwrap()..];
-        let seat = &seat[..seat.find("</ssd:Component>").unwrap()];
-        assert!(
-            seat.contains("<ssv:Parameter name=\"F_c\"><ssv:Real value=\"55\"/></ssv:Parameter>")
-        );
-        assert!(bind_parameter(&ssd, "nobody", "x", 1.0).is_err());
+        assert_eq!(replaced.matches("name=\"control.K_a2\"").count(), 1);
+        let added = set_parameter(&replaced, "seat.F_c", 55.0).unwrap();
+        assert!(added.contains(
+            "    <ssv:Parameter name=\"seat.F_c\"><ssv:Real value=\"55\"/></ssv:Parameter>\n  </ssv:Parameters>"
+        ));
+        assert!(set_parameter("<ssv:ParameterSet/>", "seat.x", 1.0).is_err());
+    }
+
+    #[test]
+    fn every_system_binds_its_parameter_set_and_every_calibrated_target_exists() {
+        for name in SYSTEMS {
+            let ssv = calibrated_parameters(name).unwrap();
+            let ssd =
+                std::fs::read_to_string(workspace_root().join("ssp").join(format!("{name}.ssd")))
+                    .unwrap();
+            assert!(ssd.contains(PARAMETER_SET), "{name}");
+            // Identifiers every SSP tool accepts: letters, digits and underscores.
+            for attr in [
+                "name=\"",
+                "startElement=\"",
+                "endElement=\"",
+                "Connector=\"",
+            ] {
+                for id in ssd.split(attr).skip(1).filter_map(|s| s.split('"').next()) {
+                    assert!(
+                        id.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+                            && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
+                        "{name}: identifier {id:?}"
+                    );
+                }
+            }
+            for comp in ssv
+                .split("name=\"")
+                .skip(2)
+                .filter_map(|s| s.split('.').next())
+            {
+                assert!(
+                    ssd.contains(&format!("<ssd:Component name=\"{comp}\"")),
+                    "{name}: the parameter set names a component {comp} the system lacks"
+                );
+            }
+        }
     }
 }

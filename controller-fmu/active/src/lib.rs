@@ -2,13 +2,16 @@
 //! inverse orifice model for the valve areas (eq. 18-21 as corrected in MODEL.md 3.2) and the
 //! PD predictors of the valves (eq. 22-23).
 //!
-//! It samples at every communication point (`sampleTime` = 0) or every `sampleTime` seconds,
-//! holding its outputs in between; the predictors' derivatives come from successive samples
-//! and are part of the FMU state.
+//! A digital controller with one sample of computation latency (`seat_physics::control::Clock`),
+//! like SemiActiveController. The static pressure p_as0 is the `p_as0` parameter or, for 0, the
+//! first sample of the `p_as` input that lies between p_0 and p_s: a value that is valid
+//! whatever a master does in initialization mode (inputs left at their start values, set to 0
+//! before the first step, or propagated). The predictors' previous samples and the pressure in
+//! use are part of the FMU state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
-use seat_physics::control::{active, Gains, PdPredictor, Sampler};
-use seat_physics::{Pneumatics, SpringGeometry};
+use seat_physics::control::{active, check_seat_kind, Clock, Gains, PdPredictor};
+use seat_physics::{Kind, Pneumatics, SpringGeometry};
 use serde::{Deserialize, Serialize};
 
 #[allow(non_upper_case_globals)]
@@ -16,16 +19,9 @@ pub mod vars {
     use fmu_src::{Variable, Vr};
 
     const PN: seat_physics::Pneumatics = seat_physics::Pneumatics::DEFAULT;
-    const LAW: &[Vr] = &[r, r_dot, v_1, a_1, p_as];
-    const F_INIT: &[Vr] = &[r, v_1, K_a1, K_a2];
-    const A_INIT: &[Vr] = &[
-        r, r_dot, v_1, a_1, p_as, K_a1, K_a2, A_ef, delta_s, l_s0, V_res, p_0, p_s, R, T_0, kappa,
-        A_max, p_as0, K_p,
-    ];
-    const U_INIT: &[Vr] = &[
-        r, r_dot, v_1, a_1, p_as, K_a1, K_a2, A_ef, delta_s, l_s0, V_res, p_0, p_s, R, T_0, kappa,
-        A_max, p_as0, K_p, k_I, k_E, u_max,
-    ];
+    // One sample of latency: no output depends on an input at the same instant, and at
+    // initialization the outputs are zero (valves shut, no sample yet).
+    const NONE: &[Vr] = &[];
 
     fmu_src::variables! {
         r = Variable::real_input(0.0, "Suspension deflection q_1 - q_s").unit("m");
@@ -33,11 +29,12 @@ pub mod vars {
         v_1 = Variable::real_input(0.0, "Seat velocity").unit("m/s");
         a_1 = Variable::real_input(0.0, "Seat acceleration").unit("m/s2");
         p_as = Variable::real_input(PN.p_0, "Air spring absolute pressure").unit("Pa");
-        u_I = Variable::real_output("Inlet valve control voltage (PD predictor, eq. 22)").unit("V").depends_on(LAW).initially_depends_on(U_INIT);
-        u_E = Variable::real_output("Exhaust valve control voltage (PD predictor, eq. 23)").unit("V").depends_on(LAW).initially_depends_on(U_INIT);
-        F_az = Variable::real_output("Desired control force on the seat, eq. 8").unit("N").depends_on(&[r, v_1]).initially_depends_on(F_INIT);
-        A_I = Variable::real_output("Inlet valve effective area asked for").unit("m2").depends_on(LAW).initially_depends_on(A_INIT);
-        A_E = Variable::real_output("Exhaust valve effective area asked for").unit("m2").depends_on(LAW).initially_depends_on(A_INIT);
+        seatKind = Variable::real_input(0.0, "The plant's seatKind output: 0 (not connected) is not checked; anything but 3 (active) is refused").discrete();
+        u_I = Variable::real_output("Inlet valve control voltage (PD predictor, eq. 22), from the sample one period earlier").unit("V").discrete().depends_on(NONE).initially_depends_on(NONE);
+        u_E = Variable::real_output("Exhaust valve control voltage (PD predictor, eq. 23), from the sample one period earlier").unit("V").discrete().depends_on(NONE).initially_depends_on(NONE);
+        F_az = Variable::real_output("Desired control force on the seat, eq. 8, from the sample one period earlier").unit("N").discrete().depends_on(NONE).initially_depends_on(NONE);
+        A_I = Variable::real_output("Inlet valve effective area asked for, from the sample one period earlier").unit("m2").discrete().depends_on(NONE).initially_depends_on(NONE);
+        A_E = Variable::real_output("Exhaust valve effective area asked for, from the sample one period earlier").unit("m2").discrete().depends_on(NONE).initially_depends_on(NONE);
         K_a1 = Variable::real_parameter(super::DEFAULT_GAINS.k_a1, "Gain on the relative displacement (negative: restoring)").unit("N/m");
         K_a2 = Variable::real_parameter(super::DEFAULT_GAINS.k_a2, "Gain on the absolute seat velocity (negative: skyhook damping)").unit("N.s/m");
         A_ef = Variable::real_parameter(0.0065, "Air spring effective area").unit("m2").range(1e-5, 1.0);
@@ -55,10 +52,10 @@ pub mod vars {
         k_E = Variable::real_parameter(PN.k_e, "Exhaust valve static gain").unit("m2/V").min(1e-12);
         t_I = Variable::real_parameter(PN.t_i, "Inlet valve time constant").unit("s").range(0.0, 10.0);
         t_E = Variable::real_parameter(PN.t_e, "Exhaust valve time constant").unit("s").range(0.0, 10.0);
-        p_as0 = Variable::real_parameter(0.0, "Static air spring pressure; 0 takes the p_as input at initialization").unit("Pa").min(0.0);
+        p_as0 = Variable::real_parameter(0.0, "Static air spring pressure; 0 takes the first sample of the p_as input between p_0 and p_s").unit("Pa").min(0.0);
         K_p = Variable::real_parameter(super::DEFAULT_K_P, "Pressure feedback on p* - p_as against drift (0: the paper's pure inverse model)").unit("Hz").min(0.0);
-        sampleTime = Variable::real_parameter(0.0, "Controller sample period; 0 samples at every communication point").unit("s").min(0.0);
-        p_ref = Variable::real_calculated_parameter("The static pressure in use (p_as0, or p_as at initialization)").unit("Pa").initially_depends_on(&[p_as, p_as0]);
+        sampleTime = Variable::real_parameter(0.0, "Controller sample period (the outputs follow each sample one period later); 0 samples at every communication point").unit("s").min(0.0);
+        p_ref = Variable::real_output("The static pressure in use: p_as0, or the first valid sample of p_as (0 until then)").unit("Pa").discrete().depends_on(NONE).initially_depends_on(&[p_as0]);
     }
 }
 
@@ -77,12 +74,20 @@ pub struct ActiveController {
     pn: Pneumatics,
     geom: SpringGeometry,
     gains: Gains,
+    /// The static pressure in use; 0 until the first valid sample of p_as.
     p_as0: f64,
+    /// Samples so far at which p_as was not yet a valid static pressure.
+    invalid_samples: u32,
     k_p: f64,
-    sampler: Sampler<(f64, f64)>,
+    /// Published (F_az, A_I, A_E, u_I, u_E).
+    clock: Clock<[f64; 5]>,
     pd_i: PdPredictor,
     pd_e: PdPredictor,
 }
+
+/// Samples with p_as outside (p_0, p_s) that are tolerated before the first valid one: a
+/// master may give 0 or the start value at the first sample, not later.
+const INVALID_SAMPLES_ALLOWED: u32 = 2;
 
 impl ActiveController {
     fn read(store: &Store) -> Self {
@@ -99,8 +104,9 @@ impl ActiveController {
                 k_a2: store.real(v::K_a2),
             },
             p_as0: store.real(v::p_as0),
+            invalid_samples: 0,
             k_p: store.real(v::K_p),
-            sampler: Sampler::new(store.real(v::sampleTime)),
+            clock: Clock::new(store.real(v::sampleTime)),
             pd_i: PdPredictor::default(),
             pd_e: PdPredictor::default(),
         }
@@ -123,7 +129,20 @@ impl Model for ActiveController {
             negative. The areas come from the Saint-Venant - Wantzel orifice flow at p* (choked or \
             subcritical by the same test as the plant), clamped to [0, A<sub>max</sub>]; the PD \
             predictors u = (t A' + A) / k (eq. 22-23) take A' from successive samples. Connect r, \
-            r_dot, v_1, a_1, p_as from SeatPlant and u_I, u_E back to it.</p>",
+            r_dot, v_1, a_1, p_as (and seatKind, which makes a plant of another kind an error) \
+            from SeatPlant and u_I, u_E back to it.</p><p><b>Static pressure.</b> p<sub>as0</sub> \
+            is the parameter p_as0 or, for p_as0 = 0, the first sample of the p_as input that \
+            lies strictly between p<sub>0</sub> and p<sub>s</sub> (the plant is at ride height \
+            then). Until then the valves stay shut; a master may leave p_as at its start value \
+            or set it to 0 for the first samples, but if the third sample is still invalid the \
+            step fails, naming p_as. The value in use is the output p_ref.</p><p><b>Timing.</b> \
+            A digital controller with one sample of computation latency: at a communication \
+            point where a sample is due (every sampleTime, or every point for sampleTime = 0) \
+            it samples its inputs as the master set them for the step; the outputs computed \
+            from them appear one sample period later and are held in between (0 until the \
+            first result). No output depends on an input at the same instant, so the loop does \
+            not depend on how a master orders its transfers, nor on whether it propagates \
+            outputs in initialization mode.</p>",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 1e-3 },
     };
 
@@ -135,70 +154,83 @@ impl Model for ActiveController {
         Self::read(store)
     }
 
-    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
+    fn initialize(&mut self, store: &mut Store, _start_time: f64) -> Result<(), ModelError> {
         *self = Self::read(store);
-        if self.p_as0 == 0.0 {
-            self.p_as0 = store.real(v::p_as);
-        }
-        if !(self.p_as0 > self.pn.p_0 && self.p_as0 < self.pn.p_s) {
+        let (p_0, p_s) = (self.pn.p_0, self.pn.p_s);
+        if self.p_as0 != 0.0 && !(self.p_as0 > p_0 && self.p_as0 < p_s) {
             return Err(format!(
-                "p_as0 = {} Pa (from {}) must lie between p_0 = {} and p_s = {} Pa",
-                self.p_as0,
-                if store.real(v::p_as0) == 0.0 {
-                    "the p_as input"
-                } else {
-                    "the parameter"
-                },
-                self.pn.p_0,
-                self.pn.p_s
+                "p_as0 = {} Pa must lie between p_0 = {p_0} and p_s = {p_s} Pa (or be 0: the \
+                 first valid sample of p_as)",
+                self.p_as0
             )
             .into());
         }
         store.set_real(v::p_ref, self.p_as0);
-        self.calculate(store, start_time)
-    }
-
-    fn calculate(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
-        if !self.sampler.due(t) {
-            return Ok(());
-        }
-        let (f_az, a_i, a_e) = active(
-            &self.pn,
-            &self.geom,
-            &self.gains,
-            self.p_as0,
-            self.k_p,
-            store.real(v::r),
-            store.real(v::r_dot),
-            store.real(v::v_1),
-            store.real(v::a_1),
-            store.real(v::p_as),
-        );
-        let pn = &self.pn;
-        let u_i = self
-            .pd_i
-            .signal(t, a_i, pn.t_i, pn.k_i)
-            .clamp(0.0, pn.u_max);
-        let u_e = self
-            .pd_e
-            .signal(t, a_e, pn.t_e, pn.k_e)
-            .clamp(0.0, pn.u_max);
-        store.set_real(v::F_az, f_az);
-        store.set_real(v::A_I, a_i);
-        store.set_real(v::A_E, a_e);
-        store.set_real(v::u_I, u_i);
-        store.set_real(v::u_E, u_e);
-        self.sampler.take(t, (a_i, a_e));
+        publish(store, [0.0; 5]);
         Ok(())
     }
 
-    fn do_step(&mut self, _store: &mut Store, t: f64, _h: f64) -> Result<(), ModelError> {
-        if let Some((ts, (a_i, a_e))) = self.sampler.commit(t) {
-            self.pd_i.commit(ts, a_i);
-            self.pd_e.commit(ts, a_e);
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        if self.clock.due(t) {
+            check_seat_kind(store.real(v::seatKind), Kind::Active)?;
+            let p_as = store.real(v::p_as);
+            if self.p_as0 == 0.0 {
+                if p_as > self.pn.p_0 && p_as < self.pn.p_s {
+                    self.p_as0 = p_as;
+                    store.set_real(v::p_ref, p_as);
+                } else if self.invalid_samples < INVALID_SAMPLES_ALLOWED {
+                    self.invalid_samples += 1;
+                } else {
+                    return Err(format!(
+                        "p_as = {p_as} Pa at t = {t}: at three samples the p_as input has not \
+                         been an air spring pressure between p_0 = {} and p_s = {} Pa, so there \
+                         is no static pressure to hold; connect the plant's p_as output (or set \
+                         p_as0)",
+                        self.pn.p_0, self.pn.p_s
+                    )
+                    .into());
+                }
+            }
+            if self.p_as0 != 0.0 {
+                let (f_az, a_i, a_e) = active(
+                    &self.pn,
+                    &self.geom,
+                    &self.gains,
+                    self.p_as0,
+                    self.k_p,
+                    store.real(v::r),
+                    store.real(v::r_dot),
+                    store.real(v::v_1),
+                    store.real(v::a_1),
+                    p_as,
+                );
+                let pn = &self.pn;
+                let u_i = self
+                    .pd_i
+                    .signal(t, a_i, pn.t_i, pn.k_i)
+                    .clamp(0.0, pn.u_max);
+                let u_e = self
+                    .pd_e
+                    .signal(t, a_e, pn.t_e, pn.k_e)
+                    .clamp(0.0, pn.u_max);
+                self.pd_i.commit(t, a_i);
+                self.pd_e.commit(t, a_e);
+                self.clock.sampled(t, h, [f_az, a_i, a_e, u_i, u_e]);
+            }
+        }
+        if let Some(out) = self.clock.publish(t + h) {
+            publish(store, out);
         }
         Ok(())
     }
+}
+
+fn publish(store: &mut Store, [f_az, a_i, a_e, u_i, u_e]: [f64; 5]) {
+    store.set_real(v::F_az, f_az);
+    store.set_real(v::A_I, a_i);
+    store.set_real(v::A_E, a_e);
+    store.set_real(v::u_I, u_i);
+    store.set_real(v::u_E, u_e);
 }
 
 fmu_src::export_fmi2!(crate::ActiveController);

@@ -1,13 +1,15 @@
 //! `SemiActiveController`: the desired force of eq. 8, the MR damper inverse model (eq. 12-13)
 //! and the PD predictor (eq. 14), per MODEL.md 3.1. It only ever asks the damper to resist.
 //!
-//! It samples at every communication point (`sampleTime` = 0) or every `sampleTime` seconds,
-//! holding its outputs in between; the predictor's derivative comes from successive samples
-//! and is part of the FMU state.
+//! A digital controller with one sample of computation latency (`seat_physics::control::Clock`):
+//! it samples its inputs at a communication point every `sampleTime` seconds (0: at every
+//! communication point) and publishes the outputs computed from them one sample later. No
+//! output depends on an input at the same instant, so every master closes the same loop.
+//! The predictor's previous sample is part of the FMU state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
-use seat_physics::control::{semi_active, Gains, PdPredictor, Sampler};
-use seat_physics::MrDamper;
+use seat_physics::control::{check_seat_kind, semi_active, Clock, Gains, PdPredictor};
+use seat_physics::{Kind, MrDamper};
 use serde::{Deserialize, Serialize};
 
 #[allow(non_upper_case_globals)]
@@ -15,24 +17,19 @@ pub mod vars {
     use fmu_src::{Variable, Vr};
 
     const MR: seat_physics::MrDamper = seat_physics::MrDamper::DEFAULT;
-    const LAW: &[Vr] = &[r, r_dot, v_1];
-    const F_INIT: &[Vr] = &[r, v_1, K_a1, K_a2];
-    const I_INIT: &[Vr] = &[
-        r, r_dot, v_1, K_a1, K_a2, a1_mr, a0_mr, b2_mr, b1_mr, b0_mr, i_max, delta_d, v_eps,
-    ];
-    const U_INIT: &[Vr] = &[
-        r, r_dot, v_1, K_a1, K_a2, a1_mr, a0_mr, b2_mr, b1_mr, b0_mr, i_max, delta_d, v_eps, k_mr,
-        u_mr_max,
-    ];
+    // One sample of latency: no output depends on an input at the same instant, and at
+    // initialization the outputs are zero (no sample yet).
+    const NONE: &[Vr] = &[];
 
     fmu_src::variables! {
         r = Variable::real_input(0.0, "Suspension deflection q_1 - q_s").unit("m");
         r_dot = Variable::real_input(0.0, "Suspension deflection rate").unit("m/s");
         v_1 = Variable::real_input(0.0, "Seat velocity").unit("m/s");
         a_1 = Variable::real_input(0.0, "Seat acceleration (not used by the semi-active law)").unit("m/s2");
-        u_mr = Variable::real_output("MR damper control voltage (PD predictor, eq. 14)").unit("V").depends_on(LAW).initially_depends_on(U_INIT);
-        F_az = Variable::real_output("Desired control force on the seat, eq. 8").unit("N").depends_on(&[r, v_1]).initially_depends_on(F_INIT);
-        i_mr_ref = Variable::real_output("MR current the inverse model asks for").unit("A").depends_on(LAW).initially_depends_on(I_INIT);
+        seatKind = Variable::real_input(0.0, "The plant's seatKind output: 0 (not connected) is not checked; anything but 2 (semi-active) is refused").discrete();
+        u_mr = Variable::real_output("MR damper control voltage (PD predictor, eq. 14), from the sample one period earlier").unit("V").discrete().depends_on(NONE).initially_depends_on(NONE);
+        F_az = Variable::real_output("Desired control force on the seat, eq. 8, from the sample one period earlier").unit("N").discrete().depends_on(NONE).initially_depends_on(NONE);
+        i_mr_ref = Variable::real_output("MR current the inverse model asks for, from the sample one period earlier").unit("A").discrete().depends_on(NONE).initially_depends_on(NONE);
         K_a1 = Variable::real_parameter(super::DEFAULT_GAINS.k_a1, "Gain on the relative displacement (negative: restoring)").unit("N/m");
         K_a2 = Variable::real_parameter(super::DEFAULT_GAINS.k_a2, "Gain on the absolute seat velocity (negative: skyhook damping)").unit("N.s/m");
         a1_mr = Variable::real_parameter(MR.a1, "MR damping per ampere (model of the damper)").unit("N.s/(m.A)");
@@ -46,7 +43,7 @@ pub mod vars {
         u_mr_max = Variable::real_parameter(MR.u_max, "Largest control voltage").unit("V").min(0.0);
         delta_d = Variable::real_parameter(0.5, "Damper leverage").range(0.01, 10.0);
         v_eps = Variable::real_parameter(MR.v_eps, "Velocity of the tanh that stands in for sgn, as in the plant").unit("m/s").range(1e-6, 1.0);
-        sampleTime = Variable::real_parameter(0.0, "Controller sample period; 0 samples at every communication point").unit("s").min(0.0);
+        sampleTime = Variable::real_parameter(0.0, "Controller sample period (the outputs follow each sample one period later); 0 samples at every communication point").unit("s").min(0.0);
     }
 }
 
@@ -63,7 +60,8 @@ pub struct SemiActiveController {
     mr: MrDamper,
     delta_d: f64,
     gains: Gains,
-    sampler: Sampler<f64>,
+    /// Published (F_az, i_ref, u_mr).
+    clock: Clock<(f64, f64, f64)>,
     pd: PdPredictor,
 }
 
@@ -76,7 +74,7 @@ impl SemiActiveController {
                 k_a1: store.real(v::K_a1),
                 k_a2: store.real(v::K_a2),
             },
-            sampler: Sampler::new(store.real(v::sampleTime)),
+            clock: Clock::new(store.real(v::sampleTime)),
             pd: PdPredictor::default(),
         }
     }
@@ -96,8 +94,15 @@ impl Model for SemiActiveController {
             12-13) and clamped to [0, i<sub>max</sub>]; where F* has the wrong sign or is below the \
             zero-current force the current is 0. The PD predictor u<sub>mr</sub> = (t<sub>mr</sub> i' \
             + i) / k<sub>mr</sub> (eq. 14) takes i' from successive samples. Connect r, r_dot, v_1 \
-            from SeatPlant and u_mr back to it; the plant has no direct feedthrough, so there is no \
-            algebraic loop.</p>",
+            from SeatPlant and u_mr back to it (and seatKind, which makes a plant of another kind an \
+            error).</p><p><b>Timing.</b> A digital controller with one sample of computation \
+            latency: at a communication point where a sample is due (every sampleTime, or every \
+            point for sampleTime = 0) it samples its inputs as the master set them for the step; \
+            the outputs computed from them appear one sample period later (for sampleTime = 0: \
+            at the end of that step) and are held in between. Until the first result the outputs \
+            are 0 (zero current). No output depends on an input at the same instant, so the loop \
+            does not depend on how a master orders its transfers, nor on whether it propagates \
+            outputs in initialization mode.</p>",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 1e-3 },
     };
 
@@ -109,40 +114,41 @@ impl Model for SemiActiveController {
         Self::read(store)
     }
 
-    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
+    fn initialize(&mut self, store: &mut Store, _start_time: f64) -> Result<(), ModelError> {
         *self = Self::read(store);
-        self.calculate(store, start_time)
-    }
-
-    fn calculate(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
-        if !self.sampler.due(t) {
-            return Ok(());
-        }
-        let (f_az, i_ref) = semi_active(
-            &self.mr,
-            self.delta_d,
-            &self.gains,
-            store.real(v::r),
-            store.real(v::r_dot),
-            store.real(v::v_1),
-        );
-        let u = self
-            .pd
-            .signal(t, i_ref, self.mr.t_mr, self.mr.k_mr)
-            .clamp(0.0, self.mr.u_max);
-        store.set_real(v::F_az, f_az);
-        store.set_real(v::i_mr_ref, i_ref);
-        store.set_real(v::u_mr, u);
-        self.sampler.take(t, i_ref);
+        publish(store, (0.0, 0.0, 0.0));
         Ok(())
     }
 
-    fn do_step(&mut self, _store: &mut Store, t: f64, _h: f64) -> Result<(), ModelError> {
-        if let Some((ts, i)) = self.sampler.commit(t) {
-            self.pd.commit(ts, i);
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        if self.clock.due(t) {
+            check_seat_kind(store.real(v::seatKind), Kind::SemiActive)?;
+            let (f_az, i_ref) = semi_active(
+                &self.mr,
+                self.delta_d,
+                &self.gains,
+                store.real(v::r),
+                store.real(v::r_dot),
+                store.real(v::v_1),
+            );
+            let u = self
+                .pd
+                .signal(t, i_ref, self.mr.t_mr, self.mr.k_mr)
+                .clamp(0.0, self.mr.u_max);
+            self.pd.commit(t, i_ref);
+            self.clock.sampled(t, h, (f_az, i_ref, u));
+        }
+        if let Some(out) = self.clock.publish(t + h) {
+            publish(store, out);
         }
         Ok(())
     }
+}
+
+fn publish(store: &mut Store, (f_az, i_ref, u): (f64, f64, f64)) {
+    store.set_real(v::F_az, f_az);
+    store.set_real(v::i_mr_ref, i_ref);
+    store.set_real(v::u_mr, u);
 }
 
 fmu_src::export_fmi2!(crate::SemiActiveController);
