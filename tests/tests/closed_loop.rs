@@ -83,6 +83,14 @@ fn run_ssp(
     record_criteria(&rec)
 }
 
+/// The agreement targets: TFE_z within 0.5 %, s_tz within 1 mm.
+fn assert_agrees(what: &str, theirs: (f64, f64), ours: (f64, f64)) {
+    assert!(
+        (theirs.0 / ours.0 - 1.0).abs() < 0.005 && (theirs.1 - ours.1).abs() < 1e-3,
+        "{what}: TFE_z, s_tz {theirs:?} against ours {ours:?}"
+    );
+}
+
 #[test]
 fn the_system_files_name_their_systems_as_every_tool_accepts() {
     for kind in KINDS {
@@ -139,17 +147,8 @@ fn every_coupling_gives_the_same_answer() {
                     1e3 * ours.1,
                     1e3 * other.1
                 );
-                assert!(
-                    (other.0 / ours.0 - 1.0).abs() < 0.005,
-                    "{kind}, EM{class}, {mass} kg, {}: TFE_z {} vs {}",
-                    coupling.name(),
-                    other.0,
-                    ours.0
-                );
-                assert!(
-                    (other.1 - ours.1).abs() < 1e-3,
-                    "{kind}: s_tz {other:?} vs {ours:?}"
-                );
+                let what = format!("{kind}, EM{class}, {mass} kg, {}", coupling.name());
+                assert_agrees(&what, other, ours);
             }
         }
     }
@@ -222,14 +221,7 @@ fn fmpy_simulate_ssp_runs_every_system_like_the_rust_master() {
                 (fmpy.0 / same_way.0 - 1.0).abs() < 1e-9,
                 "{kind}: {fmpy:?} vs {same_way:?}"
             );
-            assert!(
-                (fmpy.0 / ours.0 - 1.0).abs() < 0.005,
-                "{kind}: {fmpy:?} vs {ours:?}"
-            );
-            assert!(
-                (fmpy.1 - ours.1).abs() < 1e-3,
-                "{kind}: {fmpy:?} vs {ours:?}"
-            );
+            assert_agrees(&format!("fmpy, {kind}, {mass} kg"), fmpy, ours);
         }
     }
 }
@@ -249,14 +241,7 @@ fn libcosim_runs_every_system_like_the_rust_master() {
                 1e3 * cosim.1,
                 1e3 * ours.1
             );
-            assert!(
-                (cosim.0 / ours.0 - 1.0).abs() < 0.005,
-                "{kind}: {cosim:?} vs {ours:?}"
-            );
-            assert!(
-                (cosim.1 - ours.1).abs() < 1e-3,
-                "{kind}: {cosim:?} vs {ours:?}"
-            );
+            assert_agrees(&format!("libcosim, {kind}, {mass} kg"), cosim, ours);
         }
     }
 }

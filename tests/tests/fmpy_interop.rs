@@ -10,17 +10,23 @@ use integration_tests::{
 
 #[test]
 fn fmpy_validate_finds_no_problems() {
-    let path = fmu_path("SeatPlant");
-    // `fmpy validate X.fmu`, through the interpreter so that no PATH shim is needed.
-    let out = run_command(
-        Command::new(python())
-            .args(["-m", "fmpy.cli", "validate"])
-            .arg(&path),
-    );
-    assert!(
-        out.contains("No problems found"),
-        "fmpy validate said:\n{out}"
-    );
+    for id in [
+        "SeatPlant",
+        "SeatExcitation",
+        "SemiActiveController",
+        "ActiveController",
+    ] {
+        // `fmpy validate X.fmu`, through the interpreter so that no PATH shim is needed.
+        let out = run_command(
+            Command::new(python())
+                .args(["-m", "fmpy.cli", "validate"])
+                .arg(fmu_path(id)),
+        );
+        assert!(
+            out.contains("No problems found"),
+            "fmpy validate {id} said:\n{out}"
+        );
+    }
 }
 
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -101,4 +107,81 @@ fn fmpy_simulation_matches_the_rust_master() {
         ours.column("a_1").unwrap().iter().any(|a| a.abs() > 0.1),
         "the seat moved"
     );
+}
+
+#[test]
+fn fmpy_simulate_fmu_of_the_passive_seat_on_an_excitation_csv_matches_the_system() {
+    // What a user of fmpy without SSP does: the floor from `seatsim excitation` as a CSV input,
+    // SeatPlant with the passive system's parameter set as start values, held inputs.
+    let dir = scratch_dir("fmpy_csv_floor");
+    let floor = dir.join("em5.csv");
+    run_command(
+        Command::new(integration_tests::seatsim())
+            .args([
+                "excitation",
+                "--class",
+                "5",
+                "--seed",
+                "1",
+                "--duration",
+                "20",
+            ])
+            .args(["--step", "0.001", "--out"])
+            .arg(&floor),
+    );
+    let parameters = xtask::calibrated_parameters("passive").unwrap();
+    let mut start_values: Vec<String> = parameters
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("<ssv:Parameter name=\"seat."))
+        .filter_map(|l| {
+            let (name, rest) = l.split_once('"')?;
+            let value = rest.split("value=\"").nth(1)?.split('"').next()?;
+            (name != "bodyMass").then(|| format!("{name}={value}"))
+        })
+        .collect();
+    assert!(
+        start_values.iter().any(|s| s.starts_with("c_d=")),
+        "{start_values:?}"
+    );
+    start_values.push("bodyMass=98.0".into());
+    let output = dir.join("fmpy.csv");
+    run_command(
+        Command::new(python())
+            .arg(python_script("fmpy_simulate.py"))
+            .arg(fmu_path("SeatPlant"))
+            .arg(&floor)
+            .arg(&output)
+            .args(["20.0", "0.001", "a_1,r"])
+            .args(&start_values),
+    );
+    let (names, cols) = read_csv(&output);
+    let col = |name: &str| &cols[names.iter().position(|n| n == name).unwrap()];
+    let (fnames, fcols) = read_csv(&floor);
+    let a_s = &fcols[fnames.iter().position(|n| n == "a_s").unwrap()];
+    assert_eq!(a_s.len(), col("time").len());
+    let i0 = 2000; // from 2 s on
+    let fmpy_tfe = seat_criteria::tfe(&col("a_1")[i0..], &a_s[i0..]);
+    let fmpy_s_tz = seat_criteria::s_tz(&col("r")[i0..]);
+
+    let mut ssp =
+        fmi_master::SspSystem::open(xtask::default_out_dir().join("passive.ssp")).unwrap();
+    ssp.system
+        .parameter("seat", "bodyMass", fmi_master::Value::Real(98.0))
+        .unwrap();
+    let rec = ssp
+        .system
+        .run(0.0, 20.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
+        .unwrap();
+    let c = |n: &str| &rec.column(n).unwrap()[i0..];
+    let (tfe, s_tz) = (
+        seat_criteria::tfe(c("seat.a_1"), c("floor.a_s")),
+        seat_criteria::s_tz(c("seat.r")),
+    );
+    println!(
+        "passive, EM5, 98 kg, 20 s: TFE_z fmpy simulate_fmu {fmpy_tfe:.5}, system {tfe:.5}; s_tz {:.2} / {:.2} mm",
+        1e3 * fmpy_s_tz,
+        1e3 * s_tz
+    );
+    assert!((fmpy_tfe / tfe - 1.0).abs() < 0.005, "{fmpy_tfe} vs {tfe}");
+    assert!((fmpy_s_tz - s_tz).abs() < 1e-3, "{fmpy_s_tz} vs {s_tz}");
 }
