@@ -7,7 +7,8 @@
 //! Jacobi matches a parallel master and is the default: for a chain whose sources have no
 //! direct feedthrough it is exact up to the hold of the inputs, and with input derivatives
 //! the plant follows the floor within the step. Gauss-Seidel converges at first order only
-//! (measured on the semi-active seat, EM5: TFE_z 6.6 % off Jacobi at 1 ms, 4.9 % at 0.25 ms).
+//! (measured on the semi-active seat, EM5: TFE_z 0.21 % off Jacobi at 1 ms, 0.07 % at 0.25 ms;
+//! 6.6 % and 4.9 % while the controllers still had direct feedthrough).
 //!
 //! **Coupling** (how the master treats initialization, derivatives and the order of its
 //! transfers; [`Coupling`]). `Propagating`, the default, is the most a master can do:
@@ -22,7 +23,7 @@
 //!
 //! **Input derivatives** (Jacobi only: under Gauss-Seidel a component may see its source's
 //! outputs at t + h, and a derivative there does not describe its input over [t, t + h]).
-//! With `derivatives` on, a connection whose source declares
+//! In the propagating coupling, a connection whose source declares
 //! `maxOutputDerivativeOrder >= 1` and whose target `canInterpolateInputs` also passes the
 //! first output derivative (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives), so
 //! the target can follow its inputs within the step.
@@ -94,6 +95,8 @@ pub struct System {
     connections: Vec<Connection>,
     pub stepping: Stepping,
     pub coupling: Coupling,
+    /// One value per connection, for transfers at once (kept to avoid a per-step allocation).
+    buffer: Vec<f64>,
 }
 
 impl Default for System {
@@ -109,6 +112,7 @@ impl System {
             connections: Vec::new(),
             stepping: Stepping::Jacobi,
             coupling: Coupling::Propagating,
+            buffer: Vec::new(),
         }
     }
 
@@ -240,7 +244,9 @@ impl System {
     /// Reads every connection's source, then writes every target (a transfer "at once"); with
     /// `zero`, writes 0 instead, as fmpy does before the first step.
     fn transfer_at_once(&mut self, zero: bool) -> Result<(), Error> {
-        let mut values = vec![0.0; self.connections.len()];
+        let mut values = std::mem::take(&mut self.buffer);
+        values.clear();
+        values.resize(self.connections.len(), 0.0);
         if !zero {
             for (y, c) in values.iter_mut().zip(&self.connections) {
                 let mut v = [0.0];
@@ -255,6 +261,7 @@ impl System {
                 .instance
                 .set_real(&[c.to.1], &[*y])?;
         }
+        self.buffer = values;
         Ok(())
     }
 
@@ -271,6 +278,11 @@ impl System {
             return Err(Error::System(format!(
                 "bad experiment: start {start}, stop {stop}, step {step}"
             )));
+        }
+        if self.coupling == Coupling::PlainStepFirst && self.stepping != Stepping::Jacobi {
+            return Err(Error::System(
+                "the plain-step-first coupling steps every component together (Jacobi)".into(),
+            ));
         }
         let probes: Vec<(usize, u32)> = record
             .iter()
@@ -292,11 +304,6 @@ impl System {
             c.instance.exit_initialization_mode()?;
         }
         if self.coupling == Coupling::PlainStepFirst {
-            if self.stepping != Stepping::Jacobi {
-                return Err(Error::System(
-                    "the plain-step-first coupling steps every component together (Jacobi)".into(),
-                ));
-            }
             self.transfer_at_once(true)?;
         }
         let mut row = vec![0.0; probes.len()];

@@ -344,7 +344,7 @@ fn gauss_seidel_stepping_converges_to_the_jacobi_result() {
         100.0 * coarse,
         100.0 * fine
     );
-    assert!(fine < coarse && fine < 0.06, "{coarse} then {fine}");
+    assert!(fine < coarse && coarse < 0.005, "{coarse} then {fine}");
 }
 
 #[test]

@@ -63,18 +63,31 @@ fn drive(inst: &mut Instance, c: (&str, &[&str], &[&str]), from: usize, n: usize
     drive_with(inst, c, from, n, inputs)
 }
 
-/// A controller started with `parameters`; with `propagate`, the inputs of step 0 are set in
-/// initialization mode (our master's way), otherwise they stay at their start values.
-fn started(c: (&str, &[&str], &[&str]), parameters: &[(&str, f64)], propagate: bool) -> Instance {
+/// Where a master sets a controller's inputs before its first step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Init {
+    /// Not at all: they stay at their start values (most masters).
+    LeftAtStart,
+    /// Before fmi2EnterInitializationMode.
+    BeforeEnter,
+    /// In initialization mode, propagated from the plant (our master's way).
+    Propagated,
+}
+
+/// A controller started with `parameters`, its inputs of step 0 set as `init` says.
+fn started_with(c: (&str, &[&str], &[&str]), parameters: &[(&str, f64)], init: Init) -> Instance {
     let fmu = open(c.0);
     let mut inst = instance(&fmu, "control");
+    let iv = vrs(&inst, c.1);
     inst.setup_experiment(0.0, None).unwrap();
+    if init == Init::BeforeEnter {
+        inst.set_real(&iv, &inputs(0)[..c.1.len()]).unwrap();
+    }
     inst.enter_initialization_mode().unwrap();
     for (name, x) in parameters {
         inst.set_by_name(name, &Value::Real(*x)).unwrap();
     }
-    if propagate {
-        let iv = vrs(&inst, c.1);
+    if init == Init::Propagated {
         inst.set_real(&iv, &inputs(0)[..c.1.len()]).unwrap();
     }
     inst.exit_initialization_mode()
@@ -82,9 +95,14 @@ fn started(c: (&str, &[&str], &[&str]), parameters: &[(&str, f64)], propagate: b
     inst
 }
 
+/// A controller started with `parameters`, its inputs left at their start values.
+fn started(c: (&str, &[&str], &[&str]), parameters: &[(&str, f64)]) -> Instance {
+    started_with(c, parameters, Init::LeftAtStart)
+}
+
 #[test]
 fn semi_active_outputs_follow_the_inputs_one_sample_later_and_restore_their_predictor() {
-    let mut inst = started(SEMI, &[], false);
+    let mut inst = started(SEMI, &[]);
     let first = drive(&mut inst, SEMI, 0, 500);
     // No sample before the first step: zero current.
     assert_eq!(first[0], vec![0.0; 3]);
@@ -108,7 +126,7 @@ fn semi_active_outputs_follow_the_inputs_one_sample_later_and_restore_their_pred
         "the pending result and the predictor's last sample are in the state"
     );
     let bytes = inst.serialize_state(&state).unwrap();
-    let mut other = started(SEMI, &[], false);
+    let mut other = started(SEMI, &[]);
     let s = other.deserialize_state(&bytes).unwrap();
     other.set_state(&s).unwrap();
     assert_eq!(drive(&mut other, SEMI, 500, 300), reference);
@@ -116,7 +134,7 @@ fn semi_active_outputs_follow_the_inputs_one_sample_later_and_restore_their_pred
 
 #[test]
 fn a_sample_time_holds_the_outputs_and_delays_them_one_period() {
-    let mut inst = started(SEMI, &[("sampleTime", 0.005)], false);
+    let mut inst = started(SEMI, &[("sampleTime", 0.005)]);
     let rec = drive(&mut inst, SEMI, 0, 100);
     for (k, y) in rec.iter().enumerate() {
         if k % 5 != 0 {
@@ -137,9 +155,11 @@ fn a_sample_time_holds_the_outputs_and_delays_them_one_period() {
 #[test]
 fn every_controller_starts_the_same_with_or_without_propagation_in_initialization() {
     for c in [SEMI, ACTIVE] {
-        let propagated = drive(&mut started(c, &[], true), c, 0, 400);
-        let left = drive(&mut started(c, &[], false), c, 0, 400);
-        assert_eq!(left, propagated, "{}", c.0);
+        let propagated = drive(&mut started_with(c, &[], Init::Propagated), c, 0, 400);
+        for init in [Init::LeftAtStart, Init::BeforeEnter] {
+            let other = drive(&mut started_with(c, &[], init), c, 0, 400);
+            assert_eq!(other, propagated, "{}, inputs {init:?}", c.0);
+        }
         assert!(
             propagated[1..].iter().any(|y| y[0] > 0.0),
             "{}: the controller never acted",
@@ -152,7 +172,7 @@ fn every_controller_starts_the_same_with_or_without_propagation_in_initializatio
 fn the_active_controller_takes_its_static_pressure_at_the_first_valid_sample() {
     // fmpy's simulate_ssp sets every connected input to 0 for the first step.
     let zero_first = |k: usize| if k == 0 { [0.0; 5] } else { inputs(k) };
-    let mut inst = started(ACTIVE, &[], false);
+    let mut inst = started(ACTIVE, &[]);
     let rec = drive_with(&mut inst, ACTIVE, 0, 400, zero_first);
     let p_ref = vrs(&inst, &["p_ref"]);
     let mut p = [0.0];
@@ -169,12 +189,12 @@ fn the_active_controller_takes_its_static_pressure_at_the_first_valid_sample() {
     );
     assert!(rec[2..].iter().any(|y| y[0] > 0.0) && rec[2..].iter().any(|y| y[1] > 0.0));
     // Given as a parameter, p_as0 is used from the first sample.
-    let mut inst = started(ACTIVE, &[("p_as0", 2.9e5)], false);
+    let mut inst = started(ACTIVE, &[("p_as0", 2.9e5)]);
     let rec = drive_with(&mut inst, ACTIVE, 0, 10, zero_first);
     assert_ne!(rec[1], vec![0.0; 5]);
     // A p_as that never becomes a spring pressure (not connected) fails at the third sample,
     // naming the input.
-    let mut inst = started(ACTIVE, &[], false);
+    let mut inst = started(ACTIVE, &[]);
     let iv = vrs(&inst, &["p_as"]);
     for k in 0..3 {
         inst.set_real(&iv, &[101325.0]).unwrap();
@@ -198,7 +218,7 @@ fn the_active_controller_takes_its_static_pressure_at_the_first_valid_sample() {
 fn a_controller_refuses_a_plant_of_another_kind() {
     for (c, own) in [(SEMI, 2.0), (ACTIVE, 3.0)] {
         for (kind, ok) in [(0.0, true), (own, true), (1.0, false)] {
-            let mut inst = started(c, &[], false);
+            let mut inst = started(c, &[]);
             let iv = vrs(&inst, c.1);
             let kv = vrs(&inst, &["seatKind"]);
             inst.set_real(&iv, &inputs(0)[..c.1.len()]).unwrap();
