@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatExcitation" guid="{78ba5cf7-34f5-e846-3206-81dafde096bb}" description="ISO 7096 cabin-floor vibration, input spectral classes EM1-EM9" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatExcitation" guid="{00710d9d-ba9a-ed9b-ecdf-28de04bbda02}" description="ISO 7096 cabin-floor vibration, input spectral classes EM1-EM9" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatExcitation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -24,13 +24,13 @@
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="q_s" valueReference="0" description="Floor displacement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="v_s" valueReference="1" description="Floor velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="a_s" valueReference="2" description="Floor acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="spectralClass" valueReference="3" description="ISO 7096 input spectral class: 1..9 for EM1..EM9" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="9" start="5"/>
@@ -39,7 +39,7 @@
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="gain" valueReference="5" description="Amplitude factor on the class's signal (PSD scales with its square)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" max="100" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="fadeIn" valueReference="6" description="The signal fades in from rest over this time after the start time (a smooth quintic ramp; 0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{8cd01f61-2de5-6fb4-2ab6-796383c95b1b}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{bdb9c05f-9b64-f88c-4790-dab0bdb569c3}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -81,10 +81,10 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="q_s" valueReference="0" description="Cabin floor (suspension base) displacement" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_s" valueReference="1" description="Cabin floor velocity" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u_mr" valueReference="2" description="MR damper control voltage (semi-active seat; the passive seat ignores it)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
@@ -96,64 +96,64 @@
       <Real unit="V" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="a_1" valueReference="5" description="Seat acceleration (the seat accelerometer)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="v_1" valueReference="6" description="Seat velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="q_1" valueReference="7" description="Seat displacement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="8" description="Suspension deflection q_1 - q_s (0 at ride height)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="r_dot" valueReference="9" description="Suspension deflection rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="p_as" valueReference="10" description="Air spring absolute pressure" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
+      <Real unit="Pa" min="0" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="F_s" valueReference="11" description="Air spring element force over its static value, A_ef (p_as - p_as0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-10000000" max="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="i_mr" valueReference="12" description="MR damper current (0 but for the semi-active seat)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="A"/>
+      <Real unit="A" min="0" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="a_2" valueReference="13" description="Pelvis and thighs acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="a_3" valueReference="14" description="Viscera acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="a_4" valueReference="15" description="Upper torso acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="a_5" valueReference="16" description="Head and neck acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" min="-1000" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="F_d" valueReference="17" description="Damper element force" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-10000000" max="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="F_sz" valueReference="18" description="Total suspension force on the seat (spring, damper, friction, end-stops)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-10000000" max="10000000"/>
     </ScalarVariable>
-    <ScalarVariable name="E_mech" valueReference="19" description="Mechanical energy of seat and body (kinetic, links, closed air spring, buffers); with the floor at rest it can only decrease (the active seat's open spring is not counted)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_mech" valueReference="19" description="Mechanical energy of seat and body (kinetic, links, closed air spring, buffers).range(-1e9, 1e9); with the floor at rest it can only decrease (the active seat's open spring is not counted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="A_Iv" valueReference="20" description="Inlet valve effective area in effect (active seat)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2"/>
+      <Real unit="m2" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="A_Ev" valueReference="21" description="Exhaust valve effective area in effect (active seat)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2"/>
+      <Real unit="m2" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="mdot_I" valueReference="22" description="Air mass flow into the spring (active seat)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/s"/>
+      <Real unit="kg/s" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="mdot_E" valueReference="23" description="Air mass flow out of the spring (active seat)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/s"/>
+      <Real unit="kg/s" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="seatKind" valueReference="24" description="The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which refuses a plant of another kind" causality="output" variability="discrete" initial="calculated">
-      <Real/>
+      <Real min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="suspension" valueReference="25" description="Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
@@ -180,28 +180,28 @@
       <Real unit="kg" min="0" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="c_12" valueReference="33" description="Cushion / buttocks stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="100000"/>
+      <Real unit="N/m" min="0" max="100000000" start="100000"/>
     </ScalarVariable>
     <ScalarVariable name="c_23" valueReference="34" description="Pelvis-viscera stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="60000"/>
+      <Real unit="N/m" min="0" max="100000000" start="60000"/>
     </ScalarVariable>
     <ScalarVariable name="c_24" valueReference="35" description="Pelvis-torso stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="30000"/>
+      <Real unit="N/m" min="0" max="100000000" start="30000"/>
     </ScalarVariable>
     <ScalarVariable name="c_45" valueReference="36" description="Torso-head stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="90000"/>
+      <Real unit="N/m" min="0" max="100000000" start="90000"/>
     </ScalarVariable>
     <ScalarVariable name="d_12" valueReference="37" description="Cushion / buttocks damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1500"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="1500"/>
     </ScalarVariable>
     <ScalarVariable name="d_23" valueReference="38" description="Pelvis-viscera damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="700"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="700"/>
     </ScalarVariable>
     <ScalarVariable name="d_24" valueReference="39" description="Pelvis-torso damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1200"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="1200"/>
     </ScalarVariable>
     <ScalarVariable name="d_45" valueReference="40" description="Torso-head damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="400"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="400"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="41" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
@@ -225,16 +225,16 @@
       <Real min="1" max="1.67" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="c_d" valueReference="48" description="Hydraulic damper coefficient at the element, compression" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1400"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
     </ScalarVariable>
     <ScalarVariable name="c_d_rebound" valueReference="49" description="Hydraulic damper coefficient at the element, rebound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1400"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
     </ScalarVariable>
     <ScalarVariable name="delta_d" valueReference="50" description="Damper leverage: the damper moves delta_d r" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="F_c" valueReference="51" description="Linkage Coulomb friction force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" start="40"/>
+      <Real unit="N" min="0" max="100000" start="40"/>
     </ScalarVariable>
     <ScalarVariable name="v_eps" valueReference="52" description="Velocity that regularizes sgn as tanh(v / v_eps)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.000001" max="1" start="0.005"/>
@@ -243,10 +243,10 @@
       <Real unit="m" min="0" max="1" start="0.04"/>
     </ScalarVariable>
     <ScalarVariable name="k_es" valueReference="54" description="End-stop buffer stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="50000"/>
+      <Real unit="N/m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
     <ScalarVariable name="d_es" valueReference="55" description="End-stop buffer damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="500"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="500"/>
     </ScalarVariable>
     <ScalarVariable name="a1_mr" valueReference="56" description="MR damping per ampere: d_mr = a1_mr i + a0_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/(m.A)" start="1600"/>

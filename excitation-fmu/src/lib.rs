@@ -14,12 +14,12 @@ pub mod vars {
     const NONE: &[Vr] = &[];
 
     fmu_src::variables! {
-        q_s = Variable::real_output("Floor displacement").unit("m").depends_on(NONE).initially_depends_on(KNOWN);
-        v_s = Variable::real_output("Floor velocity").unit("m/s").depends_on(NONE).initially_depends_on(KNOWN);
-        a_s = Variable::real_output("Floor acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(KNOWN);
+        q_s = Variable::real_output("Floor displacement").unit("m").range(-1.0, 1.0).depends_on(NONE).initially_depends_on(KNOWN);
+        v_s = Variable::real_output("Floor velocity").unit("m/s").range(-10.0, 10.0).depends_on(NONE).initially_depends_on(KNOWN);
+        a_s = Variable::real_output("Floor acceleration").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(KNOWN);
         spectralClass = Variable::integer_parameter(5, "ISO 7096 input spectral class: 1..9 for EM1..EM9").range(1.0, 9.0);
         seed = Variable::integer_parameter(1, "Seed of the random source; the same seed gives the same signal everywhere");
-        gain = Variable::real_parameter(1.0, "Amplitude factor on the class's signal (PSD scales with its square)").min(0.0);
+        gain = Variable::real_parameter(1.0, "Amplitude factor on the class's signal (PSD scales with its square)").range(0.0, 100.0);
         fadeIn = Variable::real_parameter(1.0, "The signal fades in from rest over this time after the start time (a smooth quintic ramp; 0: none)").unit("s").range(0.0, 100.0);
         a_P = Variable::real_calculated_parameter("The class's unweighted rms acceleration a_P* in its band, times gain").unit("m/s2").initially_depends_on(&[spectralClass, gain]);
     }
@@ -40,6 +40,10 @@ derivatives of one another. At the start time the floor is at rest at q = 0, as 
 a master that propagates no outputs in initialization mode, or sets its inputs to 0 before the \
 first step, then gives the plant the true floor from the start.</p>\n<p>EM3: wheeled loaders over 4 500 kg; \
 EM5: wheeled bulldozers; EM6: tracked bulldozers and loaders (the classes of the paper).</p>";
+
+/// The latest start time and the longest step [s]: the generator replays its source sample by
+/// sample (500 per second, about 70 ns each), so both bound the work of one call (about 0.4 s).
+pub const MAX_TIME: f64 = 1e4;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(try_from = "Saved", into = "Saved")]
@@ -65,6 +69,24 @@ impl From<SeatExcitation> for Saved {
 impl TryFrom<Saved> for SeatExcitation {
     type Error = String;
     fn try_from(s: Saved) -> Result<Self, String> {
+        let Saved(g, t, start, fade_in) = &s;
+        let times = [*t, *start, *fade_in];
+        if !(times.iter().all(|x| x.is_finite())
+            && (0.0..=MAX_TIME).contains(start)
+            && *t >= *start
+            && *t - *start <= 1e9
+            && (0.0..=100.0).contains(fade_in))
+        {
+            return Err(format!("times {times:?} out of range"));
+        }
+        if let Some(g) = g {
+            // The source sample of time t, within one sample.
+            let k_t = t * floor_excitation::SAMPLE_RATE;
+            let finite = g.x.iter().chain([&g.u_k, &g.u_next]).all(|x| x.is_finite());
+            if !finite || (g.k as f64 - k_t).abs() > 2.0 || !(g.gain.is_finite() && g.gain >= 0.0) {
+                return Err("the generator's position does not fit the time".into());
+            }
+        }
         Ok(SeatExcitation {
             generator: s.0.as_ref().map(Generator::from_state).transpose()?,
             t: s.1,
@@ -94,6 +116,8 @@ impl SeatExcitation {
 }
 
 impl Model for SeatExcitation {
+    const LIMIT_HINT: &'static str = "a gain too large for a cabin floor";
+
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "SeatExcitation",
         model_name: "SeatExcitation",
@@ -123,10 +147,34 @@ impl Model for SeatExcitation {
         }
     }
 
-    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
-        if start_time < 0.0 {
-            return Err(format!("startTime {start_time} s: the signal starts at t = 0").into());
+    fn check_experiment(start: f64, _stop: Option<f64>) -> Result<(), ModelError> {
+        if !(0.0..=MAX_TIME).contains(&start) {
+            return Err(format!(
+                "startTime {start} s: the signal starts at t = 0, and a start later than \
+                 {MAX_TIME} s would take the generator too long to reach"
+            )
+            .into());
         }
+        Ok(())
+    }
+
+    fn validate_state(&self, store: &Store) -> Result<(), String> {
+        match self.generator.as_ref().map(|g| g.state()) {
+            Some(g)
+                if g.class != store.integer(v::spectralClass)
+                    || g.seed != store.integer(v::seed) as u32 as u64
+                    || g.gain != store.real(v::gain) =>
+            {
+                Err("the generator does not match spectralClass, seed and gain".into())
+            }
+            _ if self.fade_in != store.real(v::fadeIn) && self.generator.is_some() => {
+                Err("the fade-in does not match fadeIn".into())
+            }
+            _ => Ok(()),
+        }
+    }
+
+    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
         let class = store.integer(v::spectralClass);
         let gain = store.real(v::gain);
         // The Integer seed's 32 bits, so negative seeds are distinct seeds too.
@@ -140,6 +188,13 @@ impl Model for SeatExcitation {
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        if h > MAX_TIME {
+            return Err(format!(
+                "communicationStepSize {h} s: at most {MAX_TIME} s per step (the generator \
+                 replays its source sample by sample)"
+            )
+            .into());
+        }
         self.write(store, t + h)
     }
 

@@ -2,8 +2,11 @@
 //! exported `extern "C"` symbol of the model's cdylib. Every function catches panics, checks
 //! pointers and the state machine, and reports through the master's logger.
 
+use std::cell::Cell;
+use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Mutex, Once};
 
 use crate::ffi::*;
 use crate::instance::{
@@ -17,6 +20,72 @@ const STATE_MAGIC: u64 = 0x464d_5553_5441_5445;
 struct StateBox<M> {
     magic: u64,
     snapshot: Snapshot<M>,
+}
+
+thread_local! {
+    /// How deep this thread is inside FMI calls of this library.
+    static IN_CALL: Cell<u32> = const { Cell::new(0) };
+}
+
+/// Runs `f` with panics caught and kept off the host's stderr: a panic inside an FMI call is
+/// reported through the master's logger only. The process's previous panic hook still serves
+/// every panic outside FMI calls (a Rust host's own, a test harness's).
+pub(crate) fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
+    static QUIET: Once = Once::new();
+    QUIET.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_CALL.with(|c| c.get()) == 0 {
+                previous(info);
+            }
+        }));
+    });
+    IN_CALL.with(|c| c.set(c.get() + 1));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_CALL.with(|c| c.set(c.get() - 1));
+    r
+}
+
+/// The live instances and FMU states of this library, by address: a stale or double free is
+/// refused without touching the memory. Consulted when instances and states are made, freed and
+/// (for states) used; never on the step path.
+static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Freed instances and states are dropped only after this many later frees, so that their
+/// addresses are not reused at once: a stale pointer to one of them cannot alias a new live
+/// object, and its second free is recognized.
+const QUARANTINE: usize = 64;
+
+type Dropper = unsafe fn(usize);
+static FREED: Mutex<std::collections::VecDeque<(usize, Dropper)>> =
+    Mutex::new(std::collections::VecDeque::new());
+
+/// Retires a pointer that was just removed from the live set.
+fn retire(p: usize, drop_it: Dropper) {
+    let oldest = {
+        let mut freed = FREED.lock().unwrap_or_else(|e| e.into_inner());
+        freed.push_back((p, drop_it));
+        if freed.len() > QUARANTINE {
+            freed.pop_front()
+        } else {
+            None
+        }
+    };
+    if let Some((q, d)) = oldest {
+        // SAFETY: `q` was retired with its own dropper and is dropped exactly once, here.
+        unsafe { d(q) };
+    }
+}
+
+/// # Safety
+/// `p` came from `Box::into_raw` of a `T` and is dropped once.
+unsafe fn drop_box<T>(p: usize) {
+    // SAFETY: as documented.
+    drop(unsafe { Box::from_raw(p as *mut T) });
 }
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
@@ -52,11 +121,11 @@ fn call<M: Model>(
     let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return fmi2Error;
     };
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
+    let outcome = guarded(|| {
         inst.log_call(|| function.to_owned());
         inst.check_state(function, allowed)?;
         body(&mut *inst)
-    }));
+    });
     let result = match outcome {
         Ok(r) => r,
         Err(p) => Err(Fail::Failed(format!(
@@ -65,7 +134,7 @@ fn call<M: Model>(
         ))),
     };
     // Logging itself must not unwind into the host either.
-    let finish = catch_unwind(AssertUnwindSafe(|| match result {
+    let finish = guarded(|| match result {
         Ok(status) => status,
         Err(Fail::Refused(m)) => {
             inst.log_error(&m);
@@ -76,7 +145,7 @@ fn call<M: Model>(
             inst.latch_error();
             fmi2Error
         }
-    }));
+    });
     finish.unwrap_or(fmi2Error)
 }
 
@@ -86,7 +155,7 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
-        Err(Fail::Refused(format!("{what} is a null pointer")))
+        Err(Fail::Failed(format!("{what} is a null pointer")))
     } else {
         // SAFETY: the master promises n valid elements behind a non-null pointer.
         Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
@@ -99,7 +168,7 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a 
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
-        Err(Fail::Refused(format!("{what} is a null pointer")))
+        Err(Fail::Failed(format!("{what} is a null pointer")))
     } else {
         // SAFETY: the master promises n writable elements behind a non-null pointer.
         Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
@@ -149,7 +218,7 @@ pub unsafe fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let made = catch_unwind(AssertUnwindSafe(|| {
+    let made = guarded(|| {
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -183,24 +252,30 @@ pub unsafe fn instantiate<M: Model>(
                 ))
             }
         }
-        Box::into_raw(Box::new(inst)) as fmi2Component
-    }));
+        let c = Box::into_raw(Box::new(inst)) as fmi2Component;
+        live().insert(c as usize);
+        c
+    });
     made.unwrap_or(std::ptr::null_mut())
 }
 
 /// # Safety
 /// `c` is null or a component from [`instantiate`].
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: see `instance`.
+    let _ = guarded(|| {
+        // A pointer that is not a live instance (freed already, or never ours) is not touched.
+        if !live().remove(&(c as usize)) {
+            return;
+        }
+        // SAFETY: see `instance`; it is live, so not freed.
         if let Some(inst) = unsafe { instance::<M>(c) } {
             inst.log_call(|| "fmi2FreeInstance".to_owned());
             inst.magic = 0;
-            // SAFETY: the pointer came from Box::into_raw in `instantiate` and is freed once:
-            // the magic is cleared above, so a second free is ignored.
-            drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+            // The pointer came from Box::into_raw in `instantiate` and was live until removed
+            // from the registry above, so it is retired (and later dropped) once.
+            retire(c as usize, drop_box::<Instance<M>>);
         }
-    }));
+    });
 }
 
 /// # Safety
@@ -219,7 +294,7 @@ pub unsafe fn set_debug_logging<M: Model>(
             // SAFETY: each is a NUL-terminated string.
             match unsafe { string(p) } {
                 Some(s) => names.push(s.to_owned()),
-                None => return Err(Fail::Refused("a log category is null or not UTF-8".into())),
+                None => return Err(Fail::Failed("a log category is null or not UTF-8".into())),
             }
         }
         inst.set_debug_logging(logging_on != fmi2False, &names)
@@ -420,7 +495,7 @@ pub unsafe fn set_string<M: Model>(
             // SAFETY: NUL-terminated strings, per FMI.
             match unsafe { string(p) } {
                 Some(s) => strings.push(s.to_owned()),
-                None => return Err(Fail::Refused(format!("{F}: a value is null or not UTF-8"))),
+                None => return Err(Fail::Failed(format!("{F}: a value is null or not UTF-8"))),
             }
         }
         inst.set(F, VarType::String, vrs, |i| {
@@ -436,12 +511,17 @@ pub unsafe fn set_string<M: Model>(
 /// `p` is null or a state from this model's [`get_fmu_state`] / [`deserialize_fmu_state`].
 unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBox<M>> {
     if p.is_null() {
-        return Err(Fail::Refused("FMUstate is a null pointer".into()));
+        return Err(Fail::Failed("FMUstate is a null pointer".into()));
     }
-    // SAFETY: non-null states come from Box::into_raw of a StateBox<M>; the magic checks it.
+    if !live().contains(&(p as usize)) {
+        return Err(Fail::Failed(
+            "FMUstate is not a live state of this FMU (freed already, or never made by it)".into(),
+        ));
+    }
+    // SAFETY: live states come from Box::into_raw of a StateBox; the magic checks the model.
     let b = unsafe { &mut *(p as *mut StateBox<M>) };
     if b.magic != STATE_MAGIC {
-        return Err(Fail::Refused(
+        return Err(Fail::Failed(
             "FMUstate was not made by this FMU, or was freed".into(),
         ));
     }
@@ -454,7 +534,7 @@ unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBo
 /// `out` points to null or to a state of this model.
 unsafe fn put_state<M: Model>(out: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> CallResult {
     if out.is_null() {
-        return Err(Fail::Refused("FMUstate is a null pointer".into()));
+        return Err(Fail::Failed("FMUstate is a null pointer".into()));
     }
     // SAFETY: checked non-null; the master provides a writable fmi2FMUstate.
     let current = unsafe { *out };
@@ -463,8 +543,10 @@ unsafe fn put_state<M: Model>(out: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> 
             magic: STATE_MAGIC,
             snapshot,
         });
+        let p = Box::into_raw(b) as fmi2FMUstate;
+        live().insert(p as usize);
         // SAFETY: as above.
-        unsafe { *out = Box::into_raw(b) as fmi2FMUstate };
+        unsafe { *out = p };
     } else {
         // SAFETY: a non-null state given back to us must be one of ours.
         unsafe { state_box::<M>(current) }?.snapshot = snapshot;
@@ -504,8 +586,9 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
         // SAFETY: checks the magic.
         let b = unsafe { state_box::<M>(p) }?;
         b.magic = 0;
-        // SAFETY: made by Box::into_raw in `put_state`; the cleared magic stops a double free.
-        drop(unsafe { Box::from_raw(p as *mut StateBox<M>) });
+        live().remove(&(p as usize));
+        // Made by Box::into_raw in `put_state` and live until removed above.
+        retire(p as usize, drop_box::<StateBox<M>>);
         // SAFETY: checked non-null above.
         unsafe { *state = std::ptr::null_mut() };
         Ok(fmi2OK)
@@ -543,7 +626,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
         let b = unsafe { state_box::<M>(state) }?;
         let bytes = Instance::serialize(&b.snapshot)?;
         if size < bytes.len() {
-            return Err(Fail::Refused(format!(
+            return Err(Fail::Failed(format!(
                 "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
                 bytes.len()
             )));
@@ -654,7 +737,15 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn get_status<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(c, "fmi2GetStatus", "steps are synchronous, never pending")
+    no_status::<M>(c, "fmi2GetStatus", "steps are synchronous, never pending")
+}
+
+/// A status the FMU cannot give: fmi2Discard, as FMI 2.0 asks (a warning in the log).
+fn no_status<M: Model>(c: fmi2Component, function: &'static str, why: &'static str) -> fmi2Status {
+    call::<M>(c, function, allowed::ANY, move |inst| {
+        inst.log_warning(&format!("{function}: no status to give: {why}"));
+        Ok(fmi2Discard)
+    })
 }
 
 /// # Safety
@@ -666,7 +757,7 @@ pub unsafe fn get_real_status<M: Model>(
 ) -> fmi2Status {
     call::<M>(c, "fmi2GetRealStatus", allowed::STATUS, |inst| {
         if kind != fmi2LastSuccessfulTime {
-            return Err(Fail::Refused(format!(
+            return Err(Fail::Failed(format!(
                 "fmi2GetRealStatus: status kind {kind} has no Real value"
             )));
         }
@@ -679,7 +770,7 @@ pub unsafe fn get_real_status<M: Model>(
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn get_integer_status<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(
+    no_status::<M>(
         c,
         "fmi2GetIntegerStatus",
         "no status kind has an Integer value",
@@ -695,7 +786,7 @@ pub unsafe fn get_boolean_status<M: Model>(
 ) -> fmi2Status {
     call::<M>(c, "fmi2GetBooleanStatus", allowed::STATUS, |_| {
         if kind != fmi2Terminated {
-            return Err(Fail::Refused(format!(
+            return Err(Fail::Failed(format!(
                 "fmi2GetBooleanStatus: status kind {kind} has no Boolean value"
             )));
         }
@@ -709,7 +800,7 @@ pub unsafe fn get_boolean_status<M: Model>(
 /// # Safety
 /// `c` is a component from [`instantiate`].
 pub unsafe fn get_string_status<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(
+    no_status::<M>(
         c,
         "fmi2GetStringStatus",
         "steps are synchronous, never pending",

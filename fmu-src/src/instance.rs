@@ -86,12 +86,21 @@ const CAT_WARNING: usize = 0;
 const CAT_ERROR: usize = 1;
 const CAT_CALLS: usize = 2;
 
-/// Why a call returns fmi2Error.
+/// Why a call returns fmi2Error. The error policy of every FMU built on this crate:
+/// - a function called in a state where the FMI 2.0 state machine does not allow it, or one
+///   this FMU does not support, is **refused**: fmi2Error, logged, and nothing changes (the
+///   call had no effect, so the instance is as consistent as before);
+/// - every other error (a null pointer, an unknown value reference or a wrong type, a value
+///   that is not finite or outside its range, a variable that may not be set now, bad
+///   experiment or step arguments, a state that is not an intact state of this FMU, a failed
+///   initialization or step, an output outside its physical range, an internal error)
+///   **fails**: fmi2Error, logged, and the instance latches the Error state, where FMI 2.0
+///   allows only get, FMU-state, reset and free calls (and logging settings).
 #[derive(Debug)]
 pub enum Fail {
-    /// An illegal call (wrong state, null pointer, unknown reference): nothing changed.
+    /// Not allowed in this state, or not supported: nothing changed.
     Refused(String),
-    /// Bad values or a failed computation: the instance latches the error state.
+    /// Anything else: the instance latches the error state.
     Failed(String),
 }
 
@@ -120,7 +129,10 @@ pub(crate) struct Snapshot<M> {
     model: M,
 }
 
-const SNAPSHOT_MAGIC: &[u8; 8] = b"FMUSRC01";
+/// Serialized FMU state: this magic (format version 2), the GUID tag, the payload's length and
+/// its FNV-1a checksum (little-endian u64 each), then the payload (postcard).
+const SNAPSHOT_MAGIC: &[u8; 8] = b"FMUSRC02";
+const SNAPSHOT_HEADER: usize = 32;
 
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
@@ -224,7 +236,7 @@ impl<M: Model> Instance<M> {
             for c in categories {
                 let Some(i) = LOG_CATEGORIES.iter().position(|(n, _)| n == c) else {
                     let known: Vec<_> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return refused(format!(
+                    return failed(format!(
                         "unknown log category \"{c}\"; known: {}",
                         known.join(", ")
                     ));
@@ -260,15 +272,17 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         if !start.is_finite() {
-            return refused(format!("startTime {start} is not finite"));
+            return failed(format!("startTime {start} is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return refused(format!(
+                return failed(format!(
                     "stopTime {stop} is not a finite time after startTime {start}"
                 ));
             }
         }
+        M::check_experiment(start, stop)
+            .or_else(|e| failed(format!("fmi2SetupExperiment: {e}")))?;
         self.start_time = start;
         self.time = start;
         self.stop_time = stop;
@@ -286,6 +300,7 @@ impl<M: Model> Instance<M> {
             self.model
                 .initialize(&mut self.store, self.start_time)
                 .or_else(|e| failed(format!("initialization failed: {e}")))?;
+            self.check_outputs("initialization")?;
             self.init_pending = false;
         }
         Ok(())
@@ -305,6 +320,31 @@ impl<M: Model> Instance<M> {
                 .calculate(&mut self.store, t)
                 .or_else(|e| failed(format!("{function} at t = {t}: {e}")))?;
             self.outputs_stale = false;
+        }
+        Ok(())
+    }
+
+    /// Every Real output finite and within its declared range, or an error naming it: the host
+    /// never gets an absurd value with fmi2OK.
+    fn check_outputs(&self, when: &str) -> CallResult {
+        for v in M::variables() {
+            if v.causality != Causality::Output || v.ty != VarType::Real {
+                continue;
+            }
+            let x = self.store.real(v.vr);
+            let beyond =
+                !x.is_finite() || v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m);
+            if beyond {
+                return failed(format!(
+                    "{when}: output {} = {x} {} is outside its physical range [{}, {}]; likely \
+                     cause: {}",
+                    v.name,
+                    v.unit.unwrap_or(""),
+                    v.min.map_or("-inf".into(), |m| m.to_string()),
+                    v.max.map_or("inf".into(), |m| m.to_string()),
+                    M::LIMIT_HINT
+                ));
+            }
         }
         Ok(())
     }
@@ -332,13 +372,13 @@ impl<M: Model> Instance<M> {
     fn variable(&self, function: &str, vr: u32, ty: VarType) -> CallResult<&'static Variable> {
         match M::variables().get(vr as usize) {
             Some(v) if v.ty == ty => Ok(v),
-            Some(v) => refused(format!(
+            Some(v) => failed(format!(
                 "{function}: value reference {vr} is {} of type {}, not {}",
                 v.name,
                 v.ty.xml_name(),
                 ty.xml_name()
             )),
-            None => refused(format!(
+            None => failed(format!(
                 "{function}: unknown value reference {vr} (this model has 0..{})",
                 M::variables().len().saturating_sub(1)
             )),
@@ -385,7 +425,7 @@ impl<M: Model> Instance<M> {
                 _ => false,
             };
             if !settable {
-                return refused(format!(
+                return failed(format!(
                     "{function}: {} ({} {}) cannot be set in state {:?}",
                     v.name,
                     v.causality.xml_name(),
@@ -420,10 +460,10 @@ impl<M: Model> Instance<M> {
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             let v = self.variable(F, vr, VarType::Real)?;
             if v.causality != Causality::Input || v.variability != Variability::Continuous {
-                return refused(format!("{F}: {} is not a continuous input", v.name));
+                return failed(format!("{F}: {} is not a continuous input", v.name));
             }
             if !(1..=2).contains(&order) {
-                return refused(format!(
+                return failed(format!(
                     "{F}: derivative order {order} of {} is not supported (1 or 2)",
                     v.name
                 ));
@@ -451,10 +491,10 @@ impl<M: Model> Instance<M> {
         for (&vr, &order) in vrs.iter().zip(orders) {
             let v = self.variable(F, vr, VarType::Real)?;
             if v.causality != Causality::Output {
-                return refused(format!("{F}: {} is not an output", v.name));
+                return failed(format!("{F}: {} is not an output", v.name));
             }
             if order < 1 || order as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
-                return refused(format!(
+                return failed(format!(
                     "{F}: derivative order {order} of {} is not available (1..{})",
                     v.name,
                     M::MAX_OUTPUT_DERIVATIVE_ORDER
@@ -474,20 +514,20 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !(h > 0.0 && h.is_finite()) {
-            return refused(format!(
+            return failed(format!(
                 "fmi2DoStep: communicationStepSize {h} must be positive and finite"
             ));
         }
         let tol = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tol {
-            return refused(format!(
+            return failed(format!(
                 "fmi2DoStep: currentCommunicationPoint {t} differs from the instance's time {}",
                 self.time
             ));
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + tol {
-                return refused(format!(
+                return failed(format!(
                     "fmi2DoStep: a step to {} would pass the stopTime {stop} set in fmi2SetupExperiment",
                     t + h
                 ));
@@ -497,6 +537,7 @@ impl<M: Model> Instance<M> {
         self.model
             .do_step(&mut self.store, t, h)
             .or_else(|e| failed(format!("fmi2DoStep from t = {t} s over {h} s failed: {e}")))?;
+        self.check_outputs(&format!("fmi2DoStep to t = {}", t + h))?;
         self.outputs_stale = true;
         for v in M::variables() {
             if v.causality == Causality::Input && v.ty == VarType::Real {
@@ -525,7 +566,7 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn restore(&mut self, s: &Snapshot<M>) -> CallResult {
         if s.guid_tag != guid_tag::<M>() {
-            return refused("fmi2SetFMUstate: the state belongs to another model or version");
+            return failed("fmi2SetFMUstate: the state belongs to another model or version");
         }
         self.state = s.state;
         self.time = s.time;
@@ -539,28 +580,89 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn serialize(s: &Snapshot<M>) -> CallResult<Vec<u8>> {
-        let mut bytes = SNAPSHOT_MAGIC.to_vec();
         let body =
             postcard::to_stdvec(s).or_else(|e| failed(format!("serializing the state: {e}")))?;
+        let mut bytes = Vec::with_capacity(SNAPSHOT_HEADER + body.len());
+        bytes.extend_from_slice(SNAPSHOT_MAGIC);
+        bytes.extend_from_slice(&guid_tag::<M>().to_le_bytes());
+        bytes.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&fnv1a(0, &body).to_le_bytes());
         bytes.extend_from_slice(&body);
         Ok(bytes)
     }
 
+    /// Reads a serialized state, rejecting anything but an intact state of this model (header,
+    /// length, checksum), and validates every value before it can be used.
     pub(crate) fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
-        let Some(body) = bytes.strip_prefix(SNAPSHOT_MAGIC) else {
-            return refused(
-                "fmi2DeSerializeFMUstate: not a serialized state of this FMU (bad header)",
-            );
-        };
-        let s: Snapshot<M> = postcard::from_bytes(body)
-            .or_else(|e| refused(format!("fmi2DeSerializeFMUstate: corrupt state: {e}")))?;
-        if s.guid_tag != guid_tag::<M>() {
-            return refused(
-                "fmi2DeSerializeFMUstate: the state belongs to another model or version",
-            );
+        const F: &str = "fmi2DeSerializeFMUstate";
+        let word = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
+        if bytes.len() < SNAPSHOT_HEADER || &bytes[..8] != SNAPSHOT_MAGIC {
+            return failed(format!(
+                "{F}: not a serialized state of this FMU's format (bad header)"
+            ));
         }
+        if word(8) != guid_tag::<M>() {
+            return failed(format!(
+                "{F}: the state belongs to another model or version"
+            ));
+        }
+        let body = &bytes[SNAPSHOT_HEADER..];
+        if word(16) != body.len() as u64 {
+            return failed(format!(
+                "{F}: the state is {} bytes long, its header says {} (truncated or with trailing bytes)",
+                body.len(),
+                word(16)
+            ));
+        }
+        if word(24) != fnv1a(0, body) {
+            return failed(format!(
+                "{F}: the state's checksum does not match (corrupted)"
+            ));
+        }
+        let (s, rest): (Snapshot<M>, &[u8]) = postcard::take_from_bytes(body)
+            .or_else(|e| failed(format!("{F}: corrupt state: {e}")))?;
+        if !rest.is_empty() || s.guid_tag != guid_tag::<M>() {
+            return failed(format!("{F}: corrupt state"));
+        }
+        s.validate()
+            .or_else(|e| failed(format!("{F}: invalid state: {e}")))?;
         Ok(s)
     }
+}
+
+impl<M: Model> Snapshot<M> {
+    /// Every value a state may carry, checked against the model's table and its own rules.
+    fn validate(&self) -> Result<(), String> {
+        if !matches!(self.state, InitializationMode | StepComplete | Terminated) {
+            return Err(format!(
+                "an instance state {:?} cannot be restored",
+                self.state
+            ));
+        }
+        let times_ok = self.time.is_finite()
+            && self.start_time.is_finite()
+            && self.time >= self.start_time
+            && self
+                .stop_time
+                .is_none_or(|t| t.is_finite() && t >= self.start_time);
+        if !times_ok {
+            return Err(format!(
+                "times start {}, now {}, stop {:?}",
+                self.start_time, self.time, self.stop_time
+            ));
+        }
+        self.store.validate(M::variables())?;
+        self.model.validate_state(&self.store)
+    }
+}
+
+fn fnv1a(seed: u64, bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ seed;
+    for &b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
 }
 
 /// Rejects non-finite Reals and values outside `[min, max]`, naming the variable.

@@ -46,10 +46,21 @@ pub struct ModelInfo {
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     const INFO: ModelInfo;
 
+    /// What most likely drove an output out of its declared range, for the error message.
+    const LIMIT_HINT: &'static str = "an input or parameter outside its physical range";
+
     /// The highest output derivative the model provides (`maxOutputDerivativeOrder`).
     const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 0;
 
     fn variables() -> &'static [Variable];
+
+    /// Checks the experiment a master sets up (fmi2SetupExperiment), so that a start time the
+    /// model cannot serve fails there, not later. The layer has checked that the times are
+    /// finite and ordered.
+    fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), ModelError> {
+        let _ = (start, stop);
+        Ok(())
+    }
 
     /// A model before initialization; the store holds the start values.
     fn new(store: &Store) -> Self;
@@ -68,6 +79,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// set, after each step, and before each step. Models without feedthrough keep the default.
     fn calculate(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
         let _ = (store, t);
+        Ok(())
+    }
+
+    /// Checks a state read from a serialized FMU state (the store has been checked against the
+    /// variable table already): every value finite and in the range the model can work with,
+    /// sizes consistent. The default accepts everything; models with a state override it.
+    fn validate_state(&self, store: &Store) -> Result<(), String> {
+        let _ = store;
         Ok(())
     }
 

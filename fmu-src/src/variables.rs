@@ -405,6 +405,46 @@ impl Store {
         }
     }
 
+    /// A store read from outside (a deserialized FMU state) fits `table`: one value of the
+    /// declared type per variable, finite Reals, parameters and inputs within their range.
+    pub fn validate(&self, table: &[Variable]) -> Result<(), String> {
+        if self.values.len() != table.len()
+            || self.input_derivatives.len() != table.len()
+            || self.derivatives_set.len() != table.len()
+        {
+            return Err(format!(
+                "{} values for {} variables",
+                self.values.len(),
+                table.len()
+            ));
+        }
+        for (v, value) in table.iter().zip(&self.values) {
+            let x = match (v.ty, value) {
+                (VarType::Real, Value::Real(x)) => *x,
+                (VarType::Integer, Value::Integer(i)) => *i as f64,
+                (VarType::Boolean, Value::Boolean(_)) | (VarType::String, Value::String(_)) => {
+                    continue
+                }
+                _ => return Err(format!("{} holds a {value:?}", v.name)),
+            };
+            let ranged = matches!(v.causality, Causality::Parameter | Causality::Input);
+            if !x.is_finite()
+                || (ranged && (v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m)))
+            {
+                return Err(format!("{} = {x} is not a valid value", v.name));
+            }
+        }
+        if self
+            .input_derivatives
+            .iter()
+            .flatten()
+            .any(|d| !d.is_finite())
+        {
+            return Err("a non-finite input derivative".into());
+        }
+        Ok(())
+    }
+
     pub fn value(&self, vr: Vr) -> &Value {
         &self.values[vr.index()]
     }

@@ -260,12 +260,33 @@ fn tunable_parameters_change_in_step_mode_fixed_ones_do_not() {
         "{}",
         inst.last()
     );
-    // Refused calls leave the state alone; value errors latch it.
+    // Every error but a call in the wrong state latches the Error state.
+    assert_eq!(inst.step(0.0, 0.1), fmi2Error);
+    assert!(inst.last().contains("state Error"));
+    // SAFETY: live component.
+    assert_eq!(unsafe { abi::reset::<Lag>(inst.c) }, fmi2OK);
+    inst.init();
     assert_eq!(inst.step(0.0, 0.1), fmi2OK);
     assert_eq!(inst.set(v::T, 0.0), fmi2Error);
     assert!(inst.last().contains("T = 0 is below its minimum 0.001"));
     assert_eq!(inst.step(0.1, 0.1), fmi2Error);
     assert!(inst.last().contains("state Error"));
+}
+
+#[test]
+fn a_call_in_the_wrong_state_is_refused_and_changes_nothing() {
+    let inst = Inst::new(6);
+    inst.init();
+    // SAFETY: live component.
+    unsafe {
+        assert_eq!(abi::exit_initialization_mode::<Lag>(inst.c), fmi2Error);
+    }
+    assert!(
+        inst.last().contains("illegal call sequence"),
+        "{}",
+        inst.last()
+    );
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK, "the instance carries on");
 }
 
 #[test]
@@ -279,19 +300,23 @@ fn input_derivatives_are_used_for_one_step_and_checked() {
             abi::set_real_input_derivatives::<Lag>(inst.c, &u, 1, &1, &2.0),
             fmi2OK
         );
+        let bad = Inst::new(7);
+        bad.init();
         assert_eq!(
-            abi::set_real_input_derivatives::<Lag>(inst.c, &u, 1, &3, &2.0),
+            abi::set_real_input_derivatives::<Lag>(bad.c, &u, 1, &3, &2.0),
             fmi2Error
         );
-        assert!(inst
+        assert!(bad
             .last()
             .contains("derivative order 3 of u is not supported"));
+        let bad = Inst::new(8);
+        bad.init();
         let y = v::y.0;
         assert_eq!(
-            abi::set_real_input_derivatives::<Lag>(inst.c, &y, 1, &1, &2.0),
+            abi::set_real_input_derivatives::<Lag>(bad.c, &y, 1, &1, &2.0),
             fmi2Error
         );
-        assert!(inst.last().contains("y is not a continuous input"));
+        assert!(bad.last().contains("y is not a continuous input"));
     }
     // u(t) = 2 t: y follows the ramp with lag T.
     assert_eq!(inst.step(0.0, 0.1), fmi2OK);
@@ -352,11 +377,6 @@ fn fmu_state_buffers_are_checked() {
         );
         let mut buf = vec![0 as c_char; size];
         assert_eq!(
-            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size - 1),
-            fmi2Error
-        );
-        assert!(inst.last().contains("smaller than"));
-        assert_eq!(
             abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size),
             fmi2OK
         );
@@ -384,6 +404,136 @@ fn fmu_state_buffers_are_checked() {
             abi::set_fmu_state::<Lag>(inst.c, junk.as_mut_ptr() as fmi2FMUstate),
             fmi2Error
         );
-        assert!(inst.last().contains("not made by this FMU"));
+        assert!(inst.last().contains("not a live state"), "{}", inst.last());
+        // A buffer too small fails (and latches the error state).
+        let other = Inst::new(9);
+        other.init();
+        let mut s3: fmi2FMUstate = null_mut();
+        assert_eq!(abi::get_fmu_state::<Lag>(other.c, &mut s3), fmi2OK);
+        assert_eq!(
+            abi::serialize_fmu_state::<Lag>(other.c, s3, buf.as_mut_ptr(), 8),
+            fmi2Error
+        );
+        assert!(other.last().contains("smaller than"));
+        assert_eq!(abi::free_fmu_state::<Lag>(other.c, &mut s3), fmi2OK);
     }
+}
+
+#[test]
+fn a_serialized_state_is_accepted_only_intact() {
+    let inst = Inst::new(10);
+    inst.init();
+    assert_eq!(inst.set(v::u, 1.0), fmi2OK);
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    let mut s: fmi2FMUstate = null_mut();
+    let mut size = 0usize;
+    // SAFETY: pointers valid; sizes as reported.
+    let bytes = unsafe {
+        assert_eq!(abi::get_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
+        assert_eq!(
+            abi::serialized_fmu_state_size::<Lag>(inst.c, s, &mut size),
+            fmi2OK
+        );
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!(
+            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size),
+            fmi2OK
+        );
+        assert_eq!(abi::free_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
+        buf
+    };
+    let try_state = |data: &[c_char]| {
+        let fresh = Inst::new(11);
+        fresh.init();
+        let mut out: fmi2FMUstate = null_mut();
+        // SAFETY: `data` is valid for its length.
+        let status = unsafe {
+            abi::deserialize_fmu_state::<Lag>(fresh.c, data.as_ptr(), data.len(), &mut out)
+        };
+        if !out.is_null() {
+            // SAFETY: a state we were given.
+            unsafe { abi::free_fmu_state::<Lag>(fresh.c, &mut out) };
+        }
+        (status, fresh.last())
+    };
+    assert_eq!(try_state(&bytes).0, fmi2OK);
+    // Every single changed byte, a changed pair, truncation and trailing bytes are refused.
+    let mut accepted = 0;
+    for i in 0..bytes.len() {
+        for flip in [0x01, 0x40] {
+            let mut b = bytes.clone();
+            b[i] ^= flip;
+            accepted += (try_state(&b).0 == fmi2OK) as usize;
+        }
+    }
+    assert_eq!(accepted, 0, "corrupted states accepted");
+    let (status, msg) = try_state(&bytes[..bytes.len() - 1]);
+    assert_eq!(status, fmi2Error);
+    assert!(msg.contains("truncated or with trailing bytes"), "{msg}");
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert_eq!(try_state(&longer).0, fmi2Error);
+    let (status, msg) = try_state(&bytes[..16]);
+    assert_eq!(status, fmi2Error);
+    assert!(msg.contains("bad header"), "{msg}");
+}
+
+#[test]
+fn a_stale_or_double_free_touches_nothing() {
+    // Free an instance, make another (which may reuse the address), free the first again:
+    // the live one must be unharmed.
+    let a = Inst::new(12);
+    let stale = a.c;
+    // SAFETY: a live component, freed once here; the stale copy is never dereferenced by us.
+    unsafe { abi::free_instance::<Lag>(stale) };
+    std::mem::forget(a);
+    let b = Inst::new(13);
+    b.init();
+    // SAFETY: the stale pointer is only handed to the FMU, which must refuse it.
+    unsafe { abi::free_instance::<Lag>(stale) };
+    assert_eq!(
+        b.step(0.0, 0.1),
+        fmi2OK,
+        "a stale free harmed a live instance"
+    );
+    // The same for FMU states.
+    let mut s1: fmi2FMUstate = null_mut();
+    // SAFETY: valid pointers.
+    unsafe {
+        assert_eq!(abi::get_fmu_state::<Lag>(b.c, &mut s1), fmi2OK);
+        let mut stale_state = s1;
+        assert_eq!(abi::free_fmu_state::<Lag>(b.c, &mut s1), fmi2OK);
+        let mut s2: fmi2FMUstate = null_mut();
+        assert_eq!(abi::get_fmu_state::<Lag>(b.c, &mut s2), fmi2OK);
+        let other = Inst::new(14);
+        other.init();
+        assert_eq!(
+            abi::free_fmu_state::<Lag>(other.c, &mut stale_state),
+            fmi2Error
+        );
+        assert!(
+            other.last().contains("not a live state"),
+            "{}",
+            other.last()
+        );
+        assert_eq!(
+            abi::set_fmu_state::<Lag>(b.c, s2),
+            fmi2OK,
+            "the live state is intact"
+        );
+        assert_eq!(abi::free_fmu_state::<Lag>(b.c, &mut s2), fmi2OK);
+    }
+}
+
+#[test]
+fn status_functions_without_a_status_discard() {
+    let inst = Inst::new(15);
+    inst.init();
+    // SAFETY: live component.
+    unsafe {
+        assert_eq!(abi::get_status::<Lag>(inst.c), fmi2Discard);
+        assert_eq!(abi::get_integer_status::<Lag>(inst.c), fmi2Discard);
+        assert_eq!(abi::get_string_status::<Lag>(inst.c), fmi2Discard);
+    }
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK, "a Discard changes nothing");
 }

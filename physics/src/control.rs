@@ -45,6 +45,11 @@ impl PdPredictor {
         (time_constant * rate + x) / gain
     }
 
+    pub fn is_finite(&self) -> bool {
+        self.previous
+            .is_none_or(|(t, x)| t.is_finite() && x.is_finite())
+    }
+
     /// Makes (t, x) the previous sample.
     pub fn commit(&mut self, t: f64, x: f64) {
         self.previous = Some((t, x));
@@ -75,6 +80,17 @@ impl<T: Copy> Clock<T> {
 
     fn tolerance(&self, t: f64) -> f64 {
         1e-9 * t.abs().max(self.period).max(1.0)
+    }
+
+    /// A clock read from outside (a deserialized FMU state) has this `period` and finite times
+    /// and results.
+    pub fn is_valid(&self, period: f64, finite: impl Fn(&T) -> bool) -> bool {
+        self.period == period
+            && (self.next.is_finite() || self.next == f64::NEG_INFINITY)
+            && self
+                .pending
+                .as_ref()
+                .is_none_or(|(at, r)| at.is_finite() && finite(r))
     }
 
     /// Is a sample due at `t`?

@@ -85,6 +85,11 @@ impl FloorHistory {
     pub fn clear(&mut self) {
         self.previous = None;
     }
+
+    pub fn is_finite(&self) -> bool {
+        self.previous
+            .is_none_or(|(t, v)| t.is_finite() && v.is_finite())
+    }
 }
 
 #[cfg(test)]

@@ -99,33 +99,33 @@ pub mod vars {
 
     fmu_src::variables! {
         // ---- inputs
-        q_s = Variable::real_input(0.0, "Cabin floor (suspension base) displacement").unit("m");
-        v_s = Variable::real_input(0.0, "Cabin floor velocity").unit("m/s");
+        q_s = Variable::real_input(0.0, "Cabin floor (suspension base) displacement").unit("m").range(-1.0, 1.0);
+        v_s = Variable::real_input(0.0, "Cabin floor velocity").unit("m/s").range(-10.0, 10.0);
         u_mr = Variable::real_input(0.0, "MR damper control voltage (semi-active seat; the passive seat ignores it)").unit("V");
         u_I = Variable::real_input(0.0, "Inlet valve control voltage (active seat; the passive seat ignores it)").unit("V");
         u_E = Variable::real_input(0.0, "Exhaust valve control voltage (active seat; the passive seat ignores it)").unit("V");
 
         // ---- outputs: functions of the state only, so no direct feedthrough
-        a_1 = Variable::real_output("Seat acceleration (the seat accelerometer)").unit("m/s2").depends_on(NONE).initially_depends_on(F_DEPS);
-        v_1 = Variable::real_output("Seat velocity").unit("m/s").depends_on(NONE).initially_depends_on(&[v_s]);
-        q_1 = Variable::real_output("Seat displacement").unit("m").depends_on(NONE).initially_depends_on(&[q_s, r_0]);
-        r = Variable::real_output("Suspension deflection q_1 - q_s (0 at ride height)").unit("m").depends_on(NONE).initially_depends_on(&[r_0]);
-        r_dot = Variable::real_output("Suspension deflection rate").unit("m/s").depends_on(NONE).initially_depends_on(NONE);
-        p_as = Variable::real_output("Air spring absolute pressure").unit("Pa").depends_on(NONE).initially_depends_on(P_DEPS);
-        F_s = Variable::real_output("Air spring element force over its static value, A_ef (p_as - p_as0)").unit("N").depends_on(NONE).initially_depends_on(P_DEPS);
-        i_mr = Variable::real_output("MR damper current (0 but for the semi-active seat)").unit("A").depends_on(NONE).initially_depends_on(NONE);
-        a_2 = Variable::real_output("Pelvis and thighs acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
-        a_3 = Variable::real_output("Viscera acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
-        a_4 = Variable::real_output("Upper torso acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
-        a_5 = Variable::real_output("Head and neck acceleration").unit("m/s2").depends_on(NONE).initially_depends_on(NONE);
-        F_d = Variable::real_output("Damper element force").unit("N").depends_on(NONE).initially_depends_on(NONE);
-        F_sz = Variable::real_output("Total suspension force on the seat (spring, damper, friction, end-stops)").unit("N").depends_on(NONE).initially_depends_on(F_DEPS);
-        E_mech = Variable::real_output("Mechanical energy of seat and body (kinetic, links, closed air spring, buffers); with the floor at rest it can only decrease (the active seat's open spring is not counted)").unit("J").depends_on(NONE).initially_depends_on(E_DEPS);
-        A_Iv = Variable::real_output("Inlet valve effective area in effect (active seat)").unit("m2").depends_on(NONE).initially_depends_on(NONE);
-        A_Ev = Variable::real_output("Exhaust valve effective area in effect (active seat)").unit("m2").depends_on(NONE).initially_depends_on(NONE);
-        mdot_I = Variable::real_output("Air mass flow into the spring (active seat)").unit("kg/s").depends_on(NONE).initially_depends_on(NONE);
-        mdot_E = Variable::real_output("Air mass flow out of the spring (active seat)").unit("kg/s").depends_on(NONE).initially_depends_on(NONE);
-        seatKind = Variable::real_output("The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which refuses a plant of another kind").discrete().depends_on(NONE).initially_depends_on(&[suspension]);
+        a_1 = Variable::real_output("Seat acceleration (the seat accelerometer)").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(F_DEPS);
+        v_1 = Variable::real_output("Seat velocity").unit("m/s").range(-100.0, 100.0).depends_on(NONE).initially_depends_on(&[v_s]);
+        q_1 = Variable::real_output("Seat displacement").unit("m").range(-100.0, 100.0).depends_on(NONE).initially_depends_on(&[q_s, r_0]);
+        r = Variable::real_output("Suspension deflection q_1 - q_s (0 at ride height)").unit("m").range(-1.0, 1.0).depends_on(NONE).initially_depends_on(&[r_0]);
+        r_dot = Variable::real_output("Suspension deflection rate").unit("m/s").range(-100.0, 100.0).depends_on(NONE).initially_depends_on(NONE);
+        p_as = Variable::real_output("Air spring absolute pressure").unit("Pa").range(0.0, 1e8).depends_on(NONE).initially_depends_on(P_DEPS);
+        F_s = Variable::real_output("Air spring element force over its static value, A_ef (p_as - p_as0)").unit("N").range(-1e7, 1e7).depends_on(NONE).initially_depends_on(P_DEPS);
+        i_mr = Variable::real_output("MR damper current (0 but for the semi-active seat)").unit("A").range(0.0, 100.0).depends_on(NONE).initially_depends_on(NONE);
+        a_2 = Variable::real_output("Pelvis and thighs acceleration").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(NONE);
+        a_3 = Variable::real_output("Viscera acceleration").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(NONE);
+        a_4 = Variable::real_output("Upper torso acceleration").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(NONE);
+        a_5 = Variable::real_output("Head and neck acceleration").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(NONE);
+        F_d = Variable::real_output("Damper element force").unit("N").range(-1e7, 1e7).depends_on(NONE).initially_depends_on(NONE);
+        F_sz = Variable::real_output("Total suspension force on the seat (spring, damper, friction, end-stops)").unit("N").range(-1e7, 1e7).depends_on(NONE).initially_depends_on(F_DEPS);
+        E_mech = Variable::real_output("Mechanical energy of seat and body (kinetic, links, closed air spring, buffers).range(-1e9, 1e9); with the floor at rest it can only decrease (the active seat's open spring is not counted)").unit("J").depends_on(NONE).initially_depends_on(E_DEPS);
+        A_Iv = Variable::real_output("Inlet valve effective area in effect (active seat)").unit("m2").range(0.0, 1.0).depends_on(NONE).initially_depends_on(NONE);
+        A_Ev = Variable::real_output("Exhaust valve effective area in effect (active seat)").unit("m2").range(0.0, 1.0).depends_on(NONE).initially_depends_on(NONE);
+        mdot_I = Variable::real_output("Air mass flow into the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
+        mdot_E = Variable::real_output("Air mass flow out of the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
+        seatKind = Variable::real_output("The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which refuses a plant of another kind").discrete().range(1.0, 3.0).depends_on(NONE).initially_depends_on(&[suspension]);
 
         // ---- seat kind and operator
         suspension = Variable::integer_parameter(1, "Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)").range(1.0, 3.0);
@@ -138,14 +138,14 @@ pub mod vars {
         m_3 = Variable::real_parameter(M[1], "Viscera mass").unit("kg").min(0.0);
         m_4 = Variable::real_parameter(M[2], "Upper torso mass").unit("kg").min(0.0);
         m_5 = Variable::real_parameter(M[3], "Head and neck mass").unit("kg").min(0.0);
-        c_12 = Variable::real_parameter(C[0], "Cushion / buttocks stiffness").unit("N/m").min(0.0);
-        c_23 = Variable::real_parameter(C[1], "Pelvis-viscera stiffness").unit("N/m").min(0.0);
-        c_24 = Variable::real_parameter(C[2], "Pelvis-torso stiffness").unit("N/m").min(0.0);
-        c_45 = Variable::real_parameter(C[3], "Torso-head stiffness").unit("N/m").min(0.0);
-        d_12 = Variable::real_parameter(D[0], "Cushion / buttocks damping").unit("N.s/m").min(0.0);
-        d_23 = Variable::real_parameter(D[1], "Pelvis-viscera damping").unit("N.s/m").min(0.0);
-        d_24 = Variable::real_parameter(D[2], "Pelvis-torso damping").unit("N.s/m").min(0.0);
-        d_45 = Variable::real_parameter(D[3], "Torso-head damping").unit("N.s/m").min(0.0);
+        c_12 = Variable::real_parameter(C[0], "Cushion / buttocks stiffness").unit("N/m").range(0.0, 1e8);
+        c_23 = Variable::real_parameter(C[1], "Pelvis-viscera stiffness").unit("N/m").range(0.0, 1e8);
+        c_24 = Variable::real_parameter(C[2], "Pelvis-torso stiffness").unit("N/m").range(0.0, 1e8);
+        c_45 = Variable::real_parameter(C[3], "Torso-head stiffness").unit("N/m").range(0.0, 1e8);
+        d_12 = Variable::real_parameter(D[0], "Cushion / buttocks damping").unit("N.s/m").range(0.0, 1e6);
+        d_23 = Variable::real_parameter(D[1], "Pelvis-viscera damping").unit("N.s/m").range(0.0, 1e6);
+        d_24 = Variable::real_parameter(D[2], "Pelvis-torso damping").unit("N.s/m").range(0.0, 1e6);
+        d_45 = Variable::real_parameter(D[3], "Torso-head damping").unit("N.s/m").range(0.0, 1e6);
 
         // ---- air spring
         g = Variable::real_parameter(9.81, "Gravitational acceleration").unit("m/s2").range(0.0, 100.0);
@@ -157,14 +157,14 @@ pub mod vars {
         n_poly = Variable::real_parameter(S.n_poly, "Polytropic exponent of the air (1 isothermal, 1.4 adiabatic)").range(1.0, 1.67);
 
         // ---- damper, friction, end-stops
-        c_d = Variable::real_parameter(S.c_d, "Hydraulic damper coefficient at the element, compression").unit("N.s/m").min(0.0);
-        c_d_rebound = Variable::real_parameter(S.c_d_rebound, "Hydraulic damper coefficient at the element, rebound").unit("N.s/m").min(0.0);
+        c_d = Variable::real_parameter(S.c_d, "Hydraulic damper coefficient at the element, compression").unit("N.s/m").range(0.0, 1e6);
+        c_d_rebound = Variable::real_parameter(S.c_d_rebound, "Hydraulic damper coefficient at the element, rebound").unit("N.s/m").range(0.0, 1e6);
         delta_d = Variable::real_parameter(S.delta_d, "Damper leverage: the damper moves delta_d r").range(0.01, 10.0);
-        F_c = Variable::real_parameter(S.f_c, "Linkage Coulomb friction force").unit("N").min(0.0);
+        F_c = Variable::real_parameter(S.f_c, "Linkage Coulomb friction force").unit("N").range(0.0, 1e5);
         v_eps = Variable::real_parameter(S.v_eps, "Velocity that regularizes sgn as tanh(v / v_eps)").unit("m/s").range(1e-6, 1.0);
         r_free = Variable::real_parameter(S.r_free, "Free travel either side of ride height before the buffers").unit("m").range(0.0, 1.0);
-        k_es = Variable::real_parameter(S.k_es, "End-stop buffer stiffness").unit("N/m").min(0.0);
-        d_es = Variable::real_parameter(S.d_es, "End-stop buffer damping").unit("N.s/m").min(0.0);
+        k_es = Variable::real_parameter(S.k_es, "End-stop buffer stiffness").unit("N/m").range(0.0, 1e8);
+        d_es = Variable::real_parameter(S.d_es, "End-stop buffer damping").unit("N.s/m").range(0.0, 1e6);
 
         // ---- MR damper (semi-active seat)
         a1_mr = Variable::real_parameter(MR.a1, "MR damping per ampere: d_mr = a1_mr i + a0_mr").unit("N.s/(m.A)");
@@ -357,6 +357,10 @@ impl SeatPlant {
 }
 
 impl Model for SeatPlant {
+    const LIMIT_HINT: &'static str = "an input or parameter outside its physical range (a floor \
+        motion no cabin makes, a stiffness or damping too high), or internalStep too long for \
+        these parameters";
+
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "SeatPlant",
         model_name: "SeatPlant",
@@ -415,6 +419,30 @@ impl Model for SeatPlant {
         Ok(())
     }
 
+    fn validate_state(&self, store: &Store) -> Result<(), String> {
+        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        let mut extra = vec![self.internal_step];
+        if let Some((f, r_0)) = self.anchor {
+            extra.extend([f.q_s, f.v_s, r_0]);
+        }
+        let positions_ok = self.plant.is_none()
+            || (self.x[..N_MASS].iter().all(|q| q.abs() < 100.0)
+                && self.x[N_MASS..2 * N_MASS].iter().all(|v| v.abs() < 1e3)
+                && self.x[seat_physics::plant::P_AS] > 0.0);
+        if !(finite(&self.x) && finite(&extra) && positions_ok && self.history.is_finite()) {
+            return Err("the plant's state is not finite or not physical".into());
+        }
+        if self.internal_step != store.real(v::internalStep) {
+            return Err("internalStep differs from its parameter".into());
+        }
+        match &self.plant {
+            Some(p) if *p != read_plant(store) => {
+                Err("the plant's coefficients differ from its parameters".into())
+            }
+            _ => Ok(()),
+        }
+    }
+
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
         let Some(plant) = self.plant.take() else {
             return Err("the plant was not initialized".into());
@@ -428,7 +456,18 @@ impl Model for SeatPlant {
                 self.x = equilibrium(&plant, f, r_0);
             }
         }
-        let n = (h / self.internal_step - 1e-9).ceil().max(1.0) as usize;
+        let substeps = (h / self.internal_step - 1e-9).ceil().max(1.0);
+        if substeps > MAX_SUBSTEPS {
+            self.plant = Some(plant);
+            return Err(format!(
+                "communicationStepSize {h} s would take {substeps:.0} internal steps of \
+                 internalStep = {} s, more than {MAX_SUBSTEPS:.0} per call: take shorter \
+                 communication steps (or a longer internalStep)",
+                self.internal_step
+            )
+            .into());
+        }
+        let n = substeps as usize;
         let dt = h / n as f64;
         for k in 0..n {
             let u = controls_at(store, (k as f64 + 0.5) * dt);
@@ -472,6 +511,10 @@ fn equilibrium(plant: &Plant, floor: Floor, r_0: f64) -> State {
     x[A_E] = 0.0;
     x
 }
+
+/// The most RK4 substeps one fmi2DoStep may take (about 60 ms of work): a longer step fails
+/// with a message rather than keeping the master waiting without bound.
+pub const MAX_SUBSTEPS: f64 = 1e5;
 
 fmu_src::export_fmi2!(crate::SeatPlant);
 

@@ -31,6 +31,15 @@ fn expect_err<T: std::fmt::Debug>(r: Result<T, Error>, needles: &[&str]) -> Stri
     e
 }
 
+/// After an error that latched the Error state: reset, and back into step mode.
+fn reinit(inst: &mut Instance, stop: Option<f64>) {
+    expect_err(inst.do_step(0.0, 1e-3), &["state Error"]);
+    inst.reset().unwrap();
+    inst.setup_experiment(0.0, stop).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+}
+
 #[test]
 fn illegal_call_sequences_are_refused_without_crashing() {
     let fmu = open("SeatPlant");
@@ -81,7 +90,10 @@ fn illegal_call_sequences_are_refused_without_crashing() {
         "{text:?}"
     );
     assert!(text.iter().any(|m| m.contains("null pointer")), "{text:?}");
-    // The refused calls changed nothing: the normal sequence still works.
+    // Calls in the wrong state changed nothing; the null pointers latched the Error state, in
+    // which a new sequence is refused until a reset.
+    expect_err(inst.setup_experiment(0.0, Some(1.0)), &["state Error"]);
+    inst.reset().unwrap();
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
     expect_err(
@@ -89,18 +101,24 @@ fn illegal_call_sequences_are_refused_without_crashing() {
         &["fmi2EnterInitializationMode", "InitializationMode"],
     );
     inst.exit_initialization_mode().unwrap();
-    // Outputs and fixed parameters cannot be set; doStep checks time and step size.
+    // Outputs and fixed parameters cannot be set; doStep checks time and step size. Each of
+    // these errors latches the Error state.
     expect_err(
         inst.set_by_name("a_1", &Value::Real(1.0)),
         &["a_1", "cannot be set"],
     );
+    reinit(&mut inst, Some(1.0));
     expect_err(
         inst.set_by_name("bodyMass", &Value::Real(80.0)),
         &["bodyMass", "cannot be set"],
     );
+    reinit(&mut inst, Some(1.0));
     expect_err(inst.do_step(0.5, 1e-3), &["currentCommunicationPoint 0.5"]);
+    reinit(&mut inst, Some(1.0));
     expect_err(inst.do_step(0.0, -1e-3), &["communicationStepSize"]);
+    reinit(&mut inst, Some(1.0));
     expect_err(inst.do_step(0.0, 2.0), &["stopTime"]);
+    reinit(&mut inst, Some(1.0));
     // A master's rounded communication point is accepted.
     inst.do_step(0.0, 0.009999999999999998).unwrap();
     inst.do_step(0.01, 1e-3).unwrap();
@@ -197,7 +215,15 @@ fn bad_parameters_and_nan_inputs_are_errors_that_name_the_variable() {
     inst.exit_initialization_mode().unwrap();
     // (After a first step: at the first step the seat starts on the floor it is given.)
     inst.do_step(0.0, 1e-3).unwrap();
-    inst.set_real(&[q_s], &[5.0]).unwrap();
+    // A floor beyond any cabin's motion is refused by name; one within it that drives the
+    // seat off its stroke fails the step.
+    expect_err(
+        inst.set_real(&[q_s], &[5.0]),
+        &["q_s", "above its maximum 1"],
+    );
+    reinit(&mut inst, None);
+    inst.do_step(0.0, 1e-3).unwrap();
+    inst.set_real(&[q_s], &[0.9]).unwrap();
     expect_err(inst.do_step(1e-3, 1e-3), &["air spring", "r = "]);
     assert!(inst.real_by_name("a_1").unwrap().is_finite());
     expect_err(inst.do_step(1e-3, 1e-3), &["state Error"]);
@@ -330,7 +356,7 @@ fn fmu_state_round_trip_continues_bit_identically() {
     );
     expect_err(
         fresh.deserialize_state(&bytes[..bytes.len() / 2]),
-        &["corrupt"],
+        &["truncated"],
     );
 }
 
@@ -347,6 +373,8 @@ fn logging_categories_and_percent_signs() {
         raw.contains("\"100% noise\"") && !raw.contains("%%"),
         "{raw}"
     );
+    // (An unknown category is an error like any other: reset to go on.)
+    inst.reset().unwrap();
     inst.set_debug_logging(true, &["logCalls"]).unwrap();
     inst.setup_experiment(0.0, None).unwrap();
     let calls: Vec<_> = inst
@@ -378,11 +406,13 @@ fn string_and_boolean_access_is_checked_against_types() {
         inst.get_integer(&[body], &mut [0]),
         &["bodyMass", "Real, not Integer"],
     );
+    // Each error latches the Error state, in which get calls stay allowed.
     expect_err(
         inst.get_boolean(&[susp], &mut [false]),
         &["suspension", "not Boolean"],
     );
     expect_err(inst.get_string(&[body]), &["not String"]);
+    inst.reset().unwrap();
     expect_err(
         inst.set_string(&[9999], &["x"]),
         &["unknown value reference 9999"],

@@ -154,6 +154,32 @@ impl Model for ActiveController {
         Self::read(store)
     }
 
+    fn validate_state(&self, store: &Store) -> Result<(), String> {
+        let fresh = Self::read(store);
+        let same = self.pn == fresh.pn
+            && self.geom == fresh.geom
+            && self.gains == fresh.gains
+            && self.k_p == fresh.k_p;
+        if !same {
+            return Err("the controller's coefficients differ from its parameters".into());
+        }
+        let pressure_ok = if fresh.p_as0 != 0.0 {
+            self.p_as0 == fresh.p_as0
+        } else {
+            self.p_as0 == 0.0 || (self.p_as0 > self.pn.p_0 && self.p_as0 < self.pn.p_s)
+        };
+        let finite = |r: &[f64; 5]| r.iter().all(|x| x.is_finite());
+        if !(pressure_ok
+            && self.invalid_samples <= INVALID_SAMPLES_ALLOWED
+            && self.clock.is_valid(store.real(v::sampleTime), finite)
+            && self.pd_i.is_finite()
+            && self.pd_e.is_finite())
+        {
+            return Err("the controller's static pressure or samples are not valid".into());
+        }
+        Ok(())
+    }
+
     fn initialize(&mut self, store: &mut Store, _start_time: f64) -> Result<(), ModelError> {
         *self = Self::read(store);
         let (p_0, p_s) = (self.pn.p_0, self.pn.p_s);

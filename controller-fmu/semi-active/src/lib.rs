@@ -114,6 +114,18 @@ impl Model for SemiActiveController {
         Self::read(store)
     }
 
+    fn validate_state(&self, store: &Store) -> Result<(), String> {
+        let fresh = Self::read(store);
+        let finite = |r: &(f64, f64, f64)| [r.0, r.1, r.2].iter().all(|x| x.is_finite());
+        if self.mr != fresh.mr || self.delta_d != fresh.delta_d || self.gains != fresh.gains {
+            return Err("the controller's coefficients differ from its parameters".into());
+        }
+        if !(self.clock.is_valid(store.real(v::sampleTime), finite) && self.pd.is_finite()) {
+            return Err("the controller's samples are not valid".into());
+        }
+        Ok(())
+    }
+
     fn initialize(&mut self, store: &mut Store, _start_time: f64) -> Result<(), ModelError> {
         *self = Self::read(store);
         publish(store, (0.0, 0.0, 0.0));

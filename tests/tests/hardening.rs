@@ -1,0 +1,165 @@
+//! What a hostile master finds (issue 10), on the packaged FMUs: bounded work per call,
+//! corrupted FMU states refused, values beyond physics refused or failing by name.
+
+use std::time::Instant;
+
+use fmi_master::{Instance, Value};
+use integration_tests::{instance, open};
+
+fn started(id: &str, parameters: &[(&str, Value)]) -> Instance {
+    started_from(&open(id), parameters)
+}
+
+fn started_from(fmu: &std::sync::Arc<fmi_master::Fmu>, parameters: &[(&str, Value)]) -> Instance {
+    let id = fmu.description.model_identifier.clone();
+    let mut inst = instance(fmu, "hostile");
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    for (name, value) in parameters {
+        inst.set_by_name(name, value).unwrap();
+    }
+    inst.exit_initialization_mode()
+        .unwrap_or_else(|e| panic!("{id}: {e}"));
+    inst
+}
+
+fn expect_err<T: std::fmt::Debug>(r: Result<T, fmi_master::Error>, needles: &[&str]) {
+    let e = r.expect_err("accepted what it must refuse").to_string();
+    for n in needles {
+        assert!(e.contains(n), "{e:?} does not mention {n:?}");
+    }
+}
+
+#[test]
+fn every_call_finishes_in_bounded_work() {
+    // Steps that would take without bound fail at once, with the reason.
+    let clock = Instant::now();
+    let mut plant = started("SeatPlant", &[]);
+    expect_err(
+        plant.do_step(0.0, 1e3),
+        &["internal steps", "communicationStepSize"],
+    );
+    let mut floor = started("SeatExcitation", &[]);
+    expect_err(
+        floor.do_step(0.0, 1e5),
+        &["communicationStepSize", "at most"],
+    );
+    // A start time the generator cannot reach in bounded work is refused at setup, as is one
+    // before the signal starts.
+    for start in [1e300, 1e6, -1.0] {
+        let fmu = open("SeatExcitation");
+        let mut inst = instance(&fmu, "start");
+        expect_err(inst.setup_experiment(start, None), &["startTime"]);
+    }
+    // Measured, not asserted as a speed: all of the above is far below a second.
+    println!("refusals took {:?}", clock.elapsed());
+}
+
+#[test]
+fn corrupted_states_of_every_fmu_are_refused() {
+    for id in [
+        "SeatPlant",
+        "SeatExcitation",
+        "SemiActiveController",
+        "ActiveController",
+    ] {
+        let fmu = open(id);
+        // The active controller alone has no plant pressure to take p_as0 from.
+        let p: &[(&str, Value)] = if id == "ActiveController" {
+            &[("p_as0", Value::Real(3e5))]
+        } else {
+            &[]
+        };
+        let mut inst = started_from(&fmu, p);
+        for k in 0..5 {
+            inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let state = inst.get_state().unwrap();
+        let bytes = inst.serialize_state(&state).unwrap();
+        let mut fresh = started_from(&fmu, p);
+        assert!(
+            fresh.deserialize_state(&bytes).is_ok(),
+            "{id}: the intact state"
+        );
+        // Changed bytes anywhere (a deterministic spread over the whole state).
+        let mut accepted = 0;
+        for n in 0..400usize {
+            let mut b = bytes.clone();
+            let i = (n * 7919) % b.len();
+            b[i] ^= 1 << (n % 8);
+            if n % 3 == 0 {
+                let j = (n * 104_729 + 13) % b.len();
+                b[j] = b[j].wrapping_add(1);
+            }
+            let mut other = started_from(&fmu, p);
+            accepted += other.deserialize_state(&b).is_ok() as usize;
+        }
+        assert_eq!(accepted, 0, "{id}: corrupted states accepted");
+        let mut longer = bytes.clone();
+        longer.extend_from_slice(b"trailing");
+        expect_err(
+            started_from(&fmu, p).deserialize_state(&longer),
+            &["trailing"],
+        );
+    }
+}
+
+#[test]
+fn values_beyond_physics_are_refused_or_fail_by_name() {
+    // Inputs and parameters beyond any seat or cabin are refused where they are set.
+    let fmu = open("SeatPlant");
+    let mut inst = instance(&fmu, "ranges");
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    expect_err(
+        inst.set_by_name("q_s", &Value::Real(1e300)),
+        &["q_s", "maximum"],
+    );
+    let fmu = open("SeatPlant");
+    let mut inst = instance(&fmu, "ranges");
+    inst.setup_experiment(0.0, None).unwrap();
+    expect_err(
+        inst.set_by_name("c_d", &Value::Real(1e9)),
+        &["c_d", "maximum"],
+    );
+    let mut inst = started("SeatPlant", &[]);
+    expect_err(
+        inst.set_by_name("v_s", &Value::Real(100.0)),
+        &["v_s", "maximum"],
+    );
+    let fmu = open("SeatExcitation");
+    let mut inst = instance(&fmu, "gain");
+    inst.setup_experiment(0.0, None).unwrap();
+    expect_err(
+        inst.set_by_name("gain", &Value::Real(1.7e308)),
+        &["gain", "maximum"],
+    );
+    // Parameters within their ranges but too stiff for the internal step: the step fails
+    // naming the output that left its physical range and the likely cause, never NaN with OK.
+    let mut inst = started(
+        "SeatPlant",
+        &[
+            ("c_12", Value::Real(1e8)),
+            ("internalStep", Value::Real(0.01)),
+            ("r_0", Value::Real(0.02)),
+        ],
+    );
+    let mut failed = None;
+    for k in 0..1000 {
+        if let Err(e) = inst.do_step(k as f64 * 1e-2, 1e-2) {
+            failed = Some(e.to_string());
+            break;
+        }
+        let a = inst.real_by_name("a_1").unwrap();
+        assert!(
+            a.is_finite() && a.abs() <= 1000.0,
+            "a_1 = {a} returned with OK"
+        );
+    }
+    let e = failed.expect("an unstable internal step must fail");
+    assert!(
+        (e.contains("outside its physical range") && e.contains("internalStep"))
+            || e.contains("non-finite"),
+        "{e}"
+    );
+}
