@@ -676,17 +676,22 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2SetRealInputDerivatives", allowed::SET, |inst| {
-        // SAFETY: n elements each, per FMI.
-        let (vrs, orders, vals) = unsafe {
-            (
-                slice(vr, n, "vr")?,
-                slice(order, n, "order")?,
-                slice(value, n, "value")?,
-            )
-        };
-        inst.set_input_derivatives(vrs, orders, vals).map(ok)
-    })
+    call::<M>(
+        c,
+        "fmi2SetRealInputDerivatives",
+        allowed::INPUT_DERIVATIVES,
+        |inst| {
+            // SAFETY: n elements each, per FMI.
+            let (vrs, orders, vals) = unsafe {
+                (
+                    slice(vr, n, "vr")?,
+                    slice(order, n, "order")?,
+                    slice(value, n, "value")?,
+                )
+            };
+            inst.set_input_derivatives(vrs, orders, vals).map(ok)
+        },
+    )
 }
 
 /// # Safety

@@ -68,6 +68,8 @@ pub mod allowed {
     pub const GET: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
     pub const SET: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
     pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
+    /// fmi2SetRealInputDerivatives: in initialization mode and between steps (FMI 2.0 4.2.4).
+    pub const INPUT_DERIVATIVES: Allowed = Allowed::of(&[InitializationMode, StepComplete]);
     pub const OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated, Error]);
     pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
 }
@@ -401,7 +403,18 @@ impl<M: Model> Instance<M> {
             self.calculate_if_stale(function)?;
         }
         for &vr in vrs {
-            self.variable(function, vr, ty)?;
+            let v = self.variable(function, vr, ty)?;
+            // After a failed step (in the Error state) the outputs may be what made it fail:
+            // never hand those out with fmi2OK.
+            if let Value::Real(x) = *self.store.value(v.vr) {
+                if v.causality == Causality::Output && !within(v, x) {
+                    return failed(format!(
+                        "{function}: output {} = {x} is outside its physical range (the \
+                         result of the failed step before)",
+                        v.name
+                    ));
+                }
+            }
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = convert(self.store.value(Vr(vr)));
@@ -663,6 +676,11 @@ fn fnv1a(seed: u64, bytes: &[u8]) -> u64 {
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     h
+}
+
+/// Finite and within the variable's declared range.
+fn within(v: &Variable, x: f64) -> bool {
+    x.is_finite() && !v.min.is_some_and(|m| x < m) && !v.max.is_some_and(|m| x > m)
 }
 
 /// Rejects non-finite Reals and values outside `[min, max]`, naming the variable.

@@ -4,6 +4,7 @@
 
 pub mod description;
 pub mod fmu;
+pub mod fuzz;
 pub mod sim;
 pub mod ssp;
 pub mod system;

@@ -485,9 +485,12 @@ impl Model for SeatPlant {
             )))
         } else if plant.susp.volume(r) <= 0.0 {
             Err(ModelError(format!(
-                "the air spring was compressed to nothing at t = {} (deflection r = {r} m); \
-                 the end-stops (k_es, r_free) cannot hold this load",
-                t + h
+                "the air spring was compressed to nothing at t = {} (deflection r = {r} m, with \
+                 the floor input q_s = {} m, v_s = {} m/s): a floor motion no seat can follow, \
+                 or end-stops (k_es, r_free) too soft for this load",
+                t + h,
+                floor.q_s,
+                floor.v_s
             )))
         } else if plant.kind == Kind::Active && self.x[seat_physics::plant::P_AS] <= 0.0 {
             Err(ModelError(format!(

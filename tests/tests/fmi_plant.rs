@@ -224,7 +224,10 @@ fn bad_parameters_and_nan_inputs_are_errors_that_name_the_variable() {
     reinit(&mut inst, None);
     inst.do_step(0.0, 1e-3).unwrap();
     inst.set_real(&[q_s], &[0.9]).unwrap();
-    expect_err(inst.do_step(1e-3, 1e-3), &["air spring", "r = "]);
+    expect_err(
+        inst.do_step(1e-3, 1e-3),
+        &["air spring", "r = ", "floor input q_s = 0.9"],
+    );
     assert!(inst.real_by_name("a_1").unwrap().is_finite());
     expect_err(inst.do_step(1e-3, 1e-3), &["state Error"]);
 }

@@ -1,0 +1,517 @@
+//! Random FMI 2.0 call sequences against any co-simulation FMU, judged by an oracle.
+//!
+//! Each sequence instantiates the FMU and makes up to [`CALLS`] calls drawn from every
+//! exported function, in every state, with good and hostile arguments: value references in and
+//! out of range, non-finite and extreme values, wrong communication points, steps from zero to
+//! very long, FMU states saved, restored, freed twice, serialized and corrupted, and a double
+//! free of the instance at the end. The oracle follows the FMI 2.0 co-simulation state machine
+//! and the error policy of `fmu-src`:
+//! - a call not allowed in the current state returns fmi2Error and changes nothing;
+//! - any other fmi2Error puts the instance in the Error state, where only get, FMU-state, reset,
+//!   free and logging calls may succeed;
+//! - a successful call moves the state as the standard says (and fmi2SetFMUstate to the state
+//!   the FMU state was saved in);
+//! - Real outputs read with fmi2OK are finite; a corrupted serialized state is never accepted;
+//!   no call takes longer than [`SLOW`]; no call reports an internal error (a caught panic).
+//!
+//! A violation is recorded with the seed, the sequence and the call, so it can be replayed.
+
+use std::ffi::{c_char, c_int, CString};
+use std::ptr::null_mut;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use crate::fmu::{Fmu, FmuStatePtr, Instance};
+use crate::Error;
+
+/// The most calls in one sequence.
+pub const CALLS: usize = 40;
+/// A call slower than this is a violation (a hang, for the purpose of the oracle).
+pub const SLOW: Duration = Duration::from_secs(1);
+
+const OK: c_int = 0;
+const DISCARD: c_int = 2;
+const ERROR: c_int = 3;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum St {
+    Instantiated,
+    Init,
+    Step,
+    Terminated,
+    Error,
+}
+use St::*;
+
+/// What a run found.
+#[derive(Debug, Default, Clone)]
+pub struct Report {
+    pub sequences: usize,
+    pub calls: usize,
+    pub violations: Vec<String>,
+    pub slowest: Duration,
+    pub corrupted_tried: usize,
+    pub corrupted_accepted: usize,
+    pub nonfinite_with_ok: usize,
+    pub panics: usize,
+}
+
+/// A small deterministic generator (xorshift64*), so that a seed replays a run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        ((self.next() >> 11) as f64 / (1u64 << 53) as f64) < p
+    }
+    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
+        xs[self.below(xs.len())]
+    }
+}
+
+/// Runs `sequences` sequences from `seed`.
+pub fn fuzz(fmu: &Arc<Fmu>, seed: u64, sequences: usize) -> Result<Report, Error> {
+    let mut report = Report::default();
+    let mut rng = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    for n in 0..sequences {
+        sequence(fmu, &mut rng, n, &mut report)?;
+        report.sequences += 1;
+    }
+    Ok(report)
+}
+
+struct Seq<'a> {
+    inst: Instance,
+    st: St,
+    time: f64,
+    /// Live FMU states and the instance state each was saved in.
+    states: Vec<(FmuStatePtr, St, f64)>,
+    /// Pointers already freed, to hand back as stale ones.
+    stale: Vec<FmuStatePtr>,
+    serialized: Option<(Vec<c_char>, St, f64)>,
+    report: &'a mut Report,
+    label: String,
+}
+
+impl Seq<'_> {
+    fn violation(&mut self, what: String) {
+        if self.report.violations.len() < 50 {
+            self.report
+                .violations
+                .push(format!("{}: {what}", self.label));
+        }
+    }
+
+    /// Times a call and applies the oracle: `allowed` in the current state, `unsupported`
+    /// functions that are always refused, and `ok_to` the state after a success.
+    fn call(
+        &mut self,
+        name: &str,
+        allowed: &[St],
+        ok_to: Option<St>,
+        f: impl FnOnce() -> c_int,
+    ) -> c_int {
+        let start = Instant::now();
+        let status = f();
+        let took = start.elapsed();
+        if std::env::var_os("FMI_FUZZ_TRACE").is_some() {
+            eprintln!("{}: {name} in {:?} -> {status}", self.label, self.st);
+        }
+        self.report.calls += 1;
+        self.report.slowest = self.report.slowest.max(took);
+        if took > SLOW {
+            self.violation(format!("{name} took {took:?}"));
+        }
+        if !allowed.contains(&self.st) {
+            if status != ERROR {
+                self.violation(format!(
+                    "{name} in state {:?} returned {status}, not fmi2Error",
+                    self.st
+                ));
+            }
+            return status;
+        }
+        match status {
+            ERROR => self.st = Error,
+            OK | DISCARD | 1 => {
+                if let Some(to) = ok_to {
+                    self.st = to;
+                }
+            }
+            other => self.violation(format!("{name} returned status {other}")),
+        }
+        status
+    }
+}
+
+const ANY: &[St] = &[Instantiated, Init, Step, Terminated, Error];
+const GET: &[St] = &[Init, Step, Terminated, Error];
+const SET: &[St] = &[Instantiated, Init, Step];
+const DERIV: &[St] = &[Init, Step];
+
+fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Result<(), Error> {
+    let inst = Instance::new(fmu, "fuzz", false)?;
+    let md = fmu.description.clone();
+    let reals: Vec<u32> = md
+        .variables
+        .iter()
+        .filter(|v| v.ty == crate::VarType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let outputs: Vec<u32> = md.outputs().map(|v| v.value_reference).collect();
+    let inputs: Vec<u32> = md
+        .variables
+        .iter()
+        .filter(|v| v.causality == "input" && v.ty == crate::VarType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let integers: Vec<u32> = md
+        .variables
+        .iter()
+        .filter(|v| v.ty == crate::VarType::Integer)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut s = Seq {
+        inst,
+        st: Instantiated,
+        time: 0.0,
+        states: Vec::new(),
+        stale: Vec::new(),
+        serialized: None,
+        report,
+        label: format!("sequence {n}"),
+    };
+    let api = &fmu.api;
+    let c = s.inst.raw().1;
+    let errors_on = CString::new("logStatusError").expect("no NUL");
+    let cats = [errors_on.as_ptr()];
+    // SAFETY: a live component and one valid category string.
+    s.call("fmi2SetDebugLogging", ANY, None, || unsafe {
+        (api.set_debug_logging)(c, 1, 1, cats.as_ptr())
+    });
+    let values = [
+        0.0,
+        1e-3,
+        -0.01,
+        0.5,
+        75.0,
+        1e300,
+        -1e300,
+        f64::NAN,
+        f64::INFINITY,
+        3e5,
+    ];
+    let steps = [
+        1e-3,
+        1e-3,
+        1e-3,
+        1e-2,
+        0.1,
+        1.0,
+        1e3,
+        1e6,
+        0.0,
+        -1e-3,
+        f64::NAN,
+        1e-9,
+    ];
+    let reference = |rng: &mut Rng, pool: &[u32]| -> u32 {
+        if pool.is_empty() || rng.chance(0.04) {
+            rng.pick(&[u32::MAX, 1_000_000, md.variables.len() as u32])
+        } else {
+            rng.pick(pool)
+        }
+    };
+    if rng.chance(0.7) {
+        // Most sequences start as a master would, to reach step mode with something to break.
+        s.label = format!("sequence {n}, start");
+        // SAFETY: a live component.
+        s.call("fmi2SetupExperiment", &[Instantiated], None, || unsafe {
+            (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0)
+        });
+        // SAFETY: a live component.
+        s.call(
+            "fmi2EnterInitializationMode",
+            &[Instantiated],
+            Some(Init),
+            || unsafe { (api.enter_initialization_mode)(c) },
+        );
+        // SAFETY: a live component.
+        s.call(
+            "fmi2ExitInitializationMode",
+            &[Init],
+            Some(Step),
+            || unsafe { (api.exit_initialization_mode)(c) },
+        );
+    }
+    for k in 0..CALLS {
+        s.label = format!("sequence {n}, call {k}");
+        let choice = if s.st == Error && rng.chance(0.3) {
+            21 // a reset, below
+        } else if s.st == Step && rng.chance(0.3) {
+            4 // a step
+        } else {
+            rng.below(20)
+        };
+        match choice {
+            0 => {
+                let start = rng.pick(&[0.0, 0.0, 0.0, 1.0, -1.0, 1e300, f64::NAN]);
+                let stop = rng.pick(&[0.0, 10.0, 1e9, -5.0]);
+                let has_stop = rng.chance(0.5) as c_int;
+                let ok = (s.st == Instantiated).then_some(Instantiated);
+                let status = s.call("fmi2SetupExperiment", &[Instantiated], ok, || unsafe {
+                    // SAFETY: a live component; plain values.
+                    (api.setup_experiment)(c, 0, 0.0, start, has_stop, stop)
+                });
+                if status == OK {
+                    s.time = start;
+                }
+            }
+            1 => {
+                // SAFETY: a live component.
+                s.call(
+                    "fmi2EnterInitializationMode",
+                    &[Instantiated],
+                    Some(Init),
+                    || unsafe { (api.enter_initialization_mode)(c) },
+                );
+            }
+            2 | 3 => {
+                // SAFETY: a live component.
+                s.call(
+                    "fmi2ExitInitializationMode",
+                    &[Init],
+                    Some(Step),
+                    || unsafe { (api.exit_initialization_mode)(c) },
+                );
+            }
+            4..=7 => {
+                let h = if rng.chance(0.7) {
+                    1e-3
+                } else {
+                    rng.pick(&steps)
+                };
+                let t = if rng.chance(0.9) {
+                    s.time
+                } else {
+                    s.time + 0.5
+                };
+                let status = s.call("fmi2DoStep", &[Step], Some(Step), || unsafe {
+                    // SAFETY: a live component.
+                    (api.do_step)(c, t, h, 1)
+                });
+                if status == OK {
+                    s.time = t + h;
+                }
+            }
+            8 | 9 => {
+                let pool = if rng.chance(0.7) { &outputs } else { &reals };
+                let vr = [reference(rng, pool), reference(rng, pool)];
+                let mut out = [0.0; 2];
+                // SAFETY: two value references and two writable values.
+                let status = s.call("fmi2GetReal", GET, None, || unsafe {
+                    (api.get_real)(c, vr.as_ptr(), 2, out.as_mut_ptr())
+                });
+                if status == OK && out.iter().any(|x| !x.is_finite()) {
+                    s.report.nonfinite_with_ok += 1;
+                    s.violation(format!("fmi2GetReal {vr:?} returned {out:?} with fmi2OK"));
+                }
+            }
+            10 | 11 => {
+                let pool = if rng.chance(0.6) { &inputs } else { &reals };
+                let vr = [reference(rng, pool)];
+                let x = [if rng.chance(0.5) {
+                    rng.pick(&values)
+                } else {
+                    0.0
+                }];
+                // SAFETY: one value reference and one value.
+                s.call("fmi2SetReal", SET, None, || unsafe {
+                    (api.set_real)(c, vr.as_ptr(), 1, x.as_ptr())
+                });
+            }
+            12 => {
+                let vr = [reference(rng, &integers)];
+                let x = [rng.pick(&[1, 2, 3, 5, 9, 0, -1, 1000, c_int::MAX])];
+                // SAFETY: one value reference and one value.
+                s.call("fmi2SetInteger", SET, None, || unsafe {
+                    (api.set_integer)(c, vr.as_ptr(), 1, x.as_ptr())
+                });
+            }
+            13 => {
+                let vr = [reference(rng, &inputs)];
+                let order = [rng.pick(&[1, 2, 3, 0])];
+                let x = [rng.pick(&values)];
+                // SAFETY: one of each.
+                s.call("fmi2SetRealInputDerivatives", DERIV, None, || unsafe {
+                    (api.set_real_input_derivatives)(c, vr.as_ptr(), 1, order.as_ptr(), x.as_ptr())
+                });
+            }
+            14 => {
+                let mut p: FmuStatePtr = null_mut();
+                let (st, time) = (s.st, s.time);
+                // SAFETY: a writable state pointer.
+                let status = s.call("fmi2GetFMUstate", ANY, None, || unsafe {
+                    (api.get_fmu_state)(c, &mut p)
+                });
+                if status == OK && !p.is_null() {
+                    s.states.push((p, st, time));
+                }
+            }
+            15 => {
+                if s.states.is_empty() {
+                    continue;
+                }
+                let (p, st, time) = s.states[rng.below(s.states.len())];
+                // SAFETY: a live state of this instance.
+                let status = s.call("fmi2SetFMUstate", ANY, None, || unsafe {
+                    (api.set_fmu_state)(c, p)
+                });
+                if status == OK {
+                    s.st = st;
+                    s.time = time;
+                }
+            }
+            16 => {
+                // Free a live state, or hand back a stale one (which must be refused).
+                let stale = !s.stale.is_empty() && rng.chance(0.3);
+                let mut p = if stale {
+                    s.stale[rng.below(s.stale.len())]
+                } else if let Some((p, _, _)) = s.states.pop() {
+                    p
+                } else {
+                    continue;
+                };
+                let keep = p;
+                // SAFETY: a live state, or a stale pointer the FMU must recognize.
+                let status = s.call("fmi2FreeFMUstate", ANY, None, || unsafe {
+                    (api.free_fmu_state)(c, &mut p)
+                });
+                if stale && status != ERROR {
+                    s.violation("a stale FMU state was freed again".into());
+                }
+                if !stale {
+                    s.stale.push(keep);
+                }
+            }
+            17 => {
+                let Some(&(p, st, time)) = s.states.last() else {
+                    continue;
+                };
+                let mut size = 0usize;
+                // SAFETY: a live state and a writable size.
+                let status = s.call("fmi2SerializedFMUstateSize", ANY, None, || unsafe {
+                    (api.serialized_fmu_state_size)(c, p, &mut size)
+                });
+                if status != OK || size > 1 << 24 {
+                    continue;
+                }
+                let mut buf = vec![0 as c_char; size];
+                // SAFETY: `size` writable bytes.
+                let status = s.call("fmi2SerializeFMUstate", ANY, None, || unsafe {
+                    (api.serialize_fmu_state)(c, p, buf.as_mut_ptr(), size)
+                });
+                if status == OK {
+                    s.serialized = Some((buf, st, time));
+                }
+            }
+            18 => {
+                let Some((mut buf, st, time)) = s.serialized.clone() else {
+                    continue;
+                };
+                let corrupt = rng.chance(0.7) && !buf.is_empty();
+                if corrupt {
+                    for _ in 0..1 + rng.below(4) {
+                        let i = rng.below(buf.len());
+                        buf[i] ^= (1 + rng.below(255)) as c_char;
+                    }
+                    if rng.chance(0.2) {
+                        buf.push(7);
+                    }
+                }
+                let mut p: FmuStatePtr = null_mut();
+                // SAFETY: `buf` is valid for its length; a writable state pointer.
+                let status = s.call("fmi2DeSerializeFMUstate", ANY, None, || unsafe {
+                    (api.deserialize_fmu_state)(c, buf.as_ptr(), buf.len(), &mut p)
+                });
+                if corrupt {
+                    s.report.corrupted_tried += 1;
+                    if status == OK {
+                        s.report.corrupted_accepted += 1;
+                        s.violation("a corrupted serialized state was accepted".into());
+                    }
+                }
+                if status == OK && !p.is_null() {
+                    s.states.push((p, st, time));
+                }
+            }
+            _ => match if choice == 21 { 1 } else { rng.below(5) } {
+                0 => {
+                    // SAFETY: a live component.
+                    s.call("fmi2Terminate", &[Step], Some(Terminated), || unsafe {
+                        (api.terminate)(c)
+                    });
+                }
+                1 => {
+                    // SAFETY: a live component.
+                    let status = s.call("fmi2Reset", ANY, Some(Instantiated), || unsafe {
+                        (api.reset)(c)
+                    });
+                    if status == OK {
+                        s.time = 0.0;
+                    }
+                }
+                2 => {
+                    // SAFETY: a live component.
+                    let status = unsafe { (api.cancel_step)(c) };
+                    s.report.calls += 1;
+                    if status != ERROR {
+                        s.violation(
+                            "fmi2CancelStep is unsupported but did not return fmi2Error".into(),
+                        );
+                    }
+                }
+                3 => {
+                    // SAFETY: a live component; the status is not given.
+                    let status = unsafe { (api.get_status)(c, 0, null_mut()) };
+                    s.report.calls += 1;
+                    if status != DISCARD && status != ERROR {
+                        s.violation(format!("fmi2GetStatus returned {status}"));
+                    }
+                }
+                _ => {
+                    let vr = [reference(rng, &reals)];
+                    let mut out = [0 as c_int];
+                    // SAFETY: one of each.
+                    s.call("fmi2GetInteger", GET, None, || unsafe {
+                        (api.get_integer)(c, vr.as_ptr(), 1, out.as_mut_ptr())
+                    });
+                }
+            },
+        }
+    }
+    for (mut p, _, _) in std::mem::take(&mut s.states) {
+        // SAFETY: live states of this instance, freed once.
+        unsafe { (api.free_fmu_state)(c, &mut p) };
+    }
+    s.report.panics += s
+        .inst
+        .messages()
+        .iter()
+        .filter(|m| m.message.contains("internal error"))
+        .count();
+    if rng.chance(0.2) {
+        // A double free: here, and again when the Instance is dropped.
+        // SAFETY: the FMU must recognize the second free of the same pointer.
+        unsafe { (api.free_instance)(c) };
+    }
+    Ok(())
+}
