@@ -729,7 +729,8 @@ pub unsafe fn do_step<M: Model>(
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
     call::<M>(c, "fmi2DoStep", allowed::DO_STEP, |inst| {
-        inst.do_step(t, h).map(ok)
+        inst.do_step(t, h)
+            .map(|warned| if warned { fmi2Warning } else { fmi2OK })
     })
 }
 

@@ -525,7 +525,8 @@ impl<M: Model> Instance<M> {
 
     // ---- stepping ----
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+    /// A step; `Ok(true)` when the model warned (fmi2Warning).
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<bool> {
         if !(h > 0.0 && h.is_finite()) {
             return failed(format!(
                 "fmi2DoStep: communicationStepSize {h} must be positive and finite"
@@ -558,7 +559,13 @@ impl<M: Model> Instance<M> {
             }
         }
         self.time = t + h;
-        Ok(())
+        match self.model.take_warning() {
+            Some(w) => {
+                self.log_warning(&format!("fmi2DoStep to t = {}: {w}", t + h));
+                Ok(true)
+            }
+            None => Ok(false),
+        }
     }
 
     // ---- FMU state ----

@@ -82,6 +82,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         Ok(())
     }
 
+    /// A warning about the step just taken (the result is still meaningful), which the layer
+    /// logs and reports as fmi2Warning. Polled after every successful step.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
+
     /// Checks a state read from a serialized FMU state (the store has been checked against the
     /// variable table already): every value finite and in the range the model can work with,
     /// sizes consistent. The default accepts everything; models with a state override it.

@@ -92,6 +92,65 @@ impl FloorHistory {
     }
 }
 
+/// Watches that the floor displacement follows the velocity input: over each second, the
+/// change of q_s must match the integral of v_s (trapezoidal, at the communication points). A
+/// master that connects only one of the two gives the plant a floor it cannot follow; this
+/// says which input is likely missing, once. Part of the plant's FMU state.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct InputConsistency {
+    /// (t, q_s, v_s) at the start of the window, and at the last communication point.
+    start: Option<(f64, f64)>,
+    last: Option<(f64, f64)>,
+    integral: f64,
+    warned: bool,
+}
+
+/// Length of a comparison window [s], and the smallest motion worth a verdict [m].
+const WINDOW: f64 = 1.0;
+const MOTION: f64 = 1e-3;
+
+impl InputConsistency {
+    /// The inputs at the communication point `t`; a warning the first time they disagree.
+    pub fn observe(&mut self, t: f64, q_s: f64, v_s: f64) -> Option<String> {
+        if let Some((tl, vl)) = self.last {
+            self.integral += 0.5 * (vl + v_s) * (t - tl);
+        }
+        self.last = Some((t, v_s));
+        let Some((t0, q0)) = self.start else {
+            self.start = Some((t, q_s));
+            return None;
+        };
+        if t - t0 < WINDOW {
+            return None;
+        }
+        let (dq, int_v) = (q_s - q0, self.integral);
+        self.start = Some((t, q_s));
+        self.integral = 0.0;
+        let scale = dq.abs().max(int_v.abs());
+        if self.warned || scale < MOTION || (dq - int_v).abs() <= 0.5 * scale {
+            return None;
+        }
+        self.warned = true;
+        let likely = if dq.abs() < 0.1 * int_v.abs() {
+            "q_s is probably not connected (or held)"
+        } else if int_v.abs() < 0.1 * dq.abs() {
+            "v_s is probably not connected (or held)"
+        } else {
+            "q_s and v_s do not describe the same motion"
+        };
+        Some(format!(
+            "the floor input q_s moved {dq:.4} m over {:.2} s while v_s integrates to {int_v:.4} \
+             m: {likely}; connect both to the floor's displacement and velocity",
+            t - t0
+        ))
+    }
+
+    pub fn is_finite(&self) -> bool {
+        let ok = |p: Option<(f64, f64)>| p.is_none_or(|(a, b)| a.is_finite() && b.is_finite());
+        ok(self.start) && ok(self.last) && self.integral.is_finite()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,6 +187,37 @@ mod tests {
         let held = FloorPath::new(0.5, FloorHistory::default().velocity(0.0, 1.2)).at(tau);
         assert_eq!(held.v_s, 1.2);
         assert!((held.q_s - (0.5 + 1.2 * tau)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_floor_whose_inputs_disagree_is_named_once() {
+        let w = 2.0 * std::f64::consts::PI;
+        let run = |q_of: &dyn Fn(f64) -> f64, v_of: &dyn Fn(f64) -> f64| {
+            let mut c = InputConsistency::default();
+            (0..5000)
+                .filter_map(|k| {
+                    let t = k as f64 * 1e-3;
+                    c.observe(t, q_of(t), v_of(t))
+                })
+                .collect::<Vec<_>>()
+        };
+        let q = |t: f64| 0.01 * (w * t).sin();
+        let v = |t: f64| 0.01 * w * (w * t).cos();
+        let q2 = |t: f64| 0.01 * t;
+        let v2 = |_: f64| 0.01;
+        assert!(run(&q, &v).is_empty(), "consistent inputs");
+        assert!(run(&q2, &v2).is_empty(), "a steady drift");
+        let only_v = run(&|_| 0.0, &v2);
+        assert_eq!(only_v.len(), 1, "{only_v:?}");
+        assert!(
+            only_v[0].contains("q_s is probably not connected"),
+            "{only_v:?}"
+        );
+        let only_q = run(&q2, &|_| 0.0);
+        assert!(
+            only_q[0].contains("v_s is probably not connected"),
+            "{only_q:?}"
+        );
     }
 
     #[test]

@@ -8,7 +8,7 @@ pub mod mr;
 pub mod plant;
 pub mod pneumatics;
 
-pub use floor::{FloorHistory, FloorPath};
+pub use floor::{FloorHistory, FloorPath, InputConsistency};
 pub use mr::MrDamper;
 pub use plant::{
     BodyCoefficients, Controls, Floor, Forces, Kind, Plant, State, Suspension, N_MASS, N_STATE,

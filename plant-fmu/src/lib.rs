@@ -8,8 +8,8 @@
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
 use seat_physics::plant::{A_E, A_I, I_MR};
 use seat_physics::{
-    floor, BodyCoefficients, Controls, Floor, FloorHistory, FloorPath, Kind, MrDamper, Plant,
-    Pneumatics, State, Suspension, N_MASS, N_STATE,
+    floor, BodyCoefficients, Controls, Floor, FloorHistory, FloorPath, InputConsistency, Kind,
+    MrDamper, Plant, Pneumatics, State, Suspension, N_MASS, N_STATE,
 };
 use serde::{Deserialize, Serialize};
 
@@ -238,6 +238,9 @@ pub struct SeatPlant {
     history: FloorHistory,
     /// The floor and r_0 the initial equilibrium was computed with, until the first step.
     anchor: Option<(Floor, f64)>,
+    /// Whether q_s follows v_s, and a warning about it not yet reported.
+    inputs: InputConsistency,
+    warning: Option<String>,
 }
 
 fn read_plant(store: &Store) -> Plant {
@@ -387,6 +390,8 @@ impl Model for SeatPlant {
             internal_step: store.real(v::internalStep),
             history: FloorHistory::default(),
             anchor: None,
+            inputs: InputConsistency::default(),
+            warning: None,
         }
     }
 
@@ -410,6 +415,8 @@ impl Model for SeatPlant {
         self.x = equilibrium(&plant, floor, r_0);
         self.anchor = Some((floor, r_0));
         self.history.clear();
+        self.inputs = InputConsistency::default();
+        self.warning = None;
         self.internal_step = store.real(v::internalStep);
         store.set_real(v::p_as0, plant.p_as0);
         store.set_real(v::m_supported, plant.body.supported_mass());
@@ -417,6 +424,10 @@ impl Model for SeatPlant {
         self.write_outputs(&plant, store, floor, controls_at(store, 0.0));
         self.plant = Some(plant);
         Ok(())
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
     }
 
     fn validate_state(&self, store: &Store) -> Result<(), String> {
@@ -429,7 +440,8 @@ impl Model for SeatPlant {
             || (self.x[..N_MASS].iter().all(|q| q.abs() < 100.0)
                 && self.x[N_MASS..2 * N_MASS].iter().all(|v| v.abs() < 1e3)
                 && self.x[seat_physics::plant::P_AS] > 0.0);
-        if !(finite(&self.x) && finite(&extra) && positions_ok && self.history.is_finite()) {
+        let inputs_ok = self.history.is_finite() && self.inputs.is_finite();
+        if !(finite(&self.x) && finite(&extra) && positions_ok && inputs_ok) {
             return Err("the plant's state is not finite or not physical".into());
         }
         if self.internal_step != store.real(v::internalStep) {
@@ -474,6 +486,12 @@ impl Model for SeatPlant {
             plant.rk4_step(&mut self.x, k as f64 * dt, dt, |tau| path.at(tau), u);
         }
         self.history.push(t, store.real(v::v_s));
+        if let Some(w) = self
+            .inputs
+            .observe(t, store.real(v::q_s), store.real(v::v_s))
+        {
+            self.warning = Some(w);
+        }
         let floor = path.at(h);
         let r = self.x[0] - floor.q_s;
         let result = if !self.x.iter().all(|x| x.is_finite()) {

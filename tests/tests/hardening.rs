@@ -163,3 +163,34 @@ fn values_beyond_physics_are_refused_or_fail_by_name() {
         "{e}"
     );
 }
+
+#[test]
+fn a_floor_velocity_without_its_displacement_is_named_in_a_warning() {
+    // A master that connects v_s but not q_s: the step still runs (fmi2Warning), once.
+    let mut inst = started("SeatPlant", &[]);
+    let v_s = inst.description().variable("v_s").unwrap().value_reference;
+    for k in 0..2000 {
+        inst.set_real(&[v_s], &[0.01]).unwrap();
+        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let warnings: Vec<String> = inst
+        .messages()
+        .into_iter()
+        .filter(|m| m.status == 1)
+        .map(|m| m.message)
+        .collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains("q_s is probably not connected"),
+        "{warnings:?}"
+    );
+    // Consistent inputs give no warning.
+    let mut inst = started("SeatPlant", &[]);
+    let q_s = inst.description().variable("q_s").unwrap().value_reference;
+    for k in 0..2000 {
+        let t = k as f64 * 1e-3;
+        inst.set_real(&[q_s, v_s], &[0.01 * t, 0.01]).unwrap();
+        inst.do_step(t, 1e-3).unwrap();
+    }
+    assert!(inst.messages().iter().all(|m| m.status != 1));
+}
