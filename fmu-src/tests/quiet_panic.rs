@@ -1,0 +1,126 @@
+//! A panic inside an FMI call reaches the master's logger only, never the host's panic hook
+//! (which prints to stderr); panics outside FMI calls still reach it. Its own test binary, so
+//! that no other test installs hooks in between.
+
+use std::ffi::{c_void, CString};
+use std::ptr::null;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use fmu_src::abi;
+use fmu_src::ffi::*;
+use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use serde::{Deserialize, Serialize};
+
+#[allow(non_upper_case_globals)]
+mod vars {
+    use fmu_src::Variable;
+    fmu_src::variables! {
+        y = Variable::real_output("a value").depends_on(&[]).initially_depends_on(&[]);
+    }
+}
+
+#[derive(Clone, Serialize, Deserialize)]
+struct Panicky;
+
+impl Model for Panicky {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "Panicky",
+        model_name: "Panicky",
+        description: "panics in every step",
+        author: "tests",
+        version: "1",
+        documentation_html: "<p>test</p>",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.1,
+        },
+    };
+    fn variables() -> &'static [Variable] {
+        vars::VARIABLES
+    }
+    fn new(_: &Store) -> Self {
+        Panicky
+    }
+    fn initialize(&mut self, _: &mut Store, _: f64) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn do_step(&mut self, _: &mut Store, _: f64, _: f64) -> Result<(), ModelError> {
+        panic!("deliberate panic in a step")
+    }
+}
+
+static HOST_HOOK_CALLS: AtomicUsize = AtomicUsize::new(0);
+static LOGGED: AtomicUsize = AtomicUsize::new(0);
+
+unsafe extern "C" fn logger(
+    _: *mut c_void,
+    _: fmi2String,
+    status: fmi2Status,
+    _: fmi2String,
+    _: fmi2String,
+) {
+    if status == fmi2Error {
+        LOGGED.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
+#[test]
+fn panics_in_fmi_calls_go_to_the_logger_only() {
+    // The host's own hook, as a Rust host (or the default one, printing to stderr) has it.
+    std::panic::set_hook(Box::new(|_| {
+        HOST_HOOK_CALLS.fetch_add(1, Ordering::SeqCst);
+    }));
+    // SAFETY: see abi.rs's test: no variadic arguments are ever passed.
+    let logger: unsafe extern "C" fn(
+        *mut c_void,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        ...
+    ) = unsafe { std::mem::transmute(logger as unsafe extern "C" fn(_, _, _, _, _)) };
+    let functions = fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let name = CString::new("p").unwrap();
+    let guid = CString::new(fmu_src::guid::<Panicky>()).unwrap();
+    // SAFETY: valid arguments; a live component afterwards.
+    unsafe {
+        let c = abi::instantiate::<Panicky>(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            &functions,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            abi::setup_experiment::<Panicky>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2OK
+        );
+        assert_eq!(abi::enter_initialization_mode::<Panicky>(c), fmi2OK);
+        assert_eq!(abi::exit_initialization_mode::<Panicky>(c), fmi2OK);
+        assert_eq!(abi::do_step::<Panicky>(c, 0.0, 0.1, 1), fmi2Error);
+        abi::free_instance::<Panicky>(c);
+    }
+    assert_eq!(
+        LOGGED.load(Ordering::SeqCst),
+        1,
+        "the panic is reported through the logger"
+    );
+    assert_eq!(
+        HOST_HOOK_CALLS.load(Ordering::SeqCst),
+        0,
+        "the panic reached the host's hook"
+    );
+    // Outside FMI calls the host's hook still serves.
+    let _ = std::panic::catch_unwind(|| panic!("the host's own panic"));
+    assert_eq!(HOST_HOOK_CALLS.load(Ordering::SeqCst), 1);
+}
