@@ -12,7 +12,8 @@
 //! - a successful call moves the state as the standard says (and fmi2SetFMUstate to the state
 //!   the FMU state was saved in);
 //! - Real outputs read with fmi2OK are finite; a corrupted serialized state is never accepted;
-//!   no call takes longer than [`SLOW`]; no call reports an internal error (a caught panic).
+//!   no call takes longer than a bound ([`SLOW`] by default); no call reports an internal
+//!   error (a caught panic).
 //!
 //! A violation is recorded with the seed, the sequence and the call, so it can be replayed.
 
@@ -26,7 +27,8 @@ use crate::Error;
 
 /// The most calls in one sequence.
 pub const CALLS: usize = 40;
-/// A call slower than this is a violation (a hang, for the purpose of the oracle).
+/// A call slower than this is a violation (a hang, for the purpose of the oracle), unless the
+/// caller gives its own bound (a loaded CI machine needs a wider one).
 pub const SLOW: Duration = Duration::from_secs(1);
 
 const OK: c_int = 0;
@@ -54,6 +56,8 @@ pub struct Report {
     pub corrupted_accepted: usize,
     pub nonfinite_with_ok: usize,
     pub panics: usize,
+    /// The bound on one call.
+    pub slow: Duration,
 }
 
 /// A small deterministic generator (xorshift64*), so that a seed replays a run.
@@ -77,9 +81,12 @@ impl Rng {
     }
 }
 
-/// Runs `sequences` sequences from `seed`.
-pub fn fuzz(fmu: &Arc<Fmu>, seed: u64, sequences: usize) -> Result<Report, Error> {
-    let mut report = Report::default();
+/// Runs `sequences` sequences from `seed`; a call slower than `slow` is a violation.
+pub fn fuzz(fmu: &Arc<Fmu>, seed: u64, sequences: usize, slow: Duration) -> Result<Report, Error> {
+    let mut report = Report {
+        slow,
+        ..Report::default()
+    };
     let mut rng = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
     for n in 0..sequences {
         sequence(fmu, &mut rng, n, &mut report)?;
@@ -127,7 +134,7 @@ impl Seq<'_> {
         }
         self.report.calls += 1;
         self.report.slowest = self.report.slowest.max(took);
-        if took > SLOW {
+        if took > self.report.slow {
             self.violation(format!("{name} took {took:?}"));
         }
         if !allowed.contains(&self.st) {

@@ -8,7 +8,10 @@ use integration_tests::open;
 fn fuzz(id: &str) {
     let fmu = open(id);
     let start = std::time::Instant::now();
-    let r = fmi_master::fuzz::fuzz(&fmu, 20261213, 10_000).unwrap();
+    // On CI's loaded 2 cores the bound on one call is wider than the tool's 1 s: this catches
+    // hangs; the tool's runs (README) hold the 1 s target.
+    let slow = std::time::Duration::from_secs(10);
+    let r = fmi_master::fuzz::fuzz(&fmu, 20261213, 10_000, slow).unwrap();
     println!(
         "{id}: {} sequences, {} calls in {:.1} s, slowest call {:?}, {} of {} corrupted states accepted",
         r.sequences,

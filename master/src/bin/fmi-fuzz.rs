@@ -40,7 +40,7 @@ fn main() -> ExitCode {
             }
         };
         let start = std::time::Instant::now();
-        match fmi_master::fuzz::fuzz(&fmu, seed, n) {
+        match fmi_master::fuzz::fuzz(&fmu, seed, n, fmi_master::fuzz::SLOW) {
             Ok(r) => {
                 println!(
                     "{}: {} sequences, {} calls in {:.1} s; slowest call {:?}; {} violations, \
