@@ -42,8 +42,9 @@ first step, then gives the plant the true floor from the start.</p>\n<p>EM3: whe
 EM5: wheeled bulldozers; EM6: tracked bulldozers and loaders (the classes of the paper).</p>";
 
 /// The latest start time and the longest step [s]: the generator replays its source sample by
-/// sample (500 per second, about 70 ns each), so both bound the work of one call (about 0.4 s).
-pub const MAX_TIME: f64 = 1e4;
+/// sample (500 per second, about 70 ns each), so both bound the work of one call (about 40 ms,
+/// well below a second even on a loaded machine).
+pub const MAX_TIME: f64 = 1e3;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(try_from = "Saved", into = "Saved")]

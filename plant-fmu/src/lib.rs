@@ -533,9 +533,9 @@ fn equilibrium(plant: &Plant, floor: Floor, r_0: f64) -> State {
     x
 }
 
-/// The most RK4 substeps one fmi2DoStep may take (about 60 ms of work): a longer step fails
-/// with a message rather than keeping the master waiting without bound.
-pub const MAX_SUBSTEPS: f64 = 1e5;
+/// The most RK4 substeps one fmi2DoStep may take (about 12 ms of work; 2 s at the default
+/// internalStep): a longer step fails with a message rather than keeping the master waiting.
+pub const MAX_SUBSTEPS: f64 = 2e4;
 
 fmu_src::export_fmi2!(crate::SeatPlant);
 
