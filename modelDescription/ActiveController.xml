@@ -71,7 +71,7 @@
     <ScalarVariable name="p_as" valueReference="4" description="Air spring absolute pressure" causality="input" variability="continuous">
       <Real unit="Pa" start="101325"/>
     </ScalarVariable>
-    <ScalarVariable name="seatKind" valueReference="5" description="The plant's seatKind output: 0 (not connected) is not checked; anything but 3 (active) is refused" causality="input" variability="discrete">
+    <ScalarVariable name="seatKind" valueReference="5" description="The plant's seatKind output: 0 (not connected) is not checked; anything but 3 (active) is warned about, once" causality="input" variability="discrete">
       <Real start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u_I" valueReference="6" description="Inlet valve control voltage (PD predictor, eq. 22), from the sample one period earlier" causality="output" variability="discrete" initial="calculated">

@@ -152,7 +152,7 @@
     <ScalarVariable name="mdot_E" valueReference="23" description="Air mass flow out of the spring (active seat)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s" min="0" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="seatKind" valueReference="24" description="The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which refuses a plant of another kind" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="seatKind" valueReference="24" description="The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which warns about a plant of another kind" causality="output" variability="discrete" initial="calculated">
       <Real min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="suspension" valueReference="25" description="Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)" causality="parameter" variability="fixed" initial="exact">

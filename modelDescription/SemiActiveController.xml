@@ -62,7 +62,7 @@
     <ScalarVariable name="a_1" valueReference="3" description="Seat acceleration (not used by the semi-active law)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="seatKind" valueReference="4" description="The plant's seatKind output: 0 (not connected) is not checked; anything but 2 (semi-active) is refused" causality="input" variability="discrete">
+    <ScalarVariable name="seatKind" valueReference="4" description="The plant's seatKind output: 0 (not connected) is not checked; anything but 2 (semi-active) is warned about, once" causality="input" variability="discrete">
       <Real start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u_mr" valueReference="5" description="MR damper control voltage (PD predictor, eq. 14), from the sample one period earlier" causality="output" variability="discrete" initial="calculated">

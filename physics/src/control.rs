@@ -119,7 +119,8 @@ impl<T: Copy> Clock<T> {
 }
 
 /// A controller's check of the `seatKind` a plant reports: 0 (not connected, or not yet
-/// transferred) passes; any other value must be the kind the controller drives.
+/// transferred) passes; any other value must be the kind the controller drives (otherwise the
+/// controller warns, once).
 pub fn check_seat_kind(value: f64, expected: crate::Kind) -> Result<(), String> {
     if value == 0.0 || value == expected as i32 as f64 {
         return Ok(());
@@ -128,9 +129,9 @@ pub fn check_seat_kind(value: f64, expected: crate::Kind) -> Result<(), String> 
         .filter(|k| *k as i32 as f64 == value)
         .map_or("an unknown kind", |k| k.name());
     Err(format!(
-        "seatKind = {value}: the plant runs as {found}, but this controller drives a {} seat; set \
-         the plant's suspension = {} (the system file binds it: a tool that skipped that binding \
-         runs the FMU default, 1 = passive)",
+        "seatKind = {value}: the plant runs as {found}, but this controller drives a {} seat, so \
+         its outputs have no effect; set the plant's suspension = {} (the system file binds it: a \
+         tool that skipped that binding runs the FMU default, 1 = passive)",
         expected.name(),
         expected as i32
     ))

@@ -125,7 +125,7 @@ pub mod vars {
         A_Ev = Variable::real_output("Exhaust valve effective area in effect (active seat)").unit("m2").range(0.0, 1.0).depends_on(NONE).initially_depends_on(NONE);
         mdot_I = Variable::real_output("Air mass flow into the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
         mdot_E = Variable::real_output("Air mass flow out of the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
-        seatKind = Variable::real_output("The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which refuses a plant of another kind").discrete().range(1.0, 3.0).depends_on(NONE).initially_depends_on(&[suspension]);
+        seatKind = Variable::real_output("The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which warns about a plant of another kind").discrete().range(1.0, 3.0).depends_on(NONE).initially_depends_on(&[suspension]);
 
         // ---- seat kind and operator
         suspension = Variable::integer_parameter(1, "Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)").range(1.0, 3.0);
@@ -227,7 +227,8 @@ then starts on the floor as it is at the start of that step.</p>\n<p>Each commun
 split into equal RK4 steps no longer than <code>internalStep</code>. Outputs depend on the state \
 only (no direct feedthrough). <code>seatKind</code> reports the <code>suspension</code> in use: \
 connected to a controller's <code>seatKind</code>, it makes a system whose plant runs another \
-kind (a tool that skipped the system's parameter binding) fail with a message.</p>";
+kind (a tool that skipped the system's parameter binding) say so in an fmi2Warning from the \
+controller, and every result that records it shows the kind.</p>";
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SeatPlant {

@@ -215,21 +215,35 @@ fn the_active_controller_takes_its_static_pressure_at_the_first_valid_sample() {
 }
 
 #[test]
-fn a_controller_refuses_a_plant_of_another_kind() {
+fn a_controller_warns_once_about_a_plant_of_another_kind() {
     for (c, own) in [(SEMI, 2.0), (ACTIVE, 3.0)] {
-        for (kind, ok) in [(0.0, true), (own, true), (1.0, false)] {
+        for (kind, warns) in [(0.0, false), (own, false), (1.0, true)] {
             let mut inst = started(c, &[]);
             let iv = vrs(&inst, c.1);
             let kv = vrs(&inst, &["seatKind"]);
-            inst.set_real(&iv, &inputs(0)[..c.1.len()]).unwrap();
-            inst.set_real(&kv, &[kind]).unwrap();
-            let r = inst.do_step(0.0, 1e-3);
-            assert_eq!(r.is_ok(), ok, "{} with seatKind {kind}: {r:?}", c.0);
-            if let Err(e) = r {
-                let e = e.to_string();
+            for k in 0..5 {
+                inst.set_real(&iv, &inputs(k)[..c.1.len()]).unwrap();
+                inst.set_real(&kv, &[kind]).unwrap();
+                // fmi2Warning is not an error: the run goes on.
+                inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            }
+            let warnings: Vec<String> = inst
+                .messages()
+                .into_iter()
+                .filter(|m| m.status == 1)
+                .map(|m| m.message)
+                .collect();
+            assert_eq!(
+                warnings.len(),
+                warns as usize,
+                "{} with seatKind {kind}: {warnings:?}",
+                c.0
+            );
+            if warns {
+                let w = &warnings[0];
                 assert!(
-                    e.contains("runs as passive") && e.contains("suspension"),
-                    "{e}"
+                    w.contains("runs as passive") && w.contains("suspension"),
+                    "{w}"
                 );
             }
         }

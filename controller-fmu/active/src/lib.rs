@@ -29,7 +29,7 @@ pub mod vars {
         v_1 = Variable::real_input(0.0, "Seat velocity").unit("m/s");
         a_1 = Variable::real_input(0.0, "Seat acceleration").unit("m/s2");
         p_as = Variable::real_input(PN.p_0, "Air spring absolute pressure").unit("Pa");
-        seatKind = Variable::real_input(0.0, "The plant's seatKind output: 0 (not connected) is not checked; anything but 3 (active) is refused").discrete();
+        seatKind = Variable::real_input(0.0, "The plant's seatKind output: 0 (not connected) is not checked; anything but 3 (active) is warned about, once").discrete();
         u_I = Variable::real_output("Inlet valve control voltage (PD predictor, eq. 22), from the sample one period earlier").unit("V").discrete().depends_on(NONE).initially_depends_on(NONE);
         u_E = Variable::real_output("Exhaust valve control voltage (PD predictor, eq. 23), from the sample one period earlier").unit("V").discrete().depends_on(NONE).initially_depends_on(NONE);
         F_az = Variable::real_output("Desired control force on the seat, eq. 8, from the sample one period earlier").unit("N").discrete().depends_on(NONE).initially_depends_on(NONE);
@@ -83,6 +83,9 @@ pub struct ActiveController {
     clock: Clock<[f64; 5]>,
     pd_i: PdPredictor,
     pd_e: PdPredictor,
+    /// A plant of another kind was reported (warned once), and the warning not yet logged.
+    kind_warned: bool,
+    warning: Option<String>,
 }
 
 /// Samples with p_as outside (p_0, p_s) that are tolerated before the first valid one: a
@@ -109,6 +112,8 @@ impl ActiveController {
             clock: Clock::new(store.real(v::sampleTime)),
             pd_i: PdPredictor::default(),
             pd_e: PdPredictor::default(),
+            kind_warned: false,
+            warning: None,
         }
     }
 }
@@ -129,7 +134,7 @@ impl Model for ActiveController {
             negative. The areas come from the Saint-Venant - Wantzel orifice flow at p* (choked or \
             subcritical by the same test as the plant), clamped to [0, A<sub>max</sub>]; the PD \
             predictors u = (t A' + A) / k (eq. 22-23) take A' from successive samples. Connect r, \
-            r_dot, v_1, a_1, p_as (and seatKind, which makes a plant of another kind an error) \
+            r_dot, v_1, a_1, p_as (and seatKind, which makes a plant of another kind a warning, once) \
             from SeatPlant and u_I, u_E back to it.</p><p><b>Static pressure.</b> p<sub>as0</sub> \
             is the parameter p_as0 or, for p_as0 = 0, the first sample of the p_as input that \
             lies strictly between p<sub>0</sub> and p<sub>s</sub> (the plant is at ride height \
@@ -152,6 +157,10 @@ impl Model for ActiveController {
 
     fn new(store: &Store) -> Self {
         Self::read(store)
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
     }
 
     fn validate_state(&self, store: &Store) -> Result<(), String> {
@@ -198,7 +207,12 @@ impl Model for ActiveController {
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
         if self.clock.due(t) {
-            check_seat_kind(store.real(v::seatKind), Kind::Active)?;
+            if let Err(w) = check_seat_kind(store.real(v::seatKind), Kind::Active) {
+                if !self.kind_warned {
+                    self.kind_warned = true;
+                    self.warning = Some(w);
+                }
+            }
             let p_as = store.real(v::p_as);
             if self.p_as0 == 0.0 {
                 if p_as > self.pn.p_0 && p_as < self.pn.p_s {

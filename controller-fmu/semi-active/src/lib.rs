@@ -26,7 +26,7 @@ pub mod vars {
         r_dot = Variable::real_input(0.0, "Suspension deflection rate").unit("m/s");
         v_1 = Variable::real_input(0.0, "Seat velocity").unit("m/s");
         a_1 = Variable::real_input(0.0, "Seat acceleration (not used by the semi-active law)").unit("m/s2");
-        seatKind = Variable::real_input(0.0, "The plant's seatKind output: 0 (not connected) is not checked; anything but 2 (semi-active) is refused").discrete();
+        seatKind = Variable::real_input(0.0, "The plant's seatKind output: 0 (not connected) is not checked; anything but 2 (semi-active) is warned about, once").discrete();
         u_mr = Variable::real_output("MR damper control voltage (PD predictor, eq. 14), from the sample one period earlier").unit("V").discrete().depends_on(NONE).initially_depends_on(NONE);
         F_az = Variable::real_output("Desired control force on the seat, eq. 8, from the sample one period earlier").unit("N").discrete().depends_on(NONE).initially_depends_on(NONE);
         i_mr_ref = Variable::real_output("MR current the inverse model asks for, from the sample one period earlier").unit("A").discrete().depends_on(NONE).initially_depends_on(NONE);
@@ -63,6 +63,9 @@ pub struct SemiActiveController {
     /// Published (F_az, i_ref, u_mr).
     clock: Clock<(f64, f64, f64)>,
     pd: PdPredictor,
+    /// A plant of another kind was reported (warned once), and the warning not yet logged.
+    kind_warned: bool,
+    warning: Option<String>,
 }
 
 impl SemiActiveController {
@@ -76,6 +79,8 @@ impl SemiActiveController {
             },
             clock: Clock::new(store.real(v::sampleTime)),
             pd: PdPredictor::default(),
+            kind_warned: false,
+            warning: None,
         }
     }
 }
@@ -94,8 +99,8 @@ impl Model for SemiActiveController {
             12-13) and clamped to [0, i<sub>max</sub>]; where F* has the wrong sign or is below the \
             zero-current force the current is 0. The PD predictor u<sub>mr</sub> = (t<sub>mr</sub> i' \
             + i) / k<sub>mr</sub> (eq. 14) takes i' from successive samples. Connect r, r_dot, v_1 \
-            from SeatPlant and u_mr back to it (and seatKind, which makes a plant of another kind an \
-            error).</p><p><b>Timing.</b> A digital controller with one sample of computation \
+            from SeatPlant and u_mr back to it (and seatKind, which makes a plant of another kind a \
+            warning, once).</p><p><b>Timing.</b> A digital controller with one sample of computation \
             latency: at a communication point where a sample is due (every sampleTime, or every \
             point for sampleTime = 0) it samples its inputs as the master set them for the step; \
             the outputs computed from them appear one sample period later (for sampleTime = 0: \
@@ -112,6 +117,10 @@ impl Model for SemiActiveController {
 
     fn new(store: &Store) -> Self {
         Self::read(store)
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
     }
 
     fn validate_state(&self, store: &Store) -> Result<(), String> {
@@ -134,7 +143,12 @@ impl Model for SemiActiveController {
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
         if self.clock.due(t) {
-            check_seat_kind(store.real(v::seatKind), Kind::SemiActive)?;
+            if let Err(w) = check_seat_kind(store.real(v::seatKind), Kind::SemiActive) {
+                if !self.kind_warned {
+                    self.kind_warned = true;
+                    self.warning = Some(w);
+                }
+            }
             let (f_az, i_ref) = semi_active(
                 &self.mr,
                 self.delta_d,
