@@ -118,6 +118,21 @@ impl<T: Copy> Clock<T> {
     }
 }
 
+/// Watches the `seatKind` a plant reports and warns once when it is not the controller's own
+/// kind. Part of a controller's FMU state.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct KindWatch {
+    warned: bool,
+}
+
+impl KindWatch {
+    /// The warning for this sample, the first time the kind is wrong.
+    pub fn check(&mut self, value: f64, expected: crate::Kind) -> Option<String> {
+        let w = check_seat_kind(value, expected).err()?;
+        (!std::mem::replace(&mut self.warned, true)).then_some(w)
+    }
+}
+
 /// A controller's check of the `seatKind` a plant reports: 0 (not connected, or not yet
 /// transferred) passes; any other value must be the kind the controller drives (otherwise the
 /// controller warns, once).

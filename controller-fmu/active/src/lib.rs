@@ -10,7 +10,7 @@
 //! use are part of the FMU state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
-use seat_physics::control::{active, check_seat_kind, Clock, Gains, PdPredictor};
+use seat_physics::control::{active, Clock, Gains, KindWatch, PdPredictor};
 use seat_physics::{Kind, Pneumatics, SpringGeometry};
 use serde::{Deserialize, Serialize};
 
@@ -83,8 +83,8 @@ pub struct ActiveController {
     clock: Clock<[f64; 5]>,
     pd_i: PdPredictor,
     pd_e: PdPredictor,
-    /// A plant of another kind was reported (warned once), and the warning not yet logged.
-    kind_warned: bool,
+    /// The plant's reported kind, and a warning about it not yet logged.
+    kind: KindWatch,
     warning: Option<String>,
 }
 
@@ -112,7 +112,7 @@ impl ActiveController {
             clock: Clock::new(store.real(v::sampleTime)),
             pd_i: PdPredictor::default(),
             pd_e: PdPredictor::default(),
-            kind_warned: false,
+            kind: KindWatch::default(),
             warning: None,
         }
     }
@@ -207,11 +207,8 @@ impl Model for ActiveController {
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
         if self.clock.due(t) {
-            if let Err(w) = check_seat_kind(store.real(v::seatKind), Kind::Active) {
-                if !self.kind_warned {
-                    self.kind_warned = true;
-                    self.warning = Some(w);
-                }
+            if let Some(w) = self.kind.check(store.real(v::seatKind), Kind::Active) {
+                self.warning = Some(w);
             }
             let p_as = store.real(v::p_as);
             if self.p_as0 == 0.0 {

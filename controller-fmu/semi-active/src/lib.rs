@@ -8,7 +8,7 @@
 //! The predictor's previous sample is part of the FMU state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
-use seat_physics::control::{check_seat_kind, semi_active, Clock, Gains, PdPredictor};
+use seat_physics::control::{semi_active, Clock, Gains, KindWatch, PdPredictor};
 use seat_physics::{Kind, MrDamper};
 use serde::{Deserialize, Serialize};
 
@@ -63,8 +63,8 @@ pub struct SemiActiveController {
     /// Published (F_az, i_ref, u_mr).
     clock: Clock<(f64, f64, f64)>,
     pd: PdPredictor,
-    /// A plant of another kind was reported (warned once), and the warning not yet logged.
-    kind_warned: bool,
+    /// The plant's reported kind, and a warning about it not yet logged.
+    kind: KindWatch,
     warning: Option<String>,
 }
 
@@ -79,7 +79,7 @@ impl SemiActiveController {
             },
             clock: Clock::new(store.real(v::sampleTime)),
             pd: PdPredictor::default(),
-            kind_warned: false,
+            kind: KindWatch::default(),
             warning: None,
         }
     }
@@ -143,11 +143,8 @@ impl Model for SemiActiveController {
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
         if self.clock.due(t) {
-            if let Err(w) = check_seat_kind(store.real(v::seatKind), Kind::SemiActive) {
-                if !self.kind_warned {
-                    self.kind_warned = true;
-                    self.warning = Some(w);
-                }
+            if let Some(w) = self.kind.check(store.real(v::seatKind), Kind::SemiActive) {
+                self.warning = Some(w);
             }
             let (f_az, i_ref) = semi_active(
                 &self.mr,
