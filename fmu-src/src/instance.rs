@@ -302,7 +302,7 @@ impl<M: Model> Instance<M> {
             self.model
                 .initialize(&mut self.store, self.start_time)
                 .or_else(|e| failed(format!("initialization failed: {e}")))?;
-            self.check_outputs("initialization")?;
+            self.check_outputs(|| "initialization".into())?;
             self.init_pending = false;
         }
         Ok(())
@@ -328,18 +328,18 @@ impl<M: Model> Instance<M> {
 
     /// Every Real output finite and within its declared range, or an error naming it: the host
     /// never gets an absurd value with fmi2OK.
-    fn check_outputs(&self, when: &str) -> CallResult {
+    /// `when` describes the call; it is formatted only for a failure, off the step path.
+    fn check_outputs(&self, when: impl Fn() -> String) -> CallResult {
         for v in M::variables() {
             if v.causality != Causality::Output || v.ty != VarType::Real {
                 continue;
             }
             let x = self.store.real(v.vr);
-            let beyond =
-                !x.is_finite() || v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m);
-            if beyond {
+            if !within(v, x) {
                 return failed(format!(
-                    "{when}: output {} = {x} {} is outside its physical range [{}, {}]; likely \
+                    "{}: output {} = {x} {} is outside its physical range [{}, {}]; likely \
                      cause: {}",
+                    when(),
                     v.name,
                     v.unit.unwrap_or(""),
                     v.min.map_or("-inf".into(), |m| m.to_string()),
@@ -551,7 +551,7 @@ impl<M: Model> Instance<M> {
         self.model
             .do_step(&mut self.store, t, h)
             .or_else(|e| failed(format!("fmi2DoStep from t = {t} s over {h} s failed: {e}")))?;
-        self.check_outputs(&format!("fmi2DoStep to t = {}", t + h))?;
+        self.check_outputs(|| format!("fmi2DoStep to t = {}", t + h))?;
         self.outputs_stale = true;
         for v in M::variables() {
             if v.causality == Causality::Input && v.ty == VarType::Real {

@@ -96,6 +96,15 @@ pub fn run_plant_sine(fmu: &std::sync::Arc<Fmu>, exp: Experiment, floor: SineFlo
         .unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// The messages an instance logged with fmi2Warning.
+pub fn warnings(inst: &Instance) -> Vec<String> {
+    inst.messages()
+        .into_iter()
+        .filter(|m| m.status == 1)
+        .map(|m| m.message)
+        .collect()
+}
+
 pub fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
 }

@@ -227,12 +227,7 @@ fn a_controller_warns_once_about_a_plant_of_another_kind() {
                 // fmi2Warning is not an error: the run goes on.
                 inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
             }
-            let warnings: Vec<String> = inst
-                .messages()
-                .into_iter()
-                .filter(|m| m.status == 1)
-                .map(|m| m.message)
-                .collect();
+            let warnings = integration_tests::warnings(&inst);
             assert_eq!(
                 warnings.len(),
                 warns as usize,

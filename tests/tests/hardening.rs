@@ -173,12 +173,7 @@ fn a_floor_velocity_without_its_displacement_is_named_in_a_warning() {
         inst.set_real(&[v_s], &[0.01]).unwrap();
         inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
     }
-    let warnings: Vec<String> = inst
-        .messages()
-        .into_iter()
-        .filter(|m| m.status == 1)
-        .map(|m| m.message)
-        .collect();
+    let warnings = integration_tests::warnings(&inst);
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     assert!(
         warnings[0].contains("q_s is probably not connected"),
@@ -192,5 +187,5 @@ fn a_floor_velocity_without_its_displacement_is_named_in_a_warning() {
         inst.set_real(&[q_s, v_s], &[0.01 * t, 0.01]).unwrap();
         inst.do_step(t, 1e-3).unwrap();
     }
-    assert!(inst.messages().iter().all(|m| m.status != 1));
+    assert!(integration_tests::warnings(&inst).is_empty());
 }
