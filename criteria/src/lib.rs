@@ -44,26 +44,40 @@ pub fn w_k(f: f64) -> Complex<f64> {
 /// The W_k-weighted time signal, by weighting the spectrum of the whole record (sampled at
 /// `fs`, treated as periodic: use records much longer than the 2.5 s of the 0.4 Hz high-pass).
 pub fn weighted(x: &[f64], fs: f64) -> Vec<f64> {
+    weighted_pair(x, &[], fs).0
+}
+
+/// Two records of one length weighted at once: `x + i y` through one forward and one inverse
+/// FFT. W_k is Hermitian (W(-f) = conj W(f)), so the weighted records stay real and come back
+/// as the real and imaginary parts. An empty `y` counts as zeros.
+pub fn weighted_pair(x: &[f64], y: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
     let n = x.len();
+    assert!(y.is_empty() || y.len() == n, "records of different lengths");
     if n == 0 {
-        return Vec::new();
+        return (Vec::new(), Vec::new());
     }
     let mut planner = FftPlanner::new();
-    let mut buf: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v, 0.0)).collect();
+    let mut buf: Vec<Complex<f64>> = (0..n)
+        .map(|k| Complex::new(x[k], y.get(k).copied().unwrap_or(0.0)))
+        .collect();
     planner.plan_fft_forward(n).process(&mut buf);
-    for (k, b) in buf.iter_mut().enumerate() {
-        // Bin k is +k fs/n for k <= n/2, negative frequencies above: conjugate weighting.
-        let f = if k <= n / 2 {
-            k as f64
-        } else {
-            k as f64 - n as f64
-        } * fs
-            / n as f64;
-        let w = w_k(f.abs());
-        *b *= if f < 0.0 { w.conj() } else { w };
+    for k in 0..=n / 2 {
+        // Bin k is +k fs/n; bin n - k its negative frequency, weighted by the conjugate.
+        let w = w_k(k as f64 * fs / n as f64);
+        buf[k] *= w;
+        if k != 0 && n - k != k {
+            buf[n - k] *= w.conj();
+        }
     }
     planner.plan_fft_inverse(n).process(&mut buf);
-    buf.iter().map(|c| c.re / n as f64).collect()
+    let scale = 1.0 / n as f64;
+    let re = buf.iter().map(|c| c.re * scale).collect();
+    let im = if y.is_empty() {
+        Vec::new()
+    } else {
+        buf.iter().map(|c| c.im * scale).collect()
+    };
+    (re, im)
 }
 
 /// Frequency-weighted rms a_w of an acceleration record.
@@ -73,12 +87,18 @@ pub fn weighted_rms(x: &[f64], fs: f64) -> f64 {
 
 /// SEAT = a_w,seat / a_w,floor (ISO 7096, W_k weighting).
 pub fn seat_value(seat_acceleration: &[f64], floor_acceleration: &[f64], fs: f64) -> f64 {
-    weighted_rms(seat_acceleration, fs) / weighted_rms(floor_acceleration, fs)
+    let (seat, floor) = weighted_pair(seat_acceleration, floor_acceleration, fs);
+    rms(&seat) / rms(&floor)
 }
 
 /// VDV = (integral of a_w^4 dt)^(1/4) [m/s^1.75].
 pub fn vdv(x: &[f64], fs: f64) -> f64 {
-    (weighted(x, fs).iter().map(|a| a.powi(4)).sum::<f64>() / fs).powf(0.25)
+    dose(&weighted(x, fs), fs)
+}
+
+/// The VDV of a record already W_k-weighted.
+pub fn dose(weighted: &[f64], fs: f64) -> f64 {
+    (weighted.iter().map(|a| a.powi(4)).sum::<f64>() / fs).powf(0.25)
 }
 
 /// Transmissibility |H1(f)| = |P_xy / P_xx| from input `x` to output `y`, Welch segments of `n`.

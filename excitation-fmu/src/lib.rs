@@ -98,16 +98,18 @@ impl TryFrom<Saved> for SeatExcitation {
 }
 
 impl SeatExcitation {
-    fn sample(&mut self, t: f64) -> Result<FloorSample, ModelError> {
+    /// The floor at `t`, with the jerk only if asked for (a step does not need it).
+    fn sample(&mut self, t: f64, jerk: bool) -> Result<FloorSample, ModelError> {
         let g = self
             .generator
             .as_mut()
             .ok_or("the excitation was not initialized")?;
-        Ok(g.sample(t)?.faded_in(t - self.start, self.fade_in))
+        let s = if jerk { g.sample(t)? } else { g.motion(t)? };
+        Ok(s.faded_in(t - self.start, self.fade_in))
     }
 
     fn write(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
-        let s = self.sample(t)?;
+        let s = self.sample(t, false)?;
         store.set_real(v::q_s, s.q);
         store.set_real(v::v_s, s.v);
         store.set_real(v::a_s, s.a);
@@ -204,7 +206,7 @@ impl Model for SeatExcitation {
         match vr {
             v::q_s => Ok(store.real(v::v_s)),
             v::v_s => Ok(store.real(v::a_s)),
-            _ => Ok(self.sample(self.t)?.j),
+            _ => Ok(self.sample(self.t, true)?.j),
         }
     }
 }

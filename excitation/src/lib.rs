@@ -314,6 +314,55 @@ impl Propagator {
     }
 }
 
+/// The floor's displacement, velocity, acceleration and jerk at an offset tau after a sample,
+/// as linear functionals of the sample's state and inputs:
+/// `y = rows x_k + g0 u_k + g1 u_k+1` for y = (q, v, a - d u, a' - (c.b) u - d u'), so that an
+/// instant between samples costs four dot products rather than a matrix product.
+#[derive(Debug, Clone)]
+struct Readout {
+    rows: DMatrix<f64>,
+    g0: DVector<f64>,
+    g1: DVector<f64>,
+}
+
+impl Readout {
+    /// At the sample itself (`p` None), or through the propagator `p` of an offset.
+    fn new(sys: &StateSpace, i_q: usize, p: Option<&Propagator>) -> Readout {
+        let n = sys.a.nrows();
+        let mut f = DMatrix::zeros(4, n);
+        f[(0, i_q)] = 1.0;
+        f[(1, i_q + 1)] = 1.0;
+        f.row_mut(2).copy_from(&sys.c.transpose());
+        f.row_mut(3).copy_from(&(sys.c.transpose() * &sys.a));
+        match p {
+            None => Readout {
+                rows: f,
+                g0: DVector::zeros(4),
+                g1: DVector::zeros(4),
+            },
+            Some(p) => Readout {
+                rows: &f * &p.phi,
+                g0: &f * &p.g0,
+                g1: &f * &p.g1,
+            },
+        }
+    }
+
+    /// The first `m` functionals at state `x` and inputs `u_k`, `u_next`.
+    #[inline]
+    fn apply(&self, x: &DVector<f64>, u_k: f64, u_next: f64, m: usize) -> [f64; 4] {
+        let mut y = [0.0; 4];
+        for (i, yi) in y.iter_mut().enumerate().take(m) {
+            let mut acc = self.g0[i] * u_k + self.g1[i] * u_next;
+            for j in 0..x.len() {
+                acc += self.rows[(i, j)] * x[j];
+            }
+            *yi = acc;
+        }
+        y
+    }
+}
+
 /// Floor motion at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FloorSample {
@@ -383,15 +432,15 @@ pub struct Generator {
     u_max: f64,
     sys: StateSpace,
     step: Propagator,
-    /// Propagators for offsets between samples, most recent first.
-    cache: Vec<(i64, Propagator)>,
+    /// Readouts at the sample and, most recent first, at offsets between samples.
+    at_sample: Readout,
+    cache: Vec<(i64, Readout)>,
     rng: ChaCha8Rng,
     k: i64,
     x: DVector<f64>,
     u_k: f64,
     u_next: f64,
     scratch: DVector<f64>,
-    dx: DVector<f64>,
     /// Index in the state of the last stage's y (displacement); y' follows it.
     i_q: usize,
 }
@@ -400,6 +449,21 @@ const PERIOD: f64 = 1.0 / SAMPLE_RATE;
 const CACHE: usize = 16;
 /// Offsets between samples are rounded to this [s], so that an instant has one value.
 const TAU_QUANTUM: f64 = 1e-9;
+
+/// `out = m x` by plain loops: for these few states a general gemv's setup costs more than the
+/// product (measured: the generator's sample took 2.4x as long with `gemv`).
+#[inline]
+fn mul_to(m: &DMatrix<f64>, x: &DVector<f64>, out: &mut DVector<f64>) {
+    let n = x.len();
+    out.fill(0.0);
+    for j in 0..n {
+        let xj = x[j];
+        let col = m.column(j);
+        for i in 0..n {
+            out[i] += col[i] * xj;
+        }
+    }
+}
 
 fn rng_for(seed: u64) -> ChaCha8Rng {
     let mut key = [0u8; 32];
@@ -422,6 +486,7 @@ impl Generator {
             return Err(format!("gain {gain} must be finite and not negative"));
         }
         let sys = spec.state_space();
+        let at_sample = Readout::new(&sys, sys.a.nrows() - 2, None);
         let n = sys.a.nrows();
         let step = Propagator::new(&sys, PERIOD, PERIOD);
         let mut rng = rng_for(seed);
@@ -436,6 +501,7 @@ impl Generator {
             u_max,
             sys,
             step,
+            at_sample,
             cache: Vec::with_capacity(CACHE),
             rng,
             k: -(WARM_UP * SAMPLE_RATE) as i64,
@@ -443,7 +509,6 @@ impl Generator {
             u_k,
             u_next,
             scratch: DVector::zeros(n),
-            dx: DVector::zeros(n),
             i_q: n - 2,
         };
         g.advance_to(0);
@@ -457,7 +522,7 @@ impl Generator {
     /// Moves the state to sample `k` (forward only).
     fn advance_to(&mut self, k: i64) {
         while self.k < k {
-            self.scratch.gemv(1.0, &self.step.phi, &self.x, 0.0);
+            mul_to(&self.step.phi, &self.x, &mut self.scratch);
             self.scratch.axpy(self.u_k, &self.step.g0, 1.0);
             self.scratch.axpy(self.u_next, &self.step.g1, 1.0);
             std::mem::swap(&mut self.x, &mut self.scratch);
@@ -477,6 +542,15 @@ impl Generator {
     /// The floor motion at time `t` [s] (t >= 0). Asking for an earlier time than the last
     /// rebuilds the generator from its seed, so any order of times gives the same values.
     pub fn sample(&mut self, t: f64) -> Result<FloorSample, String> {
+        self.sample_at(t, true)
+    }
+
+    /// [`Generator::sample`] without the jerk (`j` is 0): what a step needs, at half the cost.
+    pub fn motion(&mut self, t: f64) -> Result<FloorSample, String> {
+        self.sample_at(t, false)
+    }
+
+    fn sample_at(&mut self, t: f64, jerk: bool) -> Result<FloorSample, String> {
         if !(t.is_finite() && t >= 0.0) {
             return Err(format!("time {t} must be finite and not negative"));
         }
@@ -485,8 +559,8 @@ impl Generator {
             *self = Generator::new(self.class_number, self.seed, self.gain)?;
         }
         self.advance_to(k);
-        let (x, u) = if quanta == 0 {
-            (&self.x, self.u_k)
+        let (readout, s) = if quanta == 0 {
+            (&self.at_sample, 0.0)
         } else {
             let pos = match self.cache.iter().position(|(q, _)| *q == quanta) {
                 Some(i) => i,
@@ -495,27 +569,29 @@ impl Generator {
                         self.cache.pop();
                     }
                     let tau = quanta as f64 * TAU_QUANTUM;
-                    self.cache
-                        .insert(0, (quanta, Propagator::new(&self.sys, tau, PERIOD)));
+                    let p = Propagator::new(&self.sys, tau, PERIOD);
+                    let r = Readout::new(&self.sys, self.i_q, Some(&p));
+                    self.cache.insert(0, (quanta, r));
                     0
                 }
             };
-            let p = &self.cache[pos].1;
-            self.scratch.gemv(1.0, &p.phi, &self.x, 0.0);
-            self.scratch.axpy(self.u_k, &p.g0, 1.0);
-            self.scratch.axpy(self.u_next, &p.g1, 1.0);
-            let s = quanta as f64 * TAU_QUANTUM / PERIOD;
-            (&self.scratch, self.u_k + s * (self.u_next - self.u_k))
+            (&self.cache[pos].1, quanta as f64 * TAU_QUANTUM / PERIOD)
         };
-        // a' = C (A x + B u) + D u', with u' constant over the sample interval.
-        self.dx.gemv(1.0, &self.sys.a, x, 0.0);
-        self.dx.axpy(u, &self.sys.b, 1.0);
-        let du = (self.u_next - self.u_k) * SAMPLE_RATE;
+        let u = self.u_k + s * (self.u_next - self.u_k);
+        let [q, v, ca, cax] =
+            readout.apply(&self.x, self.u_k, self.u_next, if jerk { 4 } else { 3 });
+        let j = if jerk {
+            // a' = C (A x + B u) + D u', with u' constant over the sample interval.
+            let du = (self.u_next - self.u_k) * SAMPLE_RATE;
+            self.gain * (cax + self.sys.c.dot(&self.sys.b) * u + self.sys.d * du)
+        } else {
+            0.0
+        };
         Ok(FloorSample {
-            q: self.gain * x[self.i_q],
-            v: self.gain * x[self.i_q + 1],
-            a: self.gain * (self.sys.c.dot(x) + self.sys.d * u),
-            j: self.gain * (self.sys.c.dot(&self.dx) + self.sys.d * du),
+            q: self.gain * q,
+            v: self.gain * v,
+            a: self.gain * (ca + self.sys.d * u),
+            j,
         })
     }
 

@@ -133,14 +133,17 @@ fn call<M: Model>(
             panic_message(&*p)
         ))),
     };
+    let failure = match result {
+        Ok(status) => return status,
+        Err(f) => f,
+    };
     // Logging itself must not unwind into the host either.
-    let finish = guarded(|| match result {
-        Ok(status) => status,
-        Err(Fail::Refused(m)) => {
+    let finish = guarded(|| match failure {
+        Fail::Refused(m) => {
             inst.log_error(&m);
             fmi2Error
         }
-        Err(Fail::Failed(m)) => {
+        Fail::Failed(m) => {
             inst.log_error(&m);
             inst.latch_error();
             fmi2Error

@@ -115,6 +115,34 @@ fn failed<T>(msg: impl Into<String>) -> CallResult<T> {
     Err(Fail::Failed(msg.into()))
 }
 
+/// What get and set check of a variable, found once per instance from the variable table so
+/// that a call does not interpret the table for every value.
+#[derive(Debug, Clone, Copy)]
+struct Meta {
+    ty: VarType,
+    before_init: bool,
+    in_step: bool,
+    input: bool,
+    output: bool,
+    /// The declared range (infinite where none is declared).
+    lo: f64,
+    hi: f64,
+}
+
+impl Meta {
+    fn of(v: &Variable) -> Meta {
+        Meta {
+            ty: v.ty,
+            before_init: v.settable_before_init(),
+            in_step: v.settable_in_step(),
+            input: v.causality == Causality::Input,
+            output: v.causality == Causality::Output,
+            lo: v.min.unwrap_or(f64::NEG_INFINITY),
+            hi: v.max.unwrap_or(f64::INFINITY),
+        }
+    }
+}
+
 /// Relative tolerance on the communication point a master passes to fmi2DoStep.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -154,6 +182,15 @@ pub struct Instance<M: Model> {
     model: M,
     /// Keeps the strings fmi2GetString returned alive until the next call.
     pub(crate) string_out: Vec<CString>,
+    /// The Real outputs (checked after every step) and Real inputs (whose derivatives a step
+    /// consumes), found once so that a step does not walk the whole variable table.
+    real_outputs: Vec<usize>,
+    real_inputs: Vec<Vr>,
+    /// Some input derivative was set since the last step.
+    derivatives_set: bool,
+    meta: Vec<Meta>,
+    /// Some output depends directly on an input: only then can a calculation change outputs.
+    feedthrough: bool,
 }
 
 pub(crate) const INSTANCE_MAGIC: u64 = 0x5345_4154_5349_4d31;
@@ -177,6 +214,21 @@ impl<M: Model> Instance<M> {
             store,
             model,
             string_out: Vec::new(),
+            real_outputs: M::variables()
+                .iter()
+                .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+                .map(|v| v.vr.index())
+                .collect(),
+            real_inputs: M::variables()
+                .iter()
+                .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                .map(|v| v.vr)
+                .collect(),
+            derivatives_set: false,
+            meta: M::variables().iter().map(Meta::of).collect(),
+            feedthrough: M::variables().iter().any(|v| {
+                v.causality == Causality::Output && v.dependencies.is_none_or(|d| !d.is_empty())
+            }),
         }
     }
 
@@ -321,6 +373,9 @@ impl<M: Model> Instance<M> {
             self.model
                 .calculate(&mut self.store, t)
                 .or_else(|e| failed(format!("{function} at t = {t}: {e}")))?;
+            if self.feedthrough {
+                self.check_outputs(|| format!("{function} at t = {t}"))?;
+            }
             self.outputs_stale = false;
         }
         Ok(())
@@ -330,23 +385,22 @@ impl<M: Model> Instance<M> {
     /// never gets an absurd value with fmi2OK.
     /// `when` describes the call; it is formatted only for a failure, off the step path.
     fn check_outputs(&self, when: impl Fn() -> String) -> CallResult {
-        for v in M::variables() {
-            if v.causality != Causality::Output || v.ty != VarType::Real {
+        for &i in &self.real_outputs {
+            let x = self.store.real(Vr(i as u32));
+            if in_range(x, self.meta[i].lo, self.meta[i].hi) {
                 continue;
             }
-            let x = self.store.real(v.vr);
-            if !within(v, x) {
-                return failed(format!(
-                    "{}: output {} = {x} {} is outside its physical range [{}, {}]; likely \
+            let v = &M::variables()[i];
+            return failed(format!(
+                "{}: output {} = {x} {} is outside its physical range [{}, {}]; likely \
                      cause: {}",
-                    when(),
-                    v.name,
-                    v.unit.unwrap_or(""),
-                    v.min.map_or("-inf".into(), |m| m.to_string()),
-                    v.max.map_or("inf".into(), |m| m.to_string()),
-                    M::LIMIT_HINT
-                ));
-            }
+                when(),
+                v.name,
+                v.unit.unwrap_or(""),
+                v.min.map_or("-inf".into(), |m| m.to_string()),
+                v.max.map_or("inf".into(), |m| m.to_string()),
+                M::LIMIT_HINT
+            ));
         }
         Ok(())
     }
@@ -366,6 +420,7 @@ impl<M: Model> Instance<M> {
         self.stop_time = None;
         self.init_pending = true;
         self.outputs_stale = false;
+        self.derivatives_set = false;
         Ok(())
     }
 
@@ -403,16 +458,22 @@ impl<M: Model> Instance<M> {
             self.calculate_if_stale(function)?;
         }
         for &vr in vrs {
-            let v = self.variable(function, vr, ty)?;
-            // After a failed step (in the Error state) the outputs may be what made it fail:
-            // never hand those out with fmi2OK.
-            if let Value::Real(x) = *self.store.value(v.vr) {
-                if v.causality == Causality::Output && !within(v, x) {
-                    return failed(format!(
-                        "{function}: output {} = {x} is outside its physical range (the \
-                         result of the failed step before)",
-                        v.name
-                    ));
+            let m = match self.meta.get(vr as usize) {
+                Some(m) if m.ty == ty => m,
+                _ => return self.variable(function, vr, ty).map(|_| ()),
+            };
+            // Outputs were range-checked when computed (initialization, step, calculation),
+            // except after a failed step (in the Error state), where they may be what made it
+            // fail: never hand those out with fmi2OK.
+            if self.state == Error && m.output {
+                if let Value::Real(x) = *self.store.value(Vr(vr)) {
+                    if !in_range(x, m.lo, m.hi) {
+                        return failed(format!(
+                            "{function}: output {} = {x} is outside its physical range (the \
+                             result of the failed step before)",
+                            M::variables()[vr as usize].name
+                        ));
+                    }
                 }
             }
         }
@@ -431,12 +492,27 @@ impl<M: Model> Instance<M> {
         value: impl Fn(usize) -> Value,
     ) -> CallResult {
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = self.variable(function, vr, ty)?;
+            let m = match self.meta.get(vr as usize) {
+                Some(m) if m.ty == ty => *m,
+                _ => return self.variable(function, vr, ty).map(|_| ()),
+            };
             let settable = match self.state {
-                Instantiated | InitializationMode => v.settable_before_init(),
-                StepComplete => v.settable_in_step(),
+                Instantiated | InitializationMode => m.before_init,
+                StepComplete => m.in_step,
                 _ => false,
             };
+            let x = value(i);
+            let fine = settable
+                && match x {
+                    Value::Real(x) => in_range(x, m.lo, m.hi),
+                    Value::Integer(k) => in_range(k as f64, m.lo, m.hi),
+                    _ => true,
+                };
+            if fine {
+                continue;
+            }
+            // The message, off the common path.
+            let v = &M::variables()[vr as usize];
             if !settable {
                 return failed(format!(
                     "{function}: {} ({} {}) cannot be set in state {:?}",
@@ -446,14 +522,15 @@ impl<M: Model> Instance<M> {
                     self.state
                 ));
             }
-            check_value(function, v, &value(i))?;
+            check_value(function, v, &x)?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = &M::variables()[vr as usize];
-            self.store.set_value(v.vr, value(i));
-            if v.causality == Causality::Input {
-                self.store.clear_input_derivatives(v.vr);
+            self.store.set_value(Vr(vr), value(i));
+            if self.meta[vr as usize].input {
+                self.store.clear_input_derivatives(Vr(vr));
             }
+        }
+        if !vrs.is_empty() {
             if self.state == InitializationMode || self.state == Instantiated {
                 self.init_pending = true;
             } else {
@@ -491,6 +568,7 @@ impl<M: Model> Instance<M> {
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             self.store.set_input_derivative(Vr(vr), order as usize, x);
         }
+        self.derivatives_set |= !vrs.is_empty();
         Ok(())
     }
 
@@ -553,10 +631,11 @@ impl<M: Model> Instance<M> {
             .or_else(|e| failed(format!("fmi2DoStep from t = {t} s over {h} s failed: {e}")))?;
         self.check_outputs(|| format!("fmi2DoStep to t = {}", t + h))?;
         self.outputs_stale = true;
-        for v in M::variables() {
-            if v.causality == Causality::Input && v.ty == VarType::Real {
-                self.store.clear_input_derivatives(v.vr);
+        if self.derivatives_set {
+            for &vr in &self.real_inputs {
+                self.store.clear_input_derivatives(vr);
             }
+            self.derivatives_set = false;
         }
         self.time = t + h;
         match self.model.take_warning() {
@@ -595,6 +674,8 @@ impl<M: Model> Instance<M> {
         self.init_pending = s.init_pending;
         self.outputs_stale = s.outputs_stale;
         self.store.clone_from(&s.store);
+        // The restored store may hold derivatives set before the state was taken.
+        self.derivatives_set = true;
         self.model.clone_from(&s.model);
         Ok(())
     }
@@ -685,9 +766,10 @@ fn fnv1a(seed: u64, bytes: &[u8]) -> u64 {
     h
 }
 
-/// Finite and within the variable's declared range.
-fn within(v: &Variable, x: f64) -> bool {
-    x.is_finite() && !v.min.is_some_and(|m| x < m) && !v.max.is_some_and(|m| x > m)
+/// Finite and in [lo, hi].
+#[inline]
+fn in_range(x: f64, lo: f64, hi: f64) -> bool {
+    x.is_finite() && x >= lo && x <= hi
 }
 
 /// Rejects non-finite Reals and values outside `[min, max]`, naming the variable.

@@ -445,14 +445,17 @@ impl Store {
         Ok(())
     }
 
+    #[inline]
     pub fn value(&self, vr: Vr) -> &Value {
         &self.values[vr.index()]
     }
 
+    #[inline]
     pub fn set_value(&mut self, vr: Vr, value: Value) {
         self.values[vr.index()] = value;
     }
 
+    #[inline]
     pub fn real(&self, vr: Vr) -> f64 {
         match self.values[vr.index()] {
             Value::Real(x) => x,
@@ -460,6 +463,7 @@ impl Store {
         }
     }
 
+    #[inline]
     pub fn set_real(&mut self, vr: Vr, x: f64) {
         self.values[vr.index()] = Value::Real(x);
     }
@@ -474,6 +478,7 @@ impl Store {
         self.real(v.vr)
     }
 
+    #[inline]
     pub fn integer(&self, vr: Vr) -> i32 {
         match self.values[vr.index()] {
             Value::Integer(x) => x,
@@ -495,15 +500,18 @@ impl Store {
         }
     }
 
+    #[inline]
     pub fn input_derivatives(&self, vr: Vr) -> [f64; 2] {
         self.input_derivatives[vr.index()]
     }
 
+    #[inline]
     pub fn set_input_derivative(&mut self, vr: Vr, order: usize, x: f64) {
         self.input_derivatives[vr.index()][order - 1] = x;
         self.derivatives_set[vr.index()] = true;
     }
 
+    #[inline]
     pub fn clear_input_derivatives(&mut self, vr: Vr) {
         self.input_derivatives[vr.index()] = [0.0; 2];
         self.derivatives_set[vr.index()] = false;
@@ -511,20 +519,8 @@ impl Store {
 
     /// Did the master set a derivative of this input for the coming step? (A derivative that
     /// is set to zero counts: it says the input is constant.)
+    #[inline]
     pub fn has_input_derivatives(&self, vr: Vr) -> bool {
         self.derivatives_set[vr.index()]
-    }
-
-    /// The input's Taylor polynomial from the last communication point, `tau` seconds on:
-    /// the held value where no derivatives were set.
-    pub fn input_at(&self, vr: Vr, tau: f64) -> f64 {
-        let [d1, d2] = self.input_derivatives[vr.index()];
-        self.real(vr) + tau * (d1 + 0.5 * tau * d2)
-    }
-
-    /// Its first time derivative at `tau` (zero where no derivatives were set).
-    pub fn input_rate_at(&self, vr: Vr, tau: f64) -> f64 {
-        let [d1, d2] = self.input_derivatives[vr.index()];
-        d1 + tau * d2
     }
 }

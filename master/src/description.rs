@@ -45,6 +45,9 @@ pub struct ModelDescription {
     pub max_output_derivative_order: u32,
     pub variables: Vec<ScalarVariable>,
     pub default_experiment: Option<DefaultExperiment>,
+    /// ModelStructure/Outputs: each output's value reference and the value references it
+    /// depends on directly (`None`: no `dependencies` attribute, so possibly on every input).
+    pub output_dependencies: Vec<(u32, Option<Vec<u32>>)>,
 }
 
 impl ModelDescription {
@@ -95,6 +98,41 @@ impl ModelDescription {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
+        let by_index = |i: usize| -> Result<u32, Error> {
+            variables
+                .get(i.wrapping_sub(1))
+                .map(|v| v.value_reference)
+                .ok_or_else(|| {
+                    Error::Description(format!(
+                        "ModelStructure refers to variable index {i}, which does not exist"
+                    ))
+                })
+        };
+        let mut output_dependencies = Vec::new();
+        for u in raw
+            .model_structure
+            .and_then(|m| m.outputs)
+            .map(|o| o.unknowns)
+            .unwrap_or_default()
+        {
+            let deps = match &u.dependencies {
+                None => None,
+                Some(list) => Some(
+                    list.split_whitespace()
+                        .map(|d| {
+                            d.parse::<usize>()
+                                .map_err(|_| {
+                                    Error::Description(format!(
+                                        "ModelStructure: dependency {d:?} is not an index"
+                                    ))
+                                })
+                                .and_then(by_index)
+                        })
+                        .collect::<Result<Vec<_>, _>>()?,
+                ),
+            };
+            output_dependencies.push((by_index(u.index)?, deps));
+        }
         Ok(ModelDescription {
             fmi_version: raw.fmi_version,
             model_name: raw.model_name,
@@ -110,6 +148,7 @@ impl ModelDescription {
                 stop_time: d.stop_time,
                 step_size: d.step_size,
             }),
+            output_dependencies,
         })
     }
 
@@ -125,6 +164,15 @@ impl ModelDescription {
 
     pub fn outputs(&self) -> impl Iterator<Item = &ScalarVariable> {
         self.variables.iter().filter(|v| v.causality == "output")
+    }
+
+    /// Whether output `vr` may depend directly on the input `input` (true where the model
+    /// description does not say otherwise).
+    pub fn depends_directly(&self, vr: u32, input: u32) -> bool {
+        match self.output_dependencies.iter().find(|(o, _)| *o == vr) {
+            Some((_, Some(deps))) => deps.contains(&input),
+            _ => true,
+        }
     }
 }
 
@@ -142,6 +190,28 @@ struct RawMd {
     default_experiment: Option<RawDefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     model_variables: Option<RawVariables>,
+    #[serde(rename = "ModelStructure")]
+    model_structure: Option<RawStructure>,
+}
+
+#[derive(Deserialize)]
+struct RawStructure {
+    #[serde(rename = "Outputs")]
+    outputs: Option<RawUnknowns>,
+}
+
+#[derive(Deserialize)]
+struct RawUnknowns {
+    #[serde(rename = "Unknown", default)]
+    unknowns: Vec<RawUnknown>,
+}
+
+#[derive(Deserialize)]
+struct RawUnknown {
+    #[serde(rename = "@index")]
+    index: usize,
+    #[serde(rename = "@dependencies")]
+    dependencies: Option<String>,
 }
 
 #[derive(Deserialize)]

@@ -12,7 +12,7 @@ pub mod system;
 pub use description::{ModelDescription, ScalarVariable, VarType};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, Value};
 pub use sim::{Experiment, Recording};
-pub use ssp::{SspExperiment, SspSystem};
+pub use ssp::{SspArchive, SspExperiment, SspSystem};
 pub use system::{Coupling, Stepping, System};
 
 use std::path::Path;

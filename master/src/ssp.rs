@@ -10,6 +10,7 @@
 //! the element named, rather than run differently from what it says.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use serde::Deserialize;
 
@@ -23,12 +24,23 @@ pub struct SspExperiment {
     pub stop_time: Option<f64>,
 }
 
-/// A system read from an SSP archive, with its unpacked directory (which must outlive it).
+/// A system read from an SSP archive: its instances, connections and parameters.
 pub struct SspSystem {
     pub name: String,
     pub system: System,
     pub experiment: SspExperiment,
-    _dir: tempfile::TempDir,
+}
+
+/// An SSP archive read once: its FMUs unpacked and loaded, its bindings and connections
+/// resolved. [`SspArchive::instantiate`] makes a fresh [`SspSystem`] from it without unpacking
+/// again (a study runs the same system many times).
+pub struct SspArchive {
+    pub name: String,
+    pub experiment: SspExperiment,
+    components: Vec<(String, Arc<Fmu>)>,
+    /// Component bindings first, then the system's, which take precedence.
+    parameters: Vec<(String, String, Value)>,
+    connections: Vec<(String, String)>,
 }
 
 #[derive(Deserialize)]
@@ -250,6 +262,32 @@ fn binding_parameters(
 impl SspSystem {
     /// Reads `path` (a `.ssp` archive) and instantiates every component.
     pub fn open(path: impl AsRef<Path>) -> Result<SspSystem, Error> {
+        SspArchive::open(path)?.instantiate()
+    }
+}
+
+impl SspArchive {
+    /// A new system of fresh instances, parameters and connections.
+    pub fn instantiate(&self) -> Result<SspSystem, Error> {
+        let mut system = System::new();
+        for (name, fmu) in &self.components {
+            system.add(name, Instance::new(fmu, name, false)?)?;
+        }
+        for (c, v, x) in &self.parameters {
+            system.parameter(c, v, x.clone())?;
+        }
+        for (from, to) in &self.connections {
+            system.connect(from, to)?;
+        }
+        Ok(SspSystem {
+            name: self.name.clone(),
+            system,
+            experiment: self.experiment.clone(),
+        })
+    }
+
+    /// Reads `path` (a `.ssp` archive): unpacks it and its FMUs, resolves bindings.
+    pub fn open(path: impl AsRef<Path>) -> Result<SspArchive, Error> {
         let path = path.as_ref();
         let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
         let mut zip = zip::ZipArchive::new(file)
@@ -276,7 +314,8 @@ impl SspSystem {
         if !elements.systems.is_empty() {
             return Err(bad(path, "nested ssd:System elements are not supported"));
         }
-        let mut system = System::new();
+        let mut components = Vec::new();
+        let mut parameters = Vec::new();
         for c in &elements.components {
             if c.kind
                 .as_deref()
@@ -288,12 +327,11 @@ impl SspSystem {
                 ));
             }
             let fmu_path: PathBuf = dir.path().join(&c.source);
-            let fmu = Fmu::open(&fmu_path)?;
-            system.add(&c.name, Instance::new(&fmu, &c.name, false)?)?;
+            components.push((c.name.clone(), Fmu::open(&fmu_path)?));
             for b in c.bindings.iter().flat_map(|b| &b.bindings) {
                 let owner = format!("component {}", c.name);
                 for (name, value) in binding_parameters(path, dir.path(), &owner, b)? {
-                    system.parameter(&c.name, &name, value)?;
+                    parameters.push((c.name.clone(), name, value));
                 }
             }
         }
@@ -306,9 +344,10 @@ impl SspSystem {
                         format!("system parameter {name}: expected component.variable"),
                     )
                 })?;
-                system.parameter(component, variable, value)?;
+                parameters.push((component.to_owned(), variable.to_owned(), value));
             }
         }
+        let mut connections = Vec::new();
         for c in ssd.system.connections.iter().flat_map(|c| &c.connections) {
             let (Some(from), Some(to)) = (&c.start_element, &c.end_element) else {
                 return Err(bad(
@@ -316,10 +355,10 @@ impl SspSystem {
                     "connections to the system's own connectors are not supported",
                 ));
             };
-            system.connect(
-                &format!("{from}.{}", c.start_connector),
-                &format!("{to}.{}", c.end_connector),
-            )?;
+            connections.push((
+                format!("{from}.{}", c.start_connector),
+                format!("{to}.{}", c.end_connector),
+            ));
         }
         let experiment = SspExperiment {
             start_time: ssd
@@ -329,11 +368,12 @@ impl SspSystem {
                 .unwrap_or(0.0),
             stop_time: ssd.default_experiment.as_ref().and_then(|d| d.stop_time),
         };
-        Ok(SspSystem {
+        Ok(SspArchive {
             name: ssd.name,
-            system,
             experiment,
-            _dir: dir,
+            components,
+            parameters,
+            connections,
         })
     }
 }

@@ -21,6 +21,14 @@
 //! and afterwards copies all outputs into the inputs at once (all read, then all written).
 //! The seat FMUs give the same answer under all three (measured in the README).
 //!
+//! **Transfers** are grouped once per run (`Plan`): after each step one fmi2GetReal per FMU
+//! reads its connected and its recorded outputs together, and before the next step one
+//! fmi2SetReal per FMU writes all its connected inputs (derivatives likewise, one call each
+//! way). Where the model descriptions show that no connected output depends directly on a
+//! connected input (ModelStructure `dependencies`), one such transfer settles every input, and
+//! the propagating coupling needs no passes; otherwise it copies connection by connection, as
+//! many passes as components. Nothing is allocated per step.
+//!
 //! **Input derivatives** (Jacobi only: under Gauss-Seidel a component may see its source's
 //! outputs at t + h, and a derivative there does not describe its input over [t, t + h]).
 //! In the propagating coupling, a connection whose source declares
@@ -89,14 +97,116 @@ struct Connection {
     with_derivative: bool,
 }
 
+/// One FMU's share of a grouped transfer: its value references and, for each, the slot of
+/// its value in the plan's buffer.
+struct Batch {
+    component: usize,
+    vrs: Vec<u32>,
+    slots: Vec<usize>,
+    scratch: Vec<f64>,
+}
+
+impl Batch {
+    /// Groups `(component, vr, slot)` by component, in the order components first appear.
+    fn group(items: impl Iterator<Item = (usize, u32, usize)>) -> Vec<Batch> {
+        let mut batches: Vec<Batch> = Vec::new();
+        for (c, vr, slot) in items {
+            let i = match batches.iter().position(|b| b.component == c) {
+                Some(i) => i,
+                None => {
+                    batches.push(Batch {
+                        component: c,
+                        vrs: Vec::new(),
+                        slots: Vec::new(),
+                        scratch: Vec::new(),
+                    });
+                    batches.len() - 1
+                }
+            };
+            batches[i].vrs.push(vr);
+            batches[i].slots.push(slot);
+            batches[i].scratch.push(0.0);
+        }
+        batches
+    }
+}
+
+/// The transfers of a run, grouped once before it starts: one fmi2GetReal per FMU after each
+/// step for its connected and its recorded outputs together, one fmi2SetReal per target FMU
+/// for all its connections, the derivatives the same way. Nothing is allocated per step.
+struct Plan {
+    gets: Vec<Batch>,
+    sets: Vec<Batch>,
+    derivative_gets: Vec<Batch>,
+    derivative_sets: Vec<Batch>,
+    /// Connected and recorded outputs per FMU: slot k < connections is `values[k]`, the others
+    /// the recorded row's `k - connections`.
+    reads: Vec<Batch>,
+    /// `values` hold the sources' outputs now (read with the recorded ones after the last
+    /// step), so a grouped transfer need not get them again.
+    fresh: bool,
+    /// One value per connection, one derivative per connection (used where it has one).
+    values: Vec<f64>,
+    derivatives: Vec<f64>,
+    /// Derivative orders (all 1), as long as the longest batch.
+    orders: Vec<i32>,
+    /// No connected output depends directly on a connected input of its own FMU, so one
+    /// grouped transfer settles every input (the propagating coupling needs no passes).
+    settles_at_once: bool,
+}
+
+impl Plan {
+    fn gather(
+        components: &mut [Component],
+        batches: &mut [Batch],
+        into: &mut [f64],
+        orders: Option<&[i32]>,
+    ) -> Result<(), Error> {
+        for b in batches {
+            let inst = &mut components[b.component].instance;
+            match orders {
+                None => inst.get_real(&b.vrs, &mut b.scratch)?,
+                Some(o) => {
+                    inst.get_real_output_derivatives(&b.vrs, &o[..b.vrs.len()], &mut b.scratch)?
+                }
+            }
+            for (&slot, &y) in b.slots.iter().zip(&b.scratch) {
+                into[slot] = y;
+            }
+        }
+        Ok(())
+    }
+
+    fn scatter(
+        components: &mut [Component],
+        batches: &mut [Batch],
+        from: Option<&[f64]>,
+        orders: Option<&[i32]>,
+    ) -> Result<(), Error> {
+        for b in batches {
+            for (y, &slot) in b.scratch.iter_mut().zip(&b.slots) {
+                *y = from.map_or(0.0, |v| v[slot]);
+            }
+            let inst = &mut components[b.component].instance;
+            match orders {
+                None => inst.set_real(&b.vrs, &b.scratch)?,
+                Some(o) => {
+                    inst.set_real_input_derivatives(&b.vrs, &o[..b.vrs.len()], &b.scratch)?
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 /// A system of FMU instances and connections between them.
 pub struct System {
     components: Vec<Component>,
     connections: Vec<Connection>,
     pub stepping: Stepping,
     pub coupling: Coupling,
-    /// One value per connection, for transfers at once (kept to avoid a per-step allocation).
-    buffer: Vec<f64>,
+    /// The grouped transfers of the current run.
+    plan: Option<Plan>,
 }
 
 impl Default for System {
@@ -112,7 +222,7 @@ impl System {
             connections: Vec::new(),
             stepping: Stepping::Jacobi,
             coupling: Coupling::Propagating,
-            buffer: Vec::new(),
+            plan: None,
         }
     }
 
@@ -219,50 +329,125 @@ impl System {
         Ok(())
     }
 
+    /// Groups the connections and `probes` for a run.
+    fn make_plan(&self, probes: &[(usize, u32)]) -> Plan {
+        let n = self.connections.len();
+        let conns = || self.connections.iter().enumerate();
+        let gets = Batch::group(conns().map(|(k, c)| (c.from.0, c.from.1, k)));
+        let sets = Batch::group(conns().map(|(k, c)| (c.to.0, c.to.1, k)));
+        let with_d = || conns().filter(|(_, c)| c.with_derivative);
+        let derivative_gets = Batch::group(with_d().map(|(k, c)| (c.from.0, c.from.1, k)));
+        let derivative_sets = Batch::group(with_d().map(|(k, c)| (c.to.0, c.to.1, k)));
+        let reads = Batch::group(
+            conns().map(|(k, c)| (c.from.0, c.from.1, k)).chain(
+                probes
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &(c, vr))| (c, vr, n + k)),
+            ),
+        );
+        let settles_at_once = self.connections.iter().all(|out| {
+            let md = self.components[out.from.0].instance.description();
+            self.connections
+                .iter()
+                .filter(|inp| inp.to.0 == out.from.0)
+                .all(|inp| !md.depends_directly(out.from.1, inp.to.1))
+        });
+        let longest = gets
+            .iter()
+            .chain(&sets)
+            .map(|b| b.vrs.len())
+            .max()
+            .unwrap_or(0);
+        Plan {
+            gets,
+            sets,
+            derivative_gets,
+            derivative_sets,
+            reads,
+            fresh: false,
+            values: vec![0.0; n],
+            derivatives: vec![0.0; n],
+            orders: vec![1; longest],
+            settles_at_once,
+        }
+    }
+
     /// Copies the connections into `target` (all if None); derivatives only in step mode and
-    /// in the propagating coupling. With all targets and that coupling, as many passes as
-    /// components, so that values settle through any chain of direct feedthrough.
+    /// in the propagating coupling. All targets go by the plan: one grouped transfer, or, in
+    /// the propagating coupling with direct feedthrough between connections, as many passes
+    /// as components, so that values settle through any chain of it.
     fn transfer_into(&mut self, target: Option<usize>, stepping: bool) -> Result<(), Error> {
         let propagating = self.coupling == Coupling::Propagating;
         let derivatives = stepping && propagating;
-        let passes = if target.is_none() && propagating {
-            self.components.len().max(1)
+        let mut plan = self.plan.take().expect("a plan for the run");
+        let grouped = target.is_none() && (plan.settles_at_once || !propagating);
+        let result = if grouped {
+            self.transfer_grouped(&mut plan, false, derivatives)
         } else {
-            1
-        };
-        for _ in 0..passes {
-            for i in 0..self.connections.len() {
-                let c = self.connections[i];
-                if target.is_none_or(|t| t == c.to.0) {
-                    self.transfer(c, derivatives)?;
+            let passes = if target.is_none() {
+                self.components.len().max(1)
+            } else {
+                1
+            };
+            (|| {
+                for _ in 0..passes {
+                    for i in 0..self.connections.len() {
+                        let c = self.connections[i];
+                        if target.is_none_or(|t| t == c.to.0) {
+                            self.transfer(c, derivatives)?;
+                        }
+                    }
                 }
-            }
+                Ok(())
+            })()
+        };
+        self.plan = Some(plan);
+        result
+    }
+
+    /// Reads every connection's source, then writes every target, grouped per FMU; with
+    /// `zero`, writes 0 instead (as fmpy does before the first step).
+    fn transfer_grouped(
+        &mut self,
+        plan: &mut Plan,
+        zero: bool,
+        derivatives: bool,
+    ) -> Result<(), Error> {
+        let comps = &mut self.components;
+        if !zero && !plan.fresh {
+            Plan::gather(comps, &mut plan.gets, &mut plan.values, None)?;
+        }
+        Plan::scatter(
+            comps,
+            &mut plan.sets,
+            (!zero).then_some(&plan.values[..]),
+            None,
+        )?;
+        if derivatives && !zero {
+            let orders = &plan.orders[..];
+            Plan::gather(
+                comps,
+                &mut plan.derivative_gets,
+                &mut plan.derivatives,
+                Some(orders),
+            )?;
+            Plan::scatter(
+                comps,
+                &mut plan.derivative_sets,
+                Some(&plan.derivatives[..]),
+                Some(orders),
+            )?;
         }
         Ok(())
     }
 
-    /// Reads every connection's source, then writes every target (a transfer "at once"); with
-    /// `zero`, writes 0 instead, as fmpy does before the first step.
+    /// All connections at once (plain-step-first); `zero` writes 0.
     fn transfer_at_once(&mut self, zero: bool) -> Result<(), Error> {
-        let mut values = std::mem::take(&mut self.buffer);
-        values.clear();
-        values.resize(self.connections.len(), 0.0);
-        if !zero {
-            for (y, c) in values.iter_mut().zip(&self.connections) {
-                let mut v = [0.0];
-                self.components[c.from.0]
-                    .instance
-                    .get_real(&[c.from.1], &mut v)?;
-                *y = v[0];
-            }
-        }
-        for (y, c) in values.iter().zip(&self.connections) {
-            self.components[c.to.0]
-                .instance
-                .set_real(&[c.to.1], &[*y])?;
-        }
-        self.buffer = values;
-        Ok(())
+        let mut plan = self.plan.take().expect("a plan for the run");
+        let result = self.transfer_grouped(&mut plan, zero, false);
+        self.plan = Some(plan);
+        result
     }
 
     /// Runs from `start` to `stop` with step `step` and records `component.variable` Reals at
@@ -290,6 +475,7 @@ impl System {
             .collect::<Result<_, _>>()?;
         let n = ((stop - start) / step).round() as usize;
         let mut rec = Recording::new(record.iter().map(|s| s.to_string()).collect(), n + 1);
+        self.plan = Some(self.make_plan(&probes));
         for c in &mut self.components {
             c.instance.setup_experiment(start, Some(stop))?;
             c.instance.enter_initialization_mode()?;
@@ -307,32 +493,34 @@ impl System {
             self.transfer_at_once(true)?;
         }
         let mut row = vec![0.0; probes.len()];
-        self.sample(&probes, &mut row)?;
+        self.sample(&mut row)?;
         rec.push(start, &row);
         for k in 0..n {
             let t = start + k as f64 * step;
             let h = start + (k + 1) as f64 * step - t;
             match self.stepping {
                 Stepping::Jacobi if self.coupling == Coupling::PlainStepFirst => {
-                    for c in &mut self.components {
-                        c.instance.do_step(t, h)?;
-                    }
+                    self.step_all(t, h)?;
+                    // Read (outputs and recorded values at once), then write every input.
+                    self.sample(&mut row)?;
                     self.transfer_at_once(false)?;
                 }
                 Stepping::Jacobi => {
                     self.transfer_into(None, true)?;
-                    for c in &mut self.components {
-                        c.instance.do_step(t, h)?;
-                    }
+                    self.step_all(t, h)?;
+                    self.sample(&mut row)?;
                 }
                 Stepping::GaussSeidel => {
+                    if let Some(plan) = self.plan.as_mut() {
+                        plan.fresh = false;
+                    }
                     for i in 0..self.components.len() {
                         self.transfer_into(Some(i), false)?;
                         self.components[i].instance.do_step(t, h)?;
                     }
+                    self.sample(&mut row)?;
                 }
             }
-            self.sample(&probes, &mut row)?;
             rec.push(t + h, &row);
         }
         for c in &mut self.components {
@@ -341,12 +529,33 @@ impl System {
         Ok(rec)
     }
 
-    fn sample(&mut self, probes: &[(usize, u32)], row: &mut [f64]) -> Result<(), Error> {
-        for (r, &(c, vr)) in row.iter_mut().zip(probes) {
-            let mut y = [0.0];
-            self.components[c].instance.get_real(&[vr], &mut y)?;
-            *r = y[0];
+    fn step_all(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        if let Some(plan) = self.plan.as_mut() {
+            plan.fresh = false;
         }
+        for c in &mut self.components {
+            c.instance.do_step(t, h)?;
+        }
+        Ok(())
+    }
+
+    /// The recorded variables and the connected outputs, one get per FMU.
+    fn sample(&mut self, row: &mut [f64]) -> Result<(), Error> {
+        let plan = self.plan.as_mut().expect("a plan for the run");
+        let n = plan.values.len();
+        for b in &mut plan.reads {
+            self.components[b.component]
+                .instance
+                .get_real(&b.vrs, &mut b.scratch)?;
+            for (&slot, &y) in b.slots.iter().zip(&b.scratch) {
+                if slot < n {
+                    plan.values[slot] = y;
+                } else {
+                    row[slot - n] = y;
+                }
+            }
+        }
+        plan.fresh = true;
         Ok(())
     }
 }

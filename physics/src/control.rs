@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::mr::MrDamper;
-use crate::pneumatics::{Pneumatics, SpringGeometry};
+use crate::pneumatics::{Orifice, Pneumatics, SpringGeometry};
 
 /// Regulator settings of eq. 8; restoring gains are negative (forces positive upward).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -174,6 +174,7 @@ pub fn semi_active(
 #[allow(clippy::too_many_arguments)]
 pub fn active(
     pn: &Pneumatics,
+    orifice: &Orifice,
     geom: &SpringGeometry,
     gains: &Gains,
     p_as0: f64,
@@ -190,7 +191,7 @@ pub fn active(
     let v = geom.a_ef * (geom.l_s0 + geom.delta_s * r) + geom.v_res;
     let m_net = geom.required_flow(pn, f_az, f_az_dot, r, r_dot, p_as0)
         + k_p * (p_star - p_as) * v / (pn.r_gas * pn.t0);
-    let (a_i, a_e) = pn.inverse_areas(m_net, p_star);
+    let (a_i, a_e) = pn.inverse_areas_with(orifice, m_net, p_star);
     (f_az, a_i, a_e)
 }
 
@@ -270,7 +271,9 @@ mod tests {
         for n in 0..(4.0 / f / h) as usize {
             let t = n as f64 * h;
             let (r, r_dot, a) = motion(t);
-            let (f_az, a_i, a_e) = active(&pn, &geom, &g, p_as0, 0.0, r, r_dot, r_dot, a, p);
+            let orifice = pn.orifice();
+            let (f_az, a_i, a_e) =
+                active(&pn, &orifice, &geom, &g, p_as0, 0.0, r, r_dot, r_dot, a, p);
             let p_star = geom.desired_pressure(f_az, p_as0);
             if a_i > 0.0 {
                 if p_star / pn.p_s > b {

@@ -4,11 +4,14 @@
 
 pub mod control;
 pub mod floor;
+pub mod integrate;
+pub mod math;
 pub mod mr;
 pub mod plant;
 pub mod pneumatics;
 
 pub use floor::{FloorHistory, FloorPath, InputConsistency};
+pub use integrate::{ControlPath, Mode, StepError, StepRule, Stepper, Tolerance};
 pub use mr::MrDamper;
 pub use plant::{
     BodyCoefficients, Controls, Floor, Forces, Kind, Plant, State, Suspension, N_MASS, N_STATE,

@@ -62,7 +62,7 @@ impl MrDamper {
     pub fn resistance(&self, i: f64, l_dot: f64) -> f64 {
         let d = self.a1 * i + self.a0;
         let f = (self.b2 * i + self.b1) * i + self.b0;
-        d * l_dot + f * (l_dot / self.v_eps).tanh()
+        d * l_dot + f * crate::math::tanh(l_dot / self.v_eps)
     }
 
     /// The current the driver settles to for voltage `u`, within the limits.
@@ -74,7 +74,7 @@ impl MrDamper {
     /// with `wanted` (of the sign of `l_dot`), clamped to [0, i_max]. Where the force cannot be
     /// made (wrong sign, or below the zero-current force) the current is 0.
     pub fn inverse(&self, wanted: f64, l_dot: f64) -> f64 {
-        let s = (l_dot / self.v_eps).tanh();
+        let s = crate::math::tanh(l_dot / self.v_eps);
         if s == 0.0 || wanted * l_dot <= 0.0 {
             return 0.0;
         }

@@ -8,7 +8,7 @@ use nalgebra::{Complex, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::mr::MrDamper;
-use crate::pneumatics::Pneumatics;
+use crate::pneumatics::{Orifice, Pneumatics};
 
 /// Masses: seat (1) and the four body masses (2 pelvis, 3 viscera, 4 torso, 5 head).
 pub const N_MASS: usize = 5;
@@ -230,7 +230,7 @@ impl Suspension {
     }
 
     pub fn friction_force(&self, r_dot: f64) -> f64 {
-        -self.f_c * (r_dot / self.v_eps).tanh()
+        -self.f_c * crate::math::tanh(r_dot / self.v_eps)
     }
 
     /// End-stop buffer force on the seat. A rubber buffer only pushes: its damping never pulls
@@ -301,8 +301,13 @@ pub struct Plant {
     pub m_1: f64,
     pub p_as0: f64,
     inv_mass: [f64; N_MASS],
-    c: Mat5,
-    d: Mat5,
+    /// Stiffness and damping of the body links 1-2, 2-3, 2-4, 4-5 (the nonzero pattern of the
+    /// link matrices of eq. 4-5, used directly).
+    link_c: [f64; 4],
+    link_d: [f64; 4],
+    /// Chamber volume at ride height.
+    v0: f64,
+    orifice: Orifice,
 }
 
 impl Plant {
@@ -320,9 +325,40 @@ impl Plant {
             m_1,
             p_as0: susp.static_pressure(m_1 + body.supported_mass(), g),
             inv_mass,
-            c: BodyCoefficients::link_matrix(body.c),
-            d: BodyCoefficients::link_matrix(body.d),
+            link_c: body.c,
+            link_d: body.d,
+            v0: 0.0,
+            orifice: Pneumatics::DEFAULT.orifice(),
         }
+        .derived()
+    }
+
+    /// Recomputes the per-run constants from the parameters.
+    fn derived(mut self) -> Plant {
+        self.v0 = self.susp.v0();
+        self.orifice = self.pn.orifice();
+        self
+    }
+
+    /// Closed chamber pressure at volume `vol` (p V^n = p_as0 V0^n); exactly p_as0 at V0.
+    #[inline]
+    fn closed_pressure_at(&self, vol: f64) -> f64 {
+        let ratio = self.v0 / vol;
+        if self.susp.n_poly == 1.0 {
+            self.p_as0 * ratio
+        } else {
+            self.p_as0 * ratio.powf(self.susp.n_poly)
+        }
+    }
+
+    /// The forces of the body links on their lower and upper masses: link k between masses
+    /// (i, j) pulls i with +f_k and j with -f_k.
+    #[inline]
+    fn link_forces(&self, x: &State) -> [f64; 4] {
+        let (c, d) = (&self.link_c, &self.link_d);
+        let v = &x[N_MASS..2 * N_MASS];
+        let link = |k: usize, i: usize, j: usize| c[k] * (x[j] - x[i]) + d[k] * (v[j] - v[i]);
+        [link(0, 0, 1), link(1, 1, 2), link(2, 1, 3), link(3, 3, 4)]
     }
 
     /// The same plant as a seat of another kind, with its MR damper and valves.
@@ -330,7 +366,7 @@ impl Plant {
         self.kind = kind;
         self.mr = mr;
         self.pn = pn;
-        self
+        self.derived()
     }
 
     pub fn masses(&self) -> [f64; N_MASS] {
@@ -373,6 +409,7 @@ impl Plant {
         (i, a_i, a_e)
     }
 
+    #[inline]
     pub fn forces(&self, x: &State, floor: Floor, u: Controls) -> Forces {
         let s = &self.susp;
         let r = x[0] - floor.q_s;
@@ -380,9 +417,15 @@ impl Plant {
         let (i_mr, a_i, a_e) = self.actuators(x, u);
         let p_as = match self.kind {
             Kind::Active => x[P_AS],
-            _ => s.closed_pressure(self.p_as0, r),
+            _ => self.closed_pressure_at(s.volume(r)),
         };
-        let (m_i, m_e) = self.pn.flows(a_i, a_e, p_as);
+        let (m_i, m_e) = match self.kind {
+            Kind::Active => (
+                self.orifice.mass_flow(a_i, self.pn.p_s, p_as),
+                self.orifice.mass_flow(a_e, p_as, self.pn.p_0),
+            ),
+            _ => (0.0, 0.0),
+        };
         let f_s = s.a_ef * (p_as - self.p_as0);
         let l_d_dot = s.delta_d * r_dot;
         let f_d = match self.kind {
@@ -401,8 +444,8 @@ impl Plant {
             i_mr,
             a_i,
             a_e,
-            m_i: if self.kind == Kind::Active { m_i } else { 0.0 },
-            m_e: if self.kind == Kind::Active { m_e } else { 0.0 },
+            m_i,
+            m_e,
         }
     }
 
@@ -410,10 +453,20 @@ impl Plant {
     /// seat, the pressure of eq. 15 (polytropic: p' = n (R T0 (m_I - m_E) - p V') / V).
     pub fn rhs(&self, x: &State, floor: Floor, u: Controls) -> (State, Forces) {
         let forces = self.forces(x, floor, u);
-        let q = Vec5::from_fn(|i, _| x[i]);
-        let v = Vec5::from_fn(|i, _| x[N_MASS + i]);
-        let mut f = -(self.d * v) - self.c * q;
-        f[0] += forces.f_sz;
+        (self.derivative_with(x, floor, u, &forces), forces)
+    }
+
+    /// dx/dt alone: what the integrator evaluates.
+    #[inline]
+    pub fn derivative(&self, x: &State, floor: Floor, u: Controls) -> State {
+        let forces = self.forces(x, floor, u);
+        self.derivative_with(x, floor, u, &forces)
+    }
+
+    #[inline]
+    fn derivative_with(&self, x: &State, floor: Floor, u: Controls, forces: &Forces) -> State {
+        let [f12, f23, f24, f45] = self.link_forces(x);
+        let f = [forces.f_sz + f12, f23 + f24 - f12, -f23, f45 - f24, -f45];
         let mut dx = [0.0; N_STATE];
         for i in 0..N_MASS {
             dx[i] = x[N_MASS + i];
@@ -438,18 +491,20 @@ impl Plant {
                 dx[A_E] = lag(self.pn.t_e, x[A_E], self.pn.area_target(u.u_e, self.pn.k_e));
             }
         }
-        (dx, forces)
+        dx
     }
 
     /// Mechanical energy relative to the ground frame: kinetic, body links, air spring, buffers.
     /// With the floor at rest it can only decrease.
     pub fn energy(&self, x: &State, floor: Floor) -> f64 {
-        let q = Vec5::from_fn(|i, _| x[i]);
         let m = self.masses();
         let kinetic: f64 = (0..N_MASS)
             .map(|i| 0.5 * m[i] * x[N_MASS + i].powi(2))
             .sum();
-        let links = 0.5 * q.dot(&(self.c * q));
+        let stretch = [x[1] - x[0], x[2] - x[1], x[3] - x[1], x[4] - x[3]];
+        let links: f64 = (0..4)
+            .map(|k| 0.5 * self.link_c[k] * stretch[k].powi(2))
+            .sum();
         let r = x[0] - floor.q_s;
         let spring = match self.kind {
             // The open spring trades energy with the supply: count only its buffers.
@@ -477,10 +532,10 @@ impl Plant {
             y
         };
         let f_mid = floor(tau + 0.5 * dt);
-        let (k1, _) = self.rhs(x, floor(tau), u);
-        let (k2, _) = self.rhs(&add(x, &k1, 0.5 * dt), f_mid, u);
-        let (k3, _) = self.rhs(&add(x, &k2, 0.5 * dt), f_mid, u);
-        let (k4, _) = self.rhs(&add(x, &k3, dt), floor(tau + dt), u);
+        let k1 = self.derivative(x, floor(tau), u);
+        let k2 = self.derivative(&add(x, &k1, 0.5 * dt), f_mid, u);
+        let k3 = self.derivative(&add(x, &k2, 0.5 * dt), f_mid, u);
+        let k4 = self.derivative(&add(x, &k3, dt), floor(tau + dt), u);
         for i in 0..N_STATE {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
@@ -580,10 +635,9 @@ mod tests {
             if t > 6.0 / f {
                 let t1 = t + dt;
                 // Force of the body on the seat through link 1-2.
-                let fz = p.c[(0, 1)] * x[1]
-                    + p.d[(0, 1)] * x[N_MASS + 1]
-                    + p.c[(0, 0)] * amp * (w * t1).sin()
-                    + p.d[(0, 0)] * amp * w * (w * t1).cos();
+                let (c, d) = (p.link_c[0], p.link_d[0]);
+                let fz = c * (amp * (w * t1).sin() - x[1])
+                    + d * (amp * w * (w * t1).cos() - x[N_MASS + 1]);
                 re += -fz * (w * t1).sin();
                 im += -fz * (w * t1).cos();
                 n += 1;

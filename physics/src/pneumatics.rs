@@ -58,27 +58,34 @@ impl Pneumatics {
 
     /// Critical pressure ratio b = (2/(kappa+1))^(kappa/(kappa-1)).
     pub fn critical_ratio(&self) -> f64 {
-        (2.0 / (self.kappa + 1.0)).powf(self.kappa / (self.kappa - 1.0))
+        self.orifice().b
+    }
+
+    /// The orifice constants of these parameters, computed once (the plant's right-hand side
+    /// uses them in every stage).
+    pub fn orifice(&self) -> Orifice {
+        let k = self.kappa;
+        let b = (2.0 / (k + 1.0)).powf(k / (k - 1.0));
+        let c = (2.0 * k / (self.r_gas * self.t0 * (k - 1.0))).sqrt();
+        let mut o = Orifice {
+            kappa: k,
+            b,
+            c,
+            psi_choked: 0.0,
+        };
+        o.psi_choked = o.subcritical(b);
+        o
     }
 
     /// Mass flow per unit area and upstream pressure, Psi(x) for x = p_d / p_u [s/m]:
     /// subcritical for x > b, choked (x = b) below, zero when x >= 1.
     pub fn psi(&self, x: f64) -> f64 {
-        if x >= 1.0 {
-            return 0.0;
-        }
-        let k = self.kappa;
-        let x = x.max(self.critical_ratio());
-        let c = (2.0 * k / (self.r_gas * self.t0 * (k - 1.0))).sqrt();
-        c * (x.powf(2.0 / k) - x.powf((k + 1.0) / k)).max(0.0).sqrt()
+        self.orifice().psi(x)
     }
 
     /// Mass flow [kg/s] through effective area `a` from `p_u` to `p_d` (zero if p_d >= p_u).
     pub fn mass_flow(&self, a: f64, p_u: f64, p_d: f64) -> f64 {
-        if p_u <= 0.0 || p_d >= p_u {
-            return 0.0;
-        }
-        a * p_u * self.psi(p_d / p_u)
+        self.orifice().mass_flow(a, p_u, p_d)
     }
 
     /// Inlet flow into the spring at pressure `p`, and exhaust flow out of it.
@@ -99,12 +106,17 @@ impl Pneumatics {
     /// limited to [0, a_max]. A flow that cannot pass (p_star >= p_s for the inlet,
     /// <= p_0 for the exhaust) opens the valve fully.
     pub fn inverse_areas(&self, m_net: f64, p_star: f64) -> (f64, f64) {
+        self.inverse_areas_with(&self.orifice(), m_net, p_star)
+    }
+
+    /// [`Pneumatics::inverse_areas`] with this model's orifice constants computed beforehand.
+    pub fn inverse_areas_with(&self, o: &Orifice, m_net: f64, p_star: f64) -> (f64, f64) {
         if m_net > 0.0 {
-            let cap = self.p_s * self.psi(p_star / self.p_s);
+            let cap = self.p_s * o.psi(p_star / self.p_s);
             let a = if cap > 0.0 { m_net / cap } else { self.a_max };
             (a.clamp(0.0, self.a_max), 0.0)
         } else if m_net < 0.0 {
-            let cap = p_star * self.psi(self.p_0 / p_star);
+            let cap = p_star * o.psi(self.p_0 / p_star);
             let a = if cap > 0.0 { -m_net / cap } else { self.a_max };
             (0.0, a.clamp(0.0, self.a_max))
         } else {
@@ -114,6 +126,53 @@ impl Pneumatics {
 }
 
 /// The air spring as the active controller sees it (eq. 16-17).
+/// The Saint-Venant - Wantzel orifice of [`Pneumatics`] with its constants precomputed: a
+/// choked flow (the usual case in the seat: supply to spring and spring to atmosphere) costs
+/// no power function.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Orifice {
+    kappa: f64,
+    /// Critical pressure ratio
+    b: f64,
+    /// sqrt(2 kappa / (R T (kappa - 1)))
+    c: f64,
+    psi_choked: f64,
+}
+
+impl Orifice {
+    /// c sqrt(x^(2/k) - x^((k+1)/k)), with y = x^(1/k) as c sqrt(y (y - x)): one power.
+    fn subcritical(&self, x: f64) -> f64 {
+        let y = x.powf(1.0 / self.kappa);
+        self.c * (y * (y - x)).max(0.0).sqrt()
+    }
+
+    /// Psi(x) of [`Pneumatics::psi`].
+    #[inline]
+    pub fn psi(&self, x: f64) -> f64 {
+        if x >= 1.0 {
+            0.0
+        } else if x <= self.b {
+            self.psi_choked
+        } else {
+            self.subcritical(x)
+        }
+    }
+
+    #[inline]
+    pub fn mass_flow(&self, a: f64, p_u: f64, p_d: f64) -> f64 {
+        if p_u <= 0.0 || p_d >= p_u || a == 0.0 {
+            return 0.0;
+        }
+        a * p_u * self.psi(p_d / p_u)
+    }
+
+    /// Choked flow per unit area and upstream pressure [s/m]: the slope of the exhaust flow in
+    /// the spring pressure, for the step rule.
+    pub fn psi_choked(&self) -> f64 {
+        self.psi_choked
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SpringGeometry {
     pub a_ef: f64,

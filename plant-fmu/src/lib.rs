@@ -6,10 +6,12 @@
 //! an FMI 2.0 co-simulation model.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use seat_physics::integrate::{state_name, MAX_SUBSTEPS};
 use seat_physics::plant::{A_E, A_I, I_MR};
 use seat_physics::{
-    floor, BodyCoefficients, Controls, Floor, FloorHistory, FloorPath, InputConsistency, Kind,
-    MrDamper, Plant, Pneumatics, State, Suspension, N_MASS, N_STATE,
+    floor, BodyCoefficients, ControlPath, Controls, Floor, FloorHistory, FloorPath, Forces,
+    InputConsistency, Kind, Mode, MrDamper, Plant, Pneumatics, State, StepError, Stepper,
+    Suspension, Tolerance, N_MASS, N_STATE,
 };
 use serde::{Deserialize, Serialize};
 
@@ -89,6 +91,53 @@ pub mod vars {
         k_es,
     ];
     const NONE: &[Vr] = &[];
+    // Everything the step rule reads.
+    const STEP_DEPS: &[Vr] = &[
+        suspension,
+        bodyMass,
+        bodyMassRef,
+        m_1,
+        m_2,
+        m_3,
+        m_4,
+        m_5,
+        c_12,
+        c_23,
+        c_24,
+        c_45,
+        d_12,
+        d_23,
+        d_24,
+        d_45,
+        g,
+        A_ef,
+        delta_s,
+        l_s0,
+        V_res,
+        p_0,
+        n_poly,
+        c_d,
+        c_d_rebound,
+        delta_d,
+        F_c,
+        v_eps,
+        r_free,
+        k_es,
+        d_es,
+        a1_mr,
+        a0_mr,
+        b2_mr,
+        b1_mr,
+        b0_mr,
+        i_max,
+        t_mr,
+        R,
+        T_0,
+        kappa,
+        A_max,
+        t_I,
+        t_E,
+    ];
 
     const D: [f64; 4] = super::BodyCoefficients::DEFAULT.d;
     const C: [f64; 4] = super::BodyCoefficients::DEFAULT.c;
@@ -125,6 +174,7 @@ pub mod vars {
         A_Ev = Variable::real_output("Exhaust valve effective area in effect (active seat)").unit("m2").range(0.0, 1.0).depends_on(NONE).initially_depends_on(NONE);
         mdot_I = Variable::real_output("Air mass flow into the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
         mdot_E = Variable::real_output("Air mass flow out of the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
+        substeps = Variable::real_output("RK4 substeps the last communication step took (0 before the first step): what internalStep = 0 chose for it").discrete().range(0.0, 20000.0).depends_on(NONE).initially_depends_on(NONE);
         seatKind = Variable::real_output("The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which warns about a plant of another kind").discrete().range(1.0, 3.0).depends_on(NONE).initially_depends_on(&[suspension]);
 
         // ---- seat kind and operator
@@ -191,11 +241,12 @@ pub mod vars {
 
         // ---- simulation
         r_0 = Variable::real_parameter(0.0, "Initial deflection from ride height (free-decay tests)").unit("m").range(-0.2, 0.2);
-        internalStep = Variable::real_parameter(1e-4, "Largest internal RK4 step; each communication step is split evenly").unit("s").range(1e-7, 0.01);
+        internalStep = Variable::real_parameter(0.0, "Internal RK4 step: 0 (default) chooses the substeps automatically from the stability limit of these parameters and an error estimate; a positive value fixes the longest substep (each communication step is split evenly)").unit("s").range(0.0, 0.01);
 
         // ---- calculated
         p_as0 = Variable::real_calculated_parameter("Static air spring pressure carrying seat and operator at ride height").unit("Pa").initially_depends_on(P0_DEPS);
         m_supported = Variable::real_calculated_parameter("Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_2, m_3, m_4, m_5]);
+        stableStep = Variable::real_calculated_parameter("Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope F_c / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most").unit("s").initially_depends_on(STEP_DEPS);
         f_n = Variable::real_calculated_parameter("Linearized natural frequency of the seat with the body as a rigid load").unit("Hz").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly]);
     }
 }
@@ -223,9 +274,24 @@ velocity's saw-tooth in friction and damper made it first order, 4-12 % low). Th
 voltages are held: a digital controller's output is piecewise constant.</p>\n<p><b>Start.</b> The \
 seat starts at ride height (plus <code>r_0</code>) at rest relative to the floor. A master that \
 sets no inputs in initialization mode gives the floor first before the first step; the plant \
-then starts on the floor as it is at the start of that step.</p>\n<p>Each communication step is \
-split into equal RK4 steps no longer than <code>internalStep</code>. Outputs depend on the state \
-only (no direct feedthrough). <code>seatKind</code> reports the <code>suspension</code> in use: \
+then starts on the floor as it is at the start of that step.</p>\n<p><b>Internal step.</b> Each \
+communication step is split into equal RK4 substeps. With <code>internalStep</code> = 0 (the \
+default) the plant chooses them: at least enough that each substep is within 0.9 of \
+<code>stableStep</code>, the longest step for which RK4 is stable on every mode of the plant \
+linearized at its stiffest (the friction slope F<sub>c</sub>/v<sub>eps</sub> and, for the \
+semi-active seat, the MR damper's slope at its largest current, both at zero velocity, added to \
+the seat's damping; the end-stop buffer engaged; the body links; the actuator lags; the valve \
+flow into the spring); and, within that, twice as many while the embedded third-order estimate \
+of any substep's local error exceeds its tolerance (1e-7 m, 1e-5 m/s, 1 Pa, 1e-5 A, \
+1e-10 m<sup>2</sup> per substep), half as many again once the error has fallen well below it. \
+The estimate reuses the stage the next substep starts with, so it costs nothing; it covers what \
+the linearization does not (stick-slip transitions, the spring's growing stiffness in deep \
+compression, the valves' unchoked flow near supply pressure). The output <code>substeps</code> \
+shows the choice. A step that would need more than 20 000 substeps fails with a message naming \
+the stiffest term and its parameters; parameters that would need substeps below 1e-7 s fail at \
+initialization. A positive <code>internalStep</code> fixes the longest substep instead (a \
+value beyond <code>stableStep</code> gives a warning). Outputs depend on the state only (no \
+direct feedthrough). <code>seatKind</code> reports the <code>suspension</code> in use: \
 connected to a controller's <code>seatKind</code>, it makes a system whose plant runs another \
 kind (a tool that skipped the system's parameter binding) say so in an fmi2Warning from the \
 controller, and every result that records it shows the kind.</p>";
@@ -234,7 +300,8 @@ controller, and every result that records it shows the kind.</p>";
 pub struct SeatPlant {
     plant: Option<Plant>,
     x: State,
-    internal_step: f64,
+    /// The integrator, made at initialization.
+    stepper: Option<Stepper>,
     /// Floor velocities at earlier communication points, for held inputs.
     history: FloorHistory,
     /// The floor and r_0 the initial equilibrium was computed with, until the first step.
@@ -295,12 +362,30 @@ fn read_plant(store: &Store) -> Plant {
     .with_kind(kind, mr, pn)
 }
 
-/// The control signals within the current communication step.
-fn controls_at(store: &Store, tau: f64) -> Controls {
+/// The control signals at the communication point.
+fn controls_now(store: &Store) -> Controls {
     Controls {
-        u_mr: store.input_at(v::u_mr, tau),
-        u_i: store.input_at(v::u_I, tau),
-        u_e: store.input_at(v::u_E, tau),
+        u_mr: store.real(v::u_mr),
+        u_i: store.real(v::u_I),
+        u_e: store.real(v::u_E),
+    }
+}
+
+/// The control signals over the step: held, or the master's Taylor polynomials.
+fn control_path(store: &Store) -> ControlPath {
+    let d = |order: usize| Controls {
+        u_mr: store.input_derivatives(v::u_mr)[order],
+        u_i: store.input_derivatives(v::u_I)[order],
+        u_e: store.input_derivatives(v::u_E)[order],
+    };
+    ControlPath::taylor(controls_now(store), d(0), d(1))
+}
+
+/// `internalStep` as a stepping mode.
+fn mode(store: &Store) -> Mode {
+    match store.real(v::internalStep) {
+        h if h > 0.0 => Mode::Fixed(h),
+        _ => Mode::Automatic,
     }
 }
 
@@ -328,35 +413,41 @@ fn floor_now(store: &Store) -> Floor {
     }
 }
 
-impl SeatPlant {
-    fn write_outputs(&self, plant: &Plant, store: &mut Store, floor: Floor, u: Controls) {
-        let x = &self.x;
-        let (dx, f) = plant.rhs(x, floor, u);
-        let outputs = [
-            (v::a_1, dx[N_MASS]),
-            (v::v_1, x[N_MASS]),
-            (v::q_1, x[0]),
-            (v::r, x[0] - floor.q_s),
-            (v::r_dot, x[N_MASS] - floor.v_s),
-            (v::p_as, f.p_as),
-            (v::F_s, f.f_s),
-            (v::i_mr, f.i_mr),
-            (v::a_2, dx[N_MASS + 1]),
-            (v::a_3, dx[N_MASS + 2]),
-            (v::a_4, dx[N_MASS + 3]),
-            (v::a_5, dx[N_MASS + 4]),
-            (v::F_d, f.f_d),
-            (v::F_sz, f.f_sz),
-            (v::E_mech, plant.energy(x, floor)),
-            (v::A_Iv, f.a_i),
-            (v::A_Ev, f.a_e),
-            (v::mdot_I, f.m_i),
-            (v::mdot_E, f.m_e),
-            (v::seatKind, plant.kind as i32 as f64),
-        ];
-        for (vr, value) in outputs {
-            store.set_real(vr, value);
-        }
+/// The outputs at the state, from dx/dt and the forces there.
+fn write_outputs(
+    plant: &Plant,
+    x: &State,
+    store: &mut Store,
+    floor: Floor,
+    dx: &State,
+    f: &Forces,
+    substeps: usize,
+) {
+    let outputs = [
+        (v::a_1, dx[N_MASS]),
+        (v::v_1, x[N_MASS]),
+        (v::q_1, x[0]),
+        (v::r, x[0] - floor.q_s),
+        (v::r_dot, x[N_MASS] - floor.v_s),
+        (v::p_as, f.p_as),
+        (v::F_s, f.f_s),
+        (v::i_mr, f.i_mr),
+        (v::a_2, dx[N_MASS + 1]),
+        (v::a_3, dx[N_MASS + 2]),
+        (v::a_4, dx[N_MASS + 3]),
+        (v::a_5, dx[N_MASS + 4]),
+        (v::F_d, f.f_d),
+        (v::F_sz, f.f_sz),
+        (v::E_mech, plant.energy(x, floor)),
+        (v::A_Iv, f.a_i),
+        (v::A_Ev, f.a_e),
+        (v::mdot_I, f.m_i),
+        (v::mdot_E, f.m_e),
+        (v::seatKind, plant.kind as i32 as f64),
+        (v::substeps, substeps as f64),
+    ];
+    for (vr, value) in outputs {
+        store.set_real(vr, value);
     }
 }
 
@@ -384,11 +475,11 @@ impl Model for SeatPlant {
         v::VARIABLES
     }
 
-    fn new(store: &Store) -> Self {
+    fn new(_store: &Store) -> Self {
         SeatPlant {
             plant: None,
             x: [0.0; N_STATE],
-            internal_step: store.real(v::internalStep),
+            stepper: None,
             history: FloorHistory::default(),
             anchor: None,
             inputs: InputConsistency::default(),
@@ -418,11 +509,34 @@ impl Model for SeatPlant {
         self.history.clear();
         self.inputs = InputConsistency::default();
         self.warning = None;
-        self.internal_step = store.real(v::internalStep);
+        let stepper = Stepper::new(&plant, mode(store), Tolerance::DEFAULT);
+        let rule = &stepper.rule;
+        if rule.max_substep() < MIN_SUBSTEP {
+            return Err(format!(
+                "these parameters make the plant too stiff to integrate: its fastest mode \
+                 decays at {:.3e} 1/s, which needs RK4 steps below {:.1e} s; it comes from {} \
+                 (raise v_eps, lower the friction, damping or stiffness, or raise the mass)",
+                rule.fastest_rate, rule.stable_step, rule.cause
+            )
+            .into());
+        }
+        if let Mode::Fixed(h) = stepper.mode {
+            if h > rule.stable_step {
+                self.warning = Some(format!(
+                    "internalStep = {h} s is beyond RK4's stability limit {:.3e} s for these \
+                     parameters (set by {}): the result may diverge; internalStep = 0 chooses \
+                     the substeps automatically",
+                    rule.stable_step, rule.cause
+                ));
+            }
+        }
         store.set_real(v::p_as0, plant.p_as0);
         store.set_real(v::m_supported, plant.body.supported_mass());
         store.set_real(v::f_n, plant.rigid_load_natural_frequency());
-        self.write_outputs(&plant, store, floor, controls_at(store, 0.0));
+        store.set_real(v::stableStep, stepper.rule.stable_step);
+        let (dx, f) = plant.rhs(&self.x, floor, controls_now(store));
+        write_outputs(&plant, &self.x, store, floor, &dx, &f, 0);
+        self.stepper = Some(stepper);
         self.plant = Some(plant);
         Ok(())
     }
@@ -433,7 +547,7 @@ impl Model for SeatPlant {
 
     fn validate_state(&self, store: &Store) -> Result<(), String> {
         let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
-        let mut extra = vec![self.internal_step];
+        let mut extra = vec![];
         if let Some((f, r_0)) = self.anchor {
             extra.extend([f.q_s, f.v_s, r_0]);
         }
@@ -445,19 +559,27 @@ impl Model for SeatPlant {
         if !(finite(&self.x) && finite(&extra) && positions_ok && inputs_ok) {
             return Err("the plant's state is not finite or not physical".into());
         }
-        if self.internal_step != store.real(v::internalStep) {
-            return Err("internalStep differs from its parameter".into());
-        }
-        match &self.plant {
-            Some(p) if *p != read_plant(store) => {
-                Err("the plant's coefficients differ from its parameters".into())
+        match (&self.plant, &self.stepper) {
+            (None, None) => Ok(()),
+            (Some(p), Some(s)) => {
+                if *p != read_plant(store) {
+                    Err("the plant's coefficients differ from its parameters".into())
+                } else if !s.fits(p, mode(store), Tolerance::DEFAULT) {
+                    Err(
+                        "the integrator's settings differ from internalStep and the parameters"
+                            .into(),
+                    )
+                } else {
+                    Ok(())
+                }
             }
-            _ => Ok(()),
+            _ => Err("the plant and its integrator are not both initialized".into()),
         }
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
-        let Some(plant) = self.plant.take() else {
+        // Borrowed field by field: the plant and its integrator stay in place (no copies).
+        let (Some(plant), Some(stepper)) = (self.plant.as_ref(), self.stepper.as_mut()) else {
             return Err("the plant was not initialized".into());
         };
         let path = floor_path(store, &self.history, t);
@@ -466,26 +588,13 @@ impl Model for SeatPlant {
         if let Some((f0, r_0)) = self.anchor.take() {
             let f = path.at(0.0);
             if f != f0 {
-                self.x = equilibrium(&plant, f, r_0);
+                self.x = equilibrium(plant, f, r_0);
             }
         }
-        let substeps = (h / self.internal_step - 1e-9).ceil().max(1.0);
-        if substeps > MAX_SUBSTEPS {
-            self.plant = Some(plant);
-            return Err(format!(
-                "communicationStepSize {h} s would take {substeps:.0} internal steps of \
-                 internalStep = {} s, more than {MAX_SUBSTEPS:.0} per call: take shorter \
-                 communication steps (or a longer internalStep)",
-                self.internal_step
-            )
-            .into());
-        }
-        let n = substeps as usize;
-        let dt = h / n as f64;
-        for k in 0..n {
-            let u = controls_at(store, (k as f64 + 0.5) * dt);
-            plant.rk4_step(&mut self.x, k as f64 * dt, dt, |tau| path.at(tau), u);
-        }
+        let u = control_path(store);
+        let (dx, forces) = stepper
+            .advance(plant, &mut self.x, h, &path, &u)
+            .map_err(|e| ModelError(step_error(e, &stepper.rule, h, t)))?;
         self.history.push(t, store.real(v::v_s));
         if let Some(w) = self
             .inputs
@@ -495,33 +604,25 @@ impl Model for SeatPlant {
         }
         let floor = path.at(h);
         let r = self.x[0] - floor.q_s;
-        let result = if !self.x.iter().all(|x| x.is_finite()) {
-            Err(ModelError(format!(
-                "the state became non-finite by t = {}; internalStep = {} s may be too long for \
-                 these stiffness and friction parameters",
-                t + h,
-                self.internal_step
-            )))
-        } else if plant.susp.volume(r) <= 0.0 {
-            Err(ModelError(format!(
+        if plant.susp.volume(r) <= 0.0 {
+            return Err(ModelError(format!(
                 "the air spring was compressed to nothing at t = {} (deflection r = {r} m, with \
                  the floor input q_s = {} m, v_s = {} m/s): a floor motion no seat can follow, \
                  or end-stops (k_es, r_free) too soft for this load",
                 t + h,
                 floor.q_s,
                 floor.v_s
-            )))
-        } else if plant.kind == Kind::Active && self.x[seat_physics::plant::P_AS] <= 0.0 {
-            Err(ModelError(format!(
+            )));
+        }
+        if plant.kind == Kind::Active && self.x[seat_physics::plant::P_AS] <= 0.0 {
+            return Err(ModelError(format!(
                 "the air spring pressure fell to zero at t = {}",
                 t + h
-            )))
-        } else {
-            self.write_outputs(&plant, store, floor, controls_at(store, h));
-            Ok(())
-        };
-        self.plant = Some(plant);
-        result
+            )));
+        }
+        let substeps = stepper.substeps_taken();
+        write_outputs(plant, &self.x, store, floor, &dx, &forces, substeps);
+        Ok(())
     }
 }
 
@@ -534,9 +635,38 @@ fn equilibrium(plant: &Plant, floor: Floor, r_0: f64) -> State {
     x
 }
 
-/// The most RK4 substeps one fmi2DoStep may take (about 12 ms of work; 2 s at the default
-/// internalStep): a longer step fails with a message rather than keeping the master waiting.
-pub const MAX_SUBSTEPS: f64 = 2e4;
+/// The shortest substep the automatic rule may need (a step of 1 ms then takes 1e4 substeps).
+const MIN_SUBSTEP: f64 = 1e-7;
+
+/// The message of a step the integrator could not take.
+fn step_error(e: StepError, rule: &seat_physics::StepRule, h: f64, t: f64) -> String {
+    match e {
+        StepError::TooStiff { substeps, substep } => format!(
+            "communicationStepSize {h} s would take {substeps:.0} internal steps of {substep:.3e} \
+             s, more than {MAX_SUBSTEPS} per call: take shorter communication steps{}",
+            if rule.stable_step < substep {
+                format!(" (or a longer internalStep; the stability limit is {:.3e} s)", rule.stable_step)
+            } else {
+                format!("; the stiffest term is {}", rule.cause)
+            }
+        ),
+        StepError::NotConverged { state, error } => format!(
+            "the integration did not converge by t = {}: {} kept a local error {error:.3e} times \
+             its tolerance at {MAX_SUBSTEPS} substeps; likely cause: a stiffness the step rule does \
+             not cover (the stiffest term it knows is {})",
+            t + h,
+            state_name(state),
+            rule.cause
+        ),
+        StepError::NonFinite { substep } => format!(
+            "the state became non-finite by t = {}; internalStep = {substep:.3e} s is too long \
+             for these parameters (stability limit {:.3e} s, set by {}); 0 chooses automatically",
+            t + h,
+            rule.stable_step,
+            rule.cause
+        ),
+    }
+}
 
 fmu_src::export_fmi2!(crate::SeatPlant);
 

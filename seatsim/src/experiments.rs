@@ -2,9 +2,9 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
-use fmi_master::{Coupling, Recording, SspSystem, Value};
+use fmi_master::{Coupling, Recording, SspArchive, Value};
 use serde::Serialize;
 
 /// The seat kinds, as named in the SSP files and Table 1.
@@ -28,6 +28,32 @@ pub struct Settings {
     pub system: Option<PathBuf>,
     /// How the master couples the FMUs.
     pub coupling: Coupling,
+    /// The SSP archives read so far, unpacked once for all the runs of these settings.
+    pub archives: Archives,
+}
+
+/// SSP archives by path, shared by the runs (and threads) of one study.
+#[derive(Clone, Default)]
+pub struct Archives(Arc<Mutex<ArchiveList>>);
+
+type ArchiveList = Vec<(PathBuf, Arc<SspArchive>)>;
+
+impl std::fmt::Debug for Archives {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Archives")
+    }
+}
+
+impl Archives {
+    fn get(&self, path: &Path) -> Result<Arc<SspArchive>, fmi_master::Error> {
+        let mut cache = self.0.lock().expect("no thread panics holding the lock");
+        if let Some((_, a)) = cache.iter().find(|(p, _)| p == path) {
+            return Ok(a.clone());
+        }
+        let a = Arc::new(SspArchive::open(path)?);
+        cache.push((path.to_owned(), a.clone()));
+        Ok(a)
+    }
 }
 
 impl Settings {
@@ -41,6 +67,7 @@ impl Settings {
             overrides: Vec::new(),
             system: None,
             coupling: Coupling::Propagating,
+            archives: Archives::default(),
         }
     }
 }
@@ -75,9 +102,13 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), Stri
         .system
         .clone()
         .unwrap_or_else(|| ssp_path(&s.fmu_dir, case.kind));
-    let mut ssp = SspSystem::open(&path).map_err(|e| {
-        format!("{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)")
-    })?;
+    let mut ssp = s
+        .archives
+        .get(&path)
+        .and_then(|a| a.instantiate())
+        .map_err(|e| {
+            format!("{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)")
+        })?;
     let sys = &mut ssp.system;
     sys.coupling = s.coupling;
     let set = |sys: &mut fmi_master::System, c: &str, v: &str, x: Value| {
@@ -114,12 +145,14 @@ pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
     let (a_s, a_1, r) = (col("floor.a_s"), col("seat.a_1"), col("seat.r"));
     let fs = 1.0 / step;
+    // Both records weighted in one FFT pair, used for SEAT and both VDVs.
+    let (w_1, w_s) = seat_criteria::weighted_pair(a_1, a_s, fs);
     Criteria {
         tfe: seat_criteria::tfe(a_1, a_s),
         s_tz_mm: 1e3 * seat_criteria::s_tz(r),
-        seat: seat_criteria::seat_value(a_1, a_s, fs),
-        vdv_seat: seat_criteria::vdv(a_1, fs),
-        vdv_floor: seat_criteria::vdv(a_s, fs),
+        seat: seat_criteria::rms(&w_1) / seat_criteria::rms(&w_s),
+        vdv_seat: seat_criteria::dose(&w_1, fs),
+        vdv_floor: seat_criteria::dose(&w_s, fs),
         a_rms_floor: seat_criteria::rms(a_s),
         a_rms_seat: seat_criteria::rms(a_1),
     }

@@ -497,6 +497,13 @@ fn write_report(
     let mut double = settings.clone();
     double.duration = settings.settle + 2.0 * (settings.duration - settings.settle);
     variants.push(("double period".into(), double));
+    let mut fine = settings.clone();
+    fine.overrides.push((
+        "seat".into(),
+        "internalStep".into(),
+        Value::Real(report::FINE_STEP),
+    ));
+    variants.push((format!("internalStep {:e}", report::FINE_STEP), fine));
     let mut results = Vec::new();
     for (name, s) in &variants {
         let bar = progress_bar(cases.len());
@@ -509,6 +516,7 @@ fn write_report(
         )?);
         bar.finish_and_clear();
     }
+    let fine_step = results.pop().expect("fine internal step run");
     let double_duration = results.pop().expect("double period run");
     let half_step = results.pop().expect("half step run");
     let other_seeds = variants.iter().map(|(_, s)| s.seed).zip(results).collect();
@@ -523,6 +531,7 @@ fn write_report(
         other_seeds,
         half_step,
         double_duration,
+        fine_step,
         curves,
         calibrations,
         calibration_notes: std::fs::read_to_string(calibration_dir.join("README.md")).ok(),
@@ -537,6 +546,7 @@ fn write_report(
             .collect(),
     };
     println!("{}", study.convergence());
+    println!("{}", study.internal_step());
     let path = out.join("report.md");
     std::fs::write(&path, study.markdown()).map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("wrote {}", path.display());

@@ -64,6 +64,8 @@ pub struct Study {
     /// Table 1 at half the communication step, and over twice the observation period.
     pub half_step: Vec<Criteria>,
     pub double_duration: Vec<Criteria>,
+    /// Table 1 with the plant's internalStep fixed at [`FINE_STEP`] instead of automatic.
+    pub fine_step: Vec<Criteria>,
     pub curves: Vec<CurveSummary>,
     pub calibrations: Vec<CalibrationFile>,
     /// The hand-written account of the calibration (`calibration/README.md`), if any.
@@ -71,6 +73,9 @@ pub struct Study {
     /// `calibration/<kind>-sensitivity.md` tables, by kind.
     pub sensitivities: Vec<(String, String)>,
 }
+
+/// The fixed internal step the automatic one is checked against [s].
+pub const FINE_STEP: f64 = 1e-5;
 
 fn pct(x: f64, reference: f64) -> f64 {
     100.0 * (x / reference - 1.0)
@@ -115,6 +120,40 @@ impl Study {
                     b
                 }
             })
+    }
+
+    /// Largest |change| of s_tz [mm] against `other`, and its row.
+    fn largest_stroke_change(&self, other: &[Criteria]) -> (f64, String) {
+        self.rows
+            .iter()
+            .zip(other)
+            .map(|(r, c)| (c.s_tz_mm - r.s_tz_mm, label(r)))
+            .fold((0.0, String::new()), |b, x| {
+                if x.0.abs() > b.0.abs() {
+                    x
+                } else {
+                    b
+                }
+            })
+    }
+
+    /// The sentence on the automatic internal step against the fine fixed one.
+    pub fn internal_step(&self) -> String {
+        let (t, tr) = self.largest_change(&self.fine_step);
+        let (m, mr) = self.largest_stroke_change(&self.fine_step);
+        let within = t.abs() <= 0.1 && m.abs() <= 0.2;
+        format!(
+            "The automatic internal step (internalStep = 0) against internalStep = {FINE_STEP:e} s: \
+             TFE_z differs by at most {:+.3} % ({tr}), s_tz by at most {:+.3} mm ({mr}), {} \
+             (0.1 % and 0.2 mm).",
+            -t / (1.0 + t / 100.0),
+            -m,
+            if within {
+                "within the target"
+            } else {
+                "outside the target"
+            }
+        )
     }
 
     /// The convergence sentence, also used by the tests.
@@ -268,34 +307,39 @@ impl Study {
         let s = &self.settings;
         let _ = write!(
             r,
-            "## Convergence\n\n{}\n\nColumns: TFE_z at the {} ms step and {} s observed; at a {} ms step; over \
-             {} s. s_tz is the range of one record, an extreme value: it grows with the record length, which \
-             the paper does not state.\n\n\
-             | row | TFE_z | half step | change | double period | change | s_tz [mm] | double period |\n\
-             |---|---|---|---|---|---|---|---|\n",
+            "## Convergence\n\n{}\n\n{}\n\nColumns: TFE_z at the {} ms step and {} s observed; at a {} ms step; over \
+             {} s; with internalStep = {FINE_STEP:e} s. s_tz is the range of one record, an extreme value: it grows \
+             with the record length, which the paper does not state.\n\n\
+             | row | TFE_z | half step | change | double period | change | internalStep {FINE_STEP:e} | change | s_tz [mm] | double period | internalStep {FINE_STEP:e} |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|\n",
             self.convergence(),
+            self.internal_step(),
             1e3 * s.step,
             s.duration - s.settle,
             0.5e3 * s.step,
             2.0 * (s.duration - s.settle),
         );
-        for ((row, h), d) in self
+        for (((row, h), d), f) in self
             .rows
             .iter()
             .zip(&self.half_step)
             .zip(&self.double_duration)
+            .zip(&self.fine_step)
         {
             let _ = writeln!(
                 r,
-                "| {} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:+.2} % | {:.1} | {:.1} |",
+                "| {} | {:.4} | {:.4} | {:+.2} % | {:.4} | {:+.2} % | {:.5} | {:+.3} % | {:.1} | {:.1} | {:.2} |",
                 label(row),
                 row.tfe,
                 h.tfe,
                 pct(h.tfe, row.tfe),
                 d.tfe,
                 pct(d.tfe, row.tfe),
+                f.tfe,
+                pct(f.tfe, row.tfe),
                 row.s_tz_mm,
-                d.s_tz_mm
+                d.s_tz_mm,
+                f.s_tz_mm
             );
         }
         r.push('\n');

@@ -5,6 +5,15 @@ use std::process::Command;
 
 use integration_tests::{fmu_path, run_command, scratch_dir, seatsim};
 
+/// The rows of a table1.json.
+fn load(p: std::path::PathBuf) -> Vec<serde_json::Value> {
+    serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&p).unwrap())
+        .unwrap()
+        .as_array()
+        .unwrap()
+        .clone()
+}
+
 #[test]
 fn full_table1_reproduces_the_committed_results() {
     fmu_path("SeatPlant");
@@ -17,13 +26,6 @@ fn full_table1_reproduces_the_committed_results() {
             .arg("--out")
             .arg(&out),
     );
-    let load = |p: std::path::PathBuf| -> Vec<serde_json::Value> {
-        serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&p).unwrap())
-            .unwrap()
-            .as_array()
-            .unwrap()
-            .clone()
-    };
     let now = load(out.join("table1.json"));
     let committed = load(xtask::workspace_root().join("results").join("table1.json"));
     assert_eq!(now.len(), committed.len());
@@ -52,4 +54,39 @@ fn full_table1_reproduces_the_committed_results() {
         report.contains(line),
         "the report states another agreement than the run gives: {line}"
     );
+}
+
+/// The accuracy target of the automatic internal step: every committed row within 0.1 % TFE_z
+/// and 0.2 mm s_tz of the same row with the plant's internalStep fixed at 1e-5 s.
+#[test]
+fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
+    fmu_path("SeatPlant");
+    let out = scratch_dir("table1_fine");
+    run_command(
+        Command::new(seatsim())
+            .arg("table1")
+            .arg("--fmu-dir")
+            .arg(xtask::default_out_dir())
+            .arg("--out")
+            .arg(&out)
+            .arg("--set")
+            .arg("seat.internalStep=1e-5"),
+    );
+    let fine = load(out.join("table1.json"));
+    let committed = load(xtask::workspace_root().join("results").join("table1.json"));
+    assert_eq!(fine.len(), committed.len());
+    for (f, c) in fine.iter().zip(&committed) {
+        let get = |r: &serde_json::Value, k: &str| r[k].as_f64().unwrap();
+        let dt = get(c, "tfe") / get(f, "tfe") - 1.0;
+        let ds = get(c, "s_tz_mm") - get(f, "s_tz_mm");
+        assert!(
+            dt.abs() <= 1e-3 && ds.abs() <= 0.2,
+            "{} {} {}: TFE_z {:+.4} %, s_tz {:+.3} mm against internalStep = 1e-5 s",
+            c["suspension"],
+            c["input"],
+            c["body_mass_kg"],
+            100.0 * dt,
+            ds
+        );
+    }
 }

@@ -11,6 +11,7 @@
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
 use seat_physics::control::{active, Clock, Gains, KindWatch, PdPredictor};
+use seat_physics::pneumatics::Orifice;
 use seat_physics::{Kind, Pneumatics, SpringGeometry};
 use serde::{Deserialize, Serialize};
 
@@ -72,6 +73,8 @@ pub const DEFAULT_K_P: f64 = 2.0;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ActiveController {
     pn: Pneumatics,
+    /// The orifice constants of `pn`, computed once.
+    orifice: Orifice,
     geom: SpringGeometry,
     gains: Gains,
     /// The static pressure in use; 0 until the first valid sample of p_as.
@@ -94,8 +97,10 @@ const INVALID_SAMPLES_ALLOWED: u32 = 2;
 
 impl ActiveController {
     fn read(store: &Store) -> Self {
+        let pn = Pneumatics::from_parameters(|name| store.real_by_name(v::VARIABLES, name));
         ActiveController {
-            pn: Pneumatics::from_parameters(|name| store.real_by_name(v::VARIABLES, name)),
+            pn,
+            orifice: pn.orifice(),
             geom: SpringGeometry {
                 a_ef: store.real(v::A_ef),
                 delta_s: store.real(v::delta_s),
@@ -166,6 +171,7 @@ impl Model for ActiveController {
     fn validate_state(&self, store: &Store) -> Result<(), String> {
         let fresh = Self::read(store);
         let same = self.pn == fresh.pn
+            && self.orifice == fresh.orifice
             && self.geom == fresh.geom
             && self.gains == fresh.gains
             && self.k_p == fresh.k_p;
@@ -231,6 +237,7 @@ impl Model for ActiveController {
             if self.p_as0 != 0.0 {
                 let (f_az, a_i, a_e) = active(
                     &self.pn,
+                    &self.orifice,
                     &self.geom,
                     &self.gains,
                     self.p_as0,
