@@ -101,16 +101,45 @@ pub fn dose(weighted: &[f64], fs: f64) -> f64 {
     (weighted.iter().map(|a| a.powi(4)).sum::<f64>() / fs).powf(0.25)
 }
 
-/// Transmissibility |H1(f)| = |P_xy / P_xx| from input `x` to output `y`, Welch segments of `n`.
-pub fn transmissibility(x: &[f64], y: &[f64], fs: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
-    let cross = welch::cross_spectra(x, y, fs, n);
-    let h = cross
+/// A transmissibility estimate per Welch bin.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transmissibility {
+    pub f: Vec<f64>,
+    /// |H1(f)| = |P_xy / P_xx|.
+    pub h: Vec<f64>,
+    /// The ordinary coherence |P_xy|^2 / (P_xx P_yy), 0..1: the share of the output's power at f
+    /// that is linearly explained by the input. Where it is low (little input power, or the
+    /// seat's friction and end-stops acting nonlinearly) |H1| is not a sound estimate.
+    pub coherence: Vec<f64>,
+}
+
+/// Transmissibility from input `x` to output `y`, Welch segments of `n`.
+pub fn transmissibility(x: &[f64], y: &[f64], fs: f64, n: usize) -> Transmissibility {
+    let c = welch::cross_spectra(x, y, fs, n);
+    let h = c
         .pxy
         .iter()
-        .zip(&cross.pxx)
+        .zip(&c.pxx)
         .map(|(pxy, pxx)| pxy.norm() / pxx)
         .collect();
-    (cross.f, h)
+    let coherence = c
+        .pxy
+        .iter()
+        .zip(c.pxx.iter().zip(&c.pyy))
+        .map(|(pxy, (pxx, pyy))| {
+            let g = pxy.norm_sqr() / (pxx * pyy);
+            if g.is_finite() {
+                g
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    Transmissibility {
+        f: c.f,
+        h,
+        coherence,
+    }
 }
 
 #[cfg(test)]
@@ -175,12 +204,34 @@ mod tests {
         let y: Vec<f64> = (0..x.len())
             .map(|i| if i == 0 { 0.0 } else { 0.5 * x[i - 1] })
             .collect();
-        let (f, h) = transmissibility(&x, &y, fs, 400);
-        for (fi, hi) in f.iter().zip(&h) {
+        let t = transmissibility(&x, &y, fs, 400);
+        for ((fi, hi), gi) in t.f.iter().zip(&t.h).zip(&t.coherence) {
             if *fi > 0.5 && *fi < 20.0 {
                 assert!((hi - 0.5).abs() < 0.01, "|H({fi})| = {hi}");
+                assert!(*gi > 0.99, "coherence {gi} at {fi} Hz of a linear system");
             }
         }
+        // White input, and the output half the input's, half independent noise: coherence 1/2.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut white = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        };
+        let x: Vec<f64> = (0..40_000).map(|_| white()).collect();
+        let z: Vec<f64> = (0..x.len())
+            .map(|i| 0.5 * if i == 0 { 0.0 } else { x[i - 1] } + 0.5 * white())
+            .collect();
+        let t = transmissibility(&x, &z, fs, 400);
+        let mean_g =
+            t.f.iter()
+                .zip(&t.coherence)
+                .filter(|(f, _)| **f > 0.5 && **f < 20.0)
+                .map(|(_, g)| *g)
+                .sum::<f64>()
+                / t.f.iter().filter(|f| **f > 0.5 && **f < 20.0).count() as f64;
+        assert!((mean_g - 0.5).abs() < 0.1, "mean coherence {mean_g}");
         assert_eq!(tfe(&y, &x), rms(&y) / rms(&x));
         assert_eq!(s_tz(&[0.01, -0.02, 0.005]), 0.03);
     }

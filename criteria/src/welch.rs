@@ -76,6 +76,7 @@ pub fn welch(x: &[f64], fs: f64, n: usize) -> Psd {
 pub struct CrossSpectra {
     pub f: Vec<f64>,
     pub pxx: Vec<f64>,
+    pub pyy: Vec<f64>,
     pub pxy: Vec<Complex<f64>>,
 }
 
@@ -89,7 +90,11 @@ pub fn cross_spectra(x: &[f64], y: &[f64], fs: f64, n: usize) -> CrossSpectra {
         .collect();
     let fft = FftPlanner::new().plan_fft_forward(n);
     let bins = n / 2 + 1;
-    let (mut pxx, mut pxy) = (vec![0.0; bins], vec![Complex::new(0.0, 0.0); bins]);
+    let (mut pxx, mut pyy, mut pxy) = (
+        vec![0.0; bins],
+        vec![0.0; bins],
+        vec![Complex::new(0.0, 0.0); bins],
+    );
     let (mut bx, mut by) = (
         vec![Complex::new(0.0, 0.0); n],
         vec![Complex::new(0.0, 0.0); n],
@@ -108,12 +113,13 @@ pub fn cross_spectra(x: &[f64], y: &[f64], fs: f64, n: usize) -> CrossSpectra {
         fft.process(&mut by);
         for k in 0..bins {
             pxx[k] += bx[k].norm_sqr();
+            pyy[k] += by[k].norm_sqr();
             pxy[k] += bx[k].conj() * by[k];
         }
         start += n / 2;
     }
     let f = (0..bins).map(|i| i as f64 * fs / n as f64).collect();
-    CrossSpectra { f, pxx, pxy }
+    CrossSpectra { f, pxx, pyy, pxy }
 }
 
 #[cfg(test)]

@@ -104,6 +104,15 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
             },
             FRICTION,
             SPRING_LENGTH,
+            FreeParameter {
+                name: "v_eps_control",
+                unit: "m/s",
+                lower: 1e-6,
+                upper: 0.005,
+                start: 0.005,
+                meaning: "the controller's tanh(l_d' / v_eps) in its MR inverse model (1e-6: the paper's sgn, eq. 12-13)",
+                targets: &[("control.v_eps", 1.0)],
+            },
         ],
         "active" => vec![
             FreeParameter {

@@ -12,6 +12,7 @@
 
 mod calibrate;
 mod experiments;
+mod fig8;
 mod plot;
 mod report;
 
@@ -399,7 +400,13 @@ fn run(
     Ok(())
 }
 
-fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<report::CurveSummary>, String> {
+/// The Fig. 8 curves and their summaries, and the Fig. 8 statements for each mass.
+pub struct Figure8 {
+    pub summaries: Vec<report::CurveSummary>,
+    pub checks: Vec<(f64, Vec<fig8::Statement>)>,
+}
+
+fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Figure8, String> {
     let settings = sim.settings()?;
     let cases: Vec<Case> = [55.0, 98.0]
         .iter()
@@ -413,7 +420,7 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<report::Curv
         .collect();
     let bar = progress_bar(cases.len());
     bar.set_prefix("transmissibility");
-    let curves: Vec<plot::Curve> = experiments::parallel_map(
+    let estimates: Vec<fig8::Curve> = experiments::parallel_map(
         &cases,
         sim.threads(),
         &|case: &Case| {
@@ -427,22 +434,38 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<report::Curv
             let y = &rec.column("seat.a_1").expect("recorded")[i0..];
             // 0.2 Hz resolution: about 140 averages (Hann, half overlap) in 360 s.
             let n = ((1.0 / settings.step) / 0.2).round() as usize;
-            let (f, h) = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
-            Ok((format!("{} {} kg", case.kind, case.body_mass), f, h))
+            let t = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
+            Ok(fig8::Curve {
+                kind: case.kind.to_owned(),
+                mass: case.body_mass,
+                t,
+            })
         },
         &|_: &Case| bar.inc(1),
     )?;
     bar.finish_and_clear();
+    let curves: Vec<plot::Curve> = estimates
+        .iter()
+        .map(|c| {
+            (
+                format!("{} {} kg", c.kind, c.mass),
+                c.t.f.clone(),
+                c.t.h.clone(),
+            )
+        })
+        .collect();
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("transmissibility.csv");
     let mut w = csv::Writer::from_path(&path).map_err(|e| e.to_string())?;
     let mut header = vec!["f_hz".to_owned()];
     header.extend(curves.iter().map(|c| c.0.clone()));
+    header.extend(curves.iter().map(|c| format!("{} coherence", c.0)));
     w.write_record(&header).map_err(|e| e.to_string())?;
     for (i, f) in curves[0].1.iter().enumerate() {
         if (0.5..=20.0).contains(f) {
             let mut row = vec![format!("{f}")];
             row.extend(curves.iter().map(|c| format!("{:.5}", c.2[i])));
+            row.extend(estimates.iter().map(|c| format!("{:.3}", c.t.coherence[i])));
             w.write_record(&row).map_err(|e| e.to_string())?;
         }
     }
@@ -462,16 +485,39 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Vec<report::Curv
         eprintln!("wrote {}", png.display());
     }
     let mut summaries = Vec::new();
-    for (case, (name, f, h)) in cases.iter().zip(&curves) {
+    for ((case, (name, f, h)), e) in cases.iter().zip(&curves).zip(&estimates) {
         let c = report::CurveSummary::new(case.kind, case.body_mass, f, h);
         println!(
-            "{name:>22}: peak {:.2} at {:.1} Hz, mean {:.2} over 0.5-4 Hz, {:.2} over 4-20 Hz",
-            c.peak, c.peak_hz, c.mean_low, c.mean_high
+            "{name:>22}: peak {:.2} at {:.1} Hz, mean {:.2} over 0.5-4 Hz, {:.2} over 4-20 Hz; \
+             coherence >= {} in {:.0} % of the bins 0.5-2.5 Hz, {:.0} % of 2.5-20 Hz",
+            c.peak,
+            c.peak_hz,
+            c.mean_low,
+            c.mean_high,
+            fig8::COHERENCE_MIN,
+            100.0 * e.coherent_share(fig8::LOW),
+            100.0 * e.coherent_share(fig8::HIGH)
         );
         summaries.push(c);
     }
+    let mut checks = Vec::new();
+    for mass in [55.0, 98.0] {
+        let get = |k: &str| estimates.iter().find(|c| c.kind == k && c.mass == mass);
+        if let (Some(p), Some(s), Some(a)) = (get("passive"), get("semi-active"), get("active")) {
+            let statements = fig8::check(p, s, a);
+            for st in &statements {
+                println!(
+                    "{mass} kg, {}: {} ({})",
+                    st.what,
+                    if st.holds { "holds" } else { "does not hold" },
+                    st.measured
+                );
+            }
+            checks.push((mass, statements));
+        }
+    }
     eprintln!("wrote {}", path.display());
-    Ok(summaries)
+    Ok(Figure8 { summaries, checks })
 }
 
 /// Table 1, its spread over `seeds` seeds, the convergence runs, the transmissibility and
@@ -520,7 +566,7 @@ fn write_report(
     let double_duration = results.pop().expect("double period run");
     let half_step = results.pop().expect("half step run");
     let other_seeds = variants.iter().map(|(_, s)| s.seed).zip(results).collect();
-    let curves = transmissibility(sim, out)?;
+    let figure = transmissibility(sim, out)?;
     let mut calibrations = Vec::new();
     for kind in KINDS {
         calibrations.extend(calibrate::read_file(kind, calibration_dir)?);
@@ -532,7 +578,8 @@ fn write_report(
         half_step,
         double_duration,
         fine_step,
-        curves,
+        curves: figure.summaries,
+        fig8: figure.checks,
         calibrations,
         calibration_notes: std::fs::read_to_string(calibration_dir.join("README.md")).ok(),
         sensitivities: KINDS
@@ -547,6 +594,7 @@ fn write_report(
     };
     println!("{}", study.convergence());
     println!("{}", study.internal_step());
+    println!("{}", study.fig8_agreement());
     let path = out.join("report.md");
     std::fs::write(&path, study.markdown()).map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("wrote {}", path.display());

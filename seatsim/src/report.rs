@@ -67,6 +67,8 @@ pub struct Study {
     /// Table 1 with the plant's internalStep fixed at [`FINE_STEP`] instead of automatic.
     pub fine_step: Vec<Criteria>,
     pub curves: Vec<CurveSummary>,
+    /// The Fig. 8 statements per operator mass.
+    pub fig8: Vec<(f64, Vec<crate::fig8::Statement>)>,
     pub calibrations: Vec<CalibrationFile>,
     /// The hand-written account of the calibration (`calibration/README.md`), if any.
     pub calibration_notes: Option<String>,
@@ -76,6 +78,11 @@ pub struct Study {
 
 /// The fixed internal step the automatic one is checked against [s].
 pub const FINE_STEP: f64 = 1e-5;
+
+/// Text for a Markdown table cell (a `|` would end the cell).
+pub fn cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
 
 fn pct(x: f64, reference: f64) -> f64 {
     100.0 * (x / reference - 1.0)
@@ -153,6 +160,16 @@ impl Study {
             } else {
                 "outside the target"
             }
+        )
+    }
+
+    /// How many of the Fig. 8 statements hold.
+    pub fn fig8_agreement(&self) -> String {
+        let all: Vec<&crate::fig8::Statement> = self.fig8.iter().flat_map(|(_, s)| s).collect();
+        format!(
+            "{} of {} Fig. 8 statements hold for the two masses",
+            all.iter().filter(|s| s.holds).count(),
+            all.len()
         )
     }
 
@@ -414,6 +431,25 @@ impl Study {
                 c.mean_low,
                 c.mean_high
             );
+        }
+        let _ = write!(
+            r,
+            "\n### Fig. 8 targets\n\nThe paper's statements as checks on the H1 estimates, over the \
+             bins whose coherence is at least {} (for a comparison, in both curves): {}.\n\n\
+             | mass | statement | measured | holds |\n|---|---|---|---|\n",
+            crate::fig8::COHERENCE_MIN,
+            self.fig8_agreement()
+        );
+        for (mass, statements) in &self.fig8 {
+            for s in statements {
+                let _ = writeln!(
+                    r,
+                    "| {mass} kg | {} | {} | {} |",
+                    cell(s.what),
+                    cell(&s.measured),
+                    if s.holds { "yes" } else { "no" }
+                );
+            }
         }
         r.push_str("\n## Reading\n\n");
         let get = |k: &str, m: f64| self.curves.iter().find(|c| c.kind == k && c.mass == m);

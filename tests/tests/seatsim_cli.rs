@@ -106,15 +106,35 @@ fn iso7096_run_and_transmissibility_commands() {
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("time,floor.a_s,seat.a_1,seat.r"));
     assert_eq!(text.lines().count(), 5002);
-    run_command(
+    let printed = run_command(
         Command::new(seatsim())
             .arg("transmissibility")
             .arg("--out")
             .arg(&out)
             .args(sim_args("40")),
     );
+    // The four Fig. 8 statements for each mass, each judged.
+    let judged = printed
+        .lines()
+        .filter(|l| {
+            l.contains(" kg, ") && (l.contains(": holds (") || l.contains(": does not hold ("))
+        })
+        .count();
+    assert_eq!(judged, 8, "{printed}");
+    assert!(printed.contains("coherence >= 0.8 in"), "{printed}");
     let tr = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
-    assert!(tr.lines().next().unwrap().contains("semi-active 98 kg"));
+    let header = tr.lines().next().unwrap();
+    assert!(header.contains("semi-active 98 kg") && header.contains("active 55 kg coherence"));
+    // Coherence is a share: within [0, 1] in every row.
+    let columns = header.split(',').count();
+    for line in tr.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(v.len(), columns);
+        assert!(
+            v[7..].iter().all(|g| (0.0..=1.0 + 1e-9).contains(g)),
+            "{line}"
+        );
+    }
     assert!(tr.lines().count() > 90);
     for mass in ["55", "98"] {
         let png = std::fs::read(out.join(format!("transmissibility_{mass}kg.png"))).unwrap();
@@ -157,6 +177,16 @@ fn report_has_table_spread_convergence_calibration_and_reading() {
         .find(|l| l.starts_with("Halving the communication step"))
         .expect("convergence line");
     assert!(report.contains(convergence), "{report}");
+    let internal = printed
+        .lines()
+        .find(|l| l.starts_with("The automatic internal step"))
+        .expect("internal step line");
+    assert!(report.contains(internal), "{report}");
+    let fig8 = printed
+        .lines()
+        .find(|l| l.contains("Fig. 8 statements hold"))
+        .expect("Fig. 8 agreement line");
+    assert!(report.contains(fig8), "{report}");
     for needle in [
         "## Table 1",
         "### Rows outside the targets",
@@ -169,6 +199,7 @@ fn report_has_table_spread_convergence_calibration_and_reading() {
         "**active** (`calibration/active.json`)",
         "### Provenance and limits",
         "## Fig. 8",
+        "### Fig. 8 targets",
         "## Reading",
         "- 98 kg: the passive seat peaks at",
     ] {

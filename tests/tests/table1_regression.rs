@@ -90,3 +90,44 @@ fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
         );
     }
 }
+
+/// The committed report states the Fig. 8 checks a fresh full-length run gives.
+#[test]
+fn the_committed_fig8_checks_are_those_of_a_fresh_run() {
+    fmu_path("SeatPlant");
+    let out = scratch_dir("fig8_full");
+    let printed = run_command(
+        Command::new(seatsim())
+            .arg("transmissibility")
+            .arg("--fmu-dir")
+            .arg(xtask::default_out_dir())
+            .arg("--out")
+            .arg(&out),
+    );
+    let report =
+        std::fs::read_to_string(xtask::workspace_root().join("results").join("report.md")).unwrap();
+    let judged: Vec<&str> = printed
+        .lines()
+        .filter(|l| l.contains(": holds (") || l.contains(": does not hold ("))
+        .collect();
+    assert_eq!(judged.len(), 8, "{printed}");
+    for line in judged {
+        // "55 kg, <statement>: holds (<measured>)" is a row "| 55 kg | <statement> | <measured> | yes |".
+        let (cut, verdict) = match line.find(": holds (") {
+            Some(i) => (i, ": holds ("),
+            None => (line.find(": does not hold (").unwrap(), ": does not hold ("),
+        };
+        let (head, measured) = (&line[..cut], &line[cut + verdict.len()..]);
+        let (mass, what) = head.split_once(", ").unwrap();
+        let holds = verdict == ": holds (";
+        let measured = measured.strip_suffix(')').unwrap();
+        let cell = |s: &str| s.replace('|', "\\|");
+        let row = format!(
+            "| {mass} | {} | {} | {} |",
+            cell(what),
+            cell(measured),
+            if holds { "yes" } else { "no" }
+        );
+        assert!(report.contains(&row), "the report lacks {row}");
+    }
+}

@@ -1,0 +1,256 @@
+//! The paper's Fig. 8 statements as quantitative targets: "the conventional passive system
+//! increased the vibration amplitudes by about 50 % in a frequency range around the natural
+//! frequency", then isolated; the semi-active seat lower at low frequencies and not worse
+//! above; the active seat the lowest over the whole range, most effective below 4 Hz.
+//!
+//! The curves are H1 estimates from the EM5 records (seat over floor acceleration, Welch,
+//! 0.2 Hz bins). EM5 has little power below about 0.6 Hz and the friction and end-stops make the
+//! seat nonlinear, so every figure here uses only the bins whose ordinary coherence is at least
+//! [`COHERENCE_MIN`] (for a comparison, in both curves): there at least that share of the seat's
+//! acceleration power follows linearly from the floor's, and |H1| is a sound estimate.
+
+use seat_criteria::Transmissibility;
+
+/// Bins with a lower coherence are left out of every figure.
+pub const COHERENCE_MIN: f64 = 0.8;
+/// Around the seats' natural frequency (1.2-1.3 Hz with the body as a rigid load).
+pub const LOW: (f64, f64) = (0.5, 2.5);
+/// Above it, to the end of Fig. 8.
+pub const HIGH: (f64, f64) = (2.5, 20.0);
+/// "Most effective below 4 Hz".
+pub const SPLIT: f64 = 4.0;
+/// "About 50 %": the passive peak |H| within this range.
+pub const PEAK: (f64, f64) = (1.35, 1.65);
+/// The passive seat must isolate (|H| < 1) from here to 20 Hz.
+pub const ISOLATION_FROM: f64 = 3.0;
+/// "Not worse above": the semi-active seat within this factor of the passive one.
+pub const NOT_WORSE: f64 = 1.05;
+
+/// One seat's transmissibility.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    pub kind: String,
+    pub mass: f64,
+    pub t: Transmissibility,
+}
+
+impl Curve {
+    fn coherent(&self, i: usize) -> bool {
+        self.t.coherence[i] >= COHERENCE_MIN
+    }
+
+    /// Bin indices in [a, b) coherent in this curve and every one of `others`.
+    fn bins<'a>(
+        &'a self,
+        (a, b): (f64, f64),
+        others: &'a [&Curve],
+    ) -> impl Iterator<Item = usize> + 'a {
+        (0..self.t.f.len()).filter(move |&i| {
+            let f = self.t.f[i];
+            f >= a && f < b && self.coherent(i) && others.iter().all(|o| o.coherent(i))
+        })
+    }
+
+    /// Mean |H| over [a, b) on the bins coherent here and in `others`.
+    pub fn mean(&self, band: (f64, f64), others: &[&Curve]) -> Option<f64> {
+        let v: Vec<f64> = self.bins(band, others).map(|i| self.t.h[i]).collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    }
+
+    /// The largest |H| over [a, b) on coherent bins, and its frequency.
+    pub fn peak(&self, band: (f64, f64)) -> Option<(f64, f64)> {
+        self.bins(band, &[])
+            .map(|i| (self.t.f[i], self.t.h[i]))
+            .fold(None, |b, x| match b {
+                Some((_, h)) if h >= x.1 => b,
+                _ => Some(x),
+            })
+    }
+
+    /// The share of bins in [a, b) that are coherent.
+    pub fn coherent_share(&self, (a, b): (f64, f64)) -> f64 {
+        let all = self.t.f.iter().filter(|&&f| f >= a && f < b).count();
+        self.bins((a, b), &[]).count() as f64 / all.max(1) as f64
+    }
+}
+
+/// One statement of Fig. 8 evaluated: what was measured, whether it holds, and a margin
+/// (positive when it holds, in units that make the calibration's penalty comparable).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Statement {
+    pub what: &'static str,
+    pub measured: String,
+    pub holds: bool,
+    pub margin: f64,
+}
+
+fn statement(what: &'static str, measured: String, margin: Option<f64>) -> Statement {
+    let margin = margin.unwrap_or(f64::NEG_INFINITY);
+    Statement {
+        what,
+        measured,
+        holds: margin > 0.0,
+        margin,
+    }
+}
+
+fn f2(x: Option<f64>) -> String {
+    x.map_or("-".into(), |x| format!("{x:.2}"))
+}
+
+/// The four statements for one operator mass.
+pub fn check(passive: &Curve, semi: &Curve, active: &Curve) -> Vec<Statement> {
+    // 1. Passive resonance about 1.5, isolation above.
+    let peak = passive.peak(LOW);
+    let above = passive.peak((ISOLATION_FROM, HIGH.1));
+    let mid = 0.5 * (PEAK.0 + PEAK.1);
+    let half = 0.5 * (PEAK.1 - PEAK.0);
+    let s1 = statement(
+        "passive: peak |H| 1.35-1.65 in 0.5-2.5 Hz, |H| < 1 from 3 Hz",
+        format!(
+            "peak {} at {} Hz; largest from 3 Hz {}",
+            f2(peak.map(|p| p.1)),
+            peak.map_or("-".into(), |p| format!("{:.1}", p.0)),
+            f2(above.map(|p| p.1))
+        ),
+        peak.zip(above)
+            .map(|((_, h), (_, a))| ((half - (h - mid).abs()) / half).min(1.0 - a)),
+    );
+    // 2. Semi-active lower at low frequencies, not worse above.
+    let (sl, pl) = (semi.mean(LOW, &[passive]), passive.mean(LOW, &[semi]));
+    let (sh, ph) = (semi.mean(HIGH, &[passive]), passive.mean(HIGH, &[semi]));
+    let s2 = statement(
+        "semi-active: below passive over 0.5-2.5 Hz, within 5 % of it above",
+        format!(
+            "mean |H| 0.5-2.5 Hz {} vs {}; 2.5-20 Hz {} vs {}",
+            f2(sl),
+            f2(pl),
+            f2(sh),
+            f2(ph)
+        ),
+        match (sl, pl, sh, ph) {
+            (Some(sl), Some(pl), Some(sh), Some(ph)) => {
+                Some((1.0 - sl / pl).min(NOT_WORSE - sh / ph))
+            }
+            _ => None,
+        },
+    );
+    // 3. Active lowest in every band.
+    let bands = [(LOW.0, LOW.1), (LOW.1, SPLIT), (SPLIT, HIGH.1)];
+    let mut margins = Vec::new();
+    let mut measured = Vec::new();
+    for band in bands {
+        let a = active.mean(band, &[passive, semi]);
+        let p = passive.mean(band, &[active, semi]);
+        let s = semi.mean(band, &[active, passive]);
+        measured.push(format!(
+            "{}-{} Hz: {} / {} / {}",
+            band.0,
+            band.1,
+            f2(a),
+            f2(s),
+            f2(p)
+        ));
+        margins.push(match (a, p, s) {
+            (Some(a), Some(p), Some(s)) => Some(1.0 - a / p.min(s)),
+            _ => None,
+        });
+    }
+    let s3 = statement(
+        "active: the lowest in 0.5-2.5, 2.5-4 and 4-20 Hz",
+        format!(
+            "mean |H| active / semi-active / passive, {}",
+            measured.join("; ")
+        ),
+        margins
+            .iter()
+            .try_fold(f64::INFINITY, |m, x| x.map(|x| m.min(x))),
+    );
+    // 4. Active most effective below 4 Hz.
+    let reduction = |band: (f64, f64)| {
+        active
+            .mean(band, &[passive])
+            .zip(passive.mean(band, &[active]))
+            .map(|(a, p)| 1.0 - a / p)
+    };
+    let (rl, rh) = (reduction((LOW.0, SPLIT)), reduction((SPLIT, HIGH.1)));
+    let s4 = statement(
+        "active: its reduction against passive larger below 4 Hz than above",
+        format!(
+            "reduction 0.5-4 Hz {}, 4-20 Hz {}",
+            rl.map_or("-".into(), |r| format!("{:.0} %", 100.0 * r)),
+            rh.map_or("-".into(), |r| format!("{:.0} %", 100.0 * r))
+        ),
+        rl.zip(rh).map(|(l, h)| l - h),
+    );
+    vec![s1, s2, s3, s4]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn curve(kind: &str, h: impl Fn(f64) -> f64, coherence: impl Fn(f64) -> f64) -> Curve {
+        let f: Vec<f64> = (0..=100).map(|i| i as f64 * 0.2).collect();
+        Curve {
+            kind: kind.into(),
+            mass: 55.0,
+            t: Transmissibility {
+                h: f.iter().map(|&x| h(x)).collect(),
+                coherence: f.iter().map(|&x| coherence(x)).collect(),
+                f,
+            },
+        }
+    }
+
+    /// A base-excited oscillator's transmissibility at natural frequency `fn_hz`, damping `z`.
+    fn oscillator(fn_hz: f64, z: f64) -> impl Fn(f64) -> f64 {
+        move |f| {
+            let r = f / fn_hz;
+            ((1.0 + (2.0 * z * r).powi(2)) / ((1.0 - r * r).powi(2) + (2.0 * z * r).powi(2))).sqrt()
+        }
+    }
+
+    #[test]
+    fn the_paper_s_shape_meets_all_four_and_an_overdamped_passive_seat_fails_the_first() {
+        let all = |_: f64| 0.95;
+        let passive = curve("passive", oscillator(1.3, 0.42), all);
+        let semi = curve(
+            "semi-active",
+            |f| oscillator(1.3, 0.42)(f) * if f < 2.5 { 0.8 } else { 1.0 },
+            all,
+        );
+        let active = curve(
+            "active",
+            |f| oscillator(1.3, 0.42)(f) * if f < 4.0 { 0.4 } else { 0.8 },
+            all,
+        );
+        let s = check(&passive, &semi, &active);
+        assert!(s.iter().all(|s| s.holds), "{s:#?}");
+        let over = curve("passive", oscillator(1.3, 0.9), all);
+        let s = check(&over, &semi, &active);
+        assert!(!s[0].holds, "{:?}", s[0]);
+    }
+
+    #[test]
+    fn incoherent_bins_are_left_out() {
+        // A spurious peak of 3 where the coherence is 0.3 does not count.
+        let passive = curve(
+            "passive",
+            |f| {
+                if f < 0.7 {
+                    3.0
+                } else {
+                    oscillator(1.3, 0.42)(f)
+                }
+            },
+            |f| if f < 0.7 { 0.3 } else { 0.95 },
+        );
+        let (f, h) = passive.peak(LOW).unwrap();
+        assert!(f > 0.7 && (h - 1.5).abs() < 0.2, "{f} {h}");
+        assert!(passive.coherent_share(LOW) < 1.0);
+        let none = curve("passive", |_| 1.0, |_| 0.1);
+        assert_eq!(none.peak(LOW), None);
+        assert!(!check(&none, &none, &none)[0].holds);
+    }
+}
