@@ -10,8 +10,9 @@ use fmi_master::Value;
 use serde::{Deserialize, Serialize};
 
 use crate::experiments::{
-    kind_cases, paper, run_parallel, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE,
+    kind_cases, paper, run_case, run_parallel, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE,
 };
+use crate::fig8;
 
 /// One free parameter: its bounds, and the FMU variables it sets (with a factor, so that one
 /// physical quantity can set the plant's and the controller's copy, or a valve's gain with its
@@ -243,22 +244,92 @@ impl Objective {
     }
 }
 
+/// The Fig. 8 part of the objective: its weight, and the EM5 curves of every seat kind as
+/// they are now (the kind being calibrated replaces its own by each candidate's).
+#[derive(Debug, Clone, Default)]
+pub struct Fig8Term {
+    pub weight: f64,
+    pub reference: Vec<fig8::Curve>,
+}
+
+impl Fig8Term {
+    /// The EM5 curves, 55 and 98 kg, of the three seats as `s` runs them.
+    pub fn new(weight: f64, s: &Settings, threads: usize) -> Result<Fig8Term, String> {
+        if weight <= 0.0 {
+            return Ok(Fig8Term::default());
+        }
+        let cases: Vec<Case> = crate::experiments::KINDS
+            .iter()
+            .flat_map(|&kind| {
+                [55.0, 98.0].map(|body_mass| Case {
+                    kind,
+                    class: 5,
+                    body_mass,
+                })
+            })
+            .collect();
+        let reference = crate::experiments::parallel_map(
+            &cases,
+            threads,
+            &|c: &Case| {
+                let (_, rec) = run_case(c, s)?;
+                Ok(fig8::curve(c.kind, c.body_mass, &rec, s.settle, s.step))
+            },
+            &|_: &Case| {},
+        )?;
+        Ok(Fig8Term { weight, reference })
+    }
+
+    /// Weight times the penalty of the statements with `own` in place of the kind's curves.
+    pub fn cost(&self, own: &[fig8::Curve]) -> f64 {
+        if self.weight <= 0.0 {
+            return 0.0;
+        }
+        let checks: Vec<Vec<fig8::Statement>> = [55.0, 98.0]
+            .iter()
+            .map(|&mass| {
+                let get = |k: &str| {
+                    own.iter()
+                        .chain(&self.reference)
+                        .find(|c| c.kind == k && c.mass == mass)
+                        .expect("a curve of every kind and mass")
+                };
+                fig8::check(get("passive"), get("semi-active"), get("active"))
+            })
+            .collect();
+        self.weight * fig8::penalty(&checks)
+    }
+}
+
 pub fn cost(
     kind: &'static str,
     s: &Settings,
     threads: usize,
     objective: Objective,
+    fig8: &Fig8Term,
 ) -> Result<f64, String> {
     let cases = kind_cases(kind);
-    let results = run_parallel(&cases, s, threads, &|_: &Case| {})?;
-    Ok(cases
+    let results = crate::experiments::parallel_map(
+        &cases,
+        threads,
+        &|c: &Case| {
+            let (criteria, rec) = run_case(c, s)?;
+            let curve = (fig8.weight > 0.0 && c.class == 5)
+                .then(|| fig8::curve(c.kind, c.body_mass, &rec, s.settle, s.step));
+            Ok((criteria, curve))
+        },
+        &|_: &Case| {},
+    )?;
+    let rows: f64 = cases
         .iter()
         .zip(&results)
-        .map(|(c, r)| {
+        .map(|(c, (r, _))| {
             let (tfe, s_tz, _, _) = paper(c.kind, c.class, c.body_mass).expect("Table 1 row");
             objective.row_cost(r.tfe, r.s_tz_mm, tfe, s_tz)
         })
-        .sum())
+        .sum();
+    let own: Vec<fig8::Curve> = results.into_iter().filter_map(|(_, c)| c).collect();
+    Ok(rows + fig8.cost(&own))
 }
 
 /// Nelder-Mead on the unit cube, from `x0`; returns (x, f, evaluations). The cube is reached
@@ -383,6 +454,7 @@ pub fn earlier_values(kind: &str, free: &[FreeParameter], dir: &Path) -> Result<
 
 /// Calibrates `kind` and writes `dir/<kind>.json`. `restart` starts the search from the
 /// values already in that file, with a smaller simplex, instead of from the defaults.
+#[allow(clippy::too_many_arguments)]
 pub fn calibrate(
     kind: &'static str,
     s: &Settings,
@@ -391,6 +463,7 @@ pub fn calibrate(
     dir: &Path,
     restart: bool,
     objective: Objective,
+    fig8: &Fig8Term,
 ) -> Result<CalibrationFile, String> {
     let free = free_parameters(kind);
     if free.is_empty() {
@@ -411,7 +484,7 @@ pub fn calibrate(
         let values: Vec<f64> = free.iter().zip(u).map(|(p, &x)| to_value(p, x)).collect();
         let mut settings = s.clone();
         settings.overrides.extend(assignments(&free, &values));
-        let c = cost(kind, &settings, threads, objective)?;
+        let c = cost(kind, &settings, threads, objective, fig8)?;
         eprintln!(
             "  {kind}: {} -> cost {c:.5}",
             free.iter()
@@ -427,7 +500,18 @@ pub fn calibrate(
     let file = CalibrationFile {
         format: 1,
         kind: kind.to_owned(),
-        objective: objective.text().to_owned(),
+        objective: if fig8.weight > 0.0 {
+            format!(
+                "{} + {} x the Fig. 8 penalty (sum over the four statements and both masses of \
+                 (max(0, {} - margin) / {})^2)",
+                objective.text(),
+                fig8.weight,
+                fig8::MARGIN,
+                fig8::MARGIN
+            )
+        } else {
+            objective.text().to_owned()
+        },
         simulated_seconds: s.duration - s.settle,
         seed: s.seed,
         evaluations,

@@ -26,6 +26,38 @@ pub const ISOLATION_FROM: f64 = 3.0;
 /// "Not worse above": the semi-active seat within this factor of the passive one.
 pub const NOT_WORSE: f64 = 1.05;
 
+/// The H1 estimate of a run's recording (floor.a_s to seat.a_1, from `settle`), in 0.2 Hz bins.
+pub fn curve(kind: &str, mass: f64, rec: &fmi_master::Recording, settle: f64, step: f64) -> Curve {
+    let i0 = rec.time.iter().position(|&t| t >= settle).unwrap_or(0);
+    let x = &rec.column("floor.a_s").expect("recorded")[i0..];
+    let y = &rec.column("seat.a_1").expect("recorded")[i0..];
+    // 0.2 Hz resolution: about 140 averages (Hann, half overlap) in 360 s.
+    let n = ((1.0 / step) / 0.2).round() as usize;
+    Curve {
+        kind: kind.to_owned(),
+        mass,
+        t: seat_criteria::transmissibility(x, y, 1.0 / step, n.min(x.len())),
+    }
+}
+
+/// The calibration's Fig. 8 term: for every statement of both masses whose margin is below
+/// [`MARGIN`], (MARGIN - margin) / MARGIN squared; 0 when all hold with that margin. A
+/// statement without any coherent bin adds nothing (no parameter can be judged by it).
+pub fn penalty(checks: &[Vec<Statement>]) -> f64 {
+    checks
+        .iter()
+        .flatten()
+        .filter_map(|s| s.margin)
+        .map(|m| {
+            let short = (MARGIN - m).max(0.0) / MARGIN;
+            short * short
+        })
+        .sum()
+}
+
+/// The margin the calibration asks of each statement (in the statements' relative units).
+pub const MARGIN: f64 = 0.05;
+
 /// One seat's transmissibility.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
@@ -75,21 +107,25 @@ impl Curve {
 }
 
 /// One statement of Fig. 8 evaluated: what was measured, whether it holds, and a margin
-/// (positive when it holds, in units that make the calibration's penalty comparable).
+/// (positive when it holds, in relative units, over the parts that have coherent bins; None
+/// where no part has). A statement holds only if every part of it could be judged.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Statement {
     pub what: &'static str,
     pub measured: String,
     pub holds: bool,
-    pub margin: f64,
+    pub margin: Option<f64>,
 }
 
 fn statement(what: &'static str, measured: String, margin: Option<f64>) -> Statement {
-    let margin = margin.unwrap_or(f64::NEG_INFINITY);
+    judged(what, measured, margin, true)
+}
+
+fn judged(what: &'static str, measured: String, margin: Option<f64>, complete: bool) -> Statement {
     Statement {
         what,
         measured,
-        holds: margin > 0.0,
+        holds: complete && margin.is_some_and(|m| m > 0.0),
         margin,
     }
 }
@@ -156,15 +192,16 @@ pub fn check(passive: &Curve, semi: &Curve, active: &Curve) -> Vec<Statement> {
             _ => None,
         });
     }
-    let s3 = statement(
+    let judged_bands: Vec<f64> = margins.iter().flatten().copied().collect();
+    let s3 = judged(
         "active: the lowest in 0.5-2.5, 2.5-4 and 4-20 Hz",
         format!(
             "mean |H| active / semi-active / passive, {}",
             measured.join("; ")
         ),
-        margins
-            .iter()
-            .try_fold(f64::INFINITY, |m, x| x.map(|x| m.min(x))),
+        (!judged_bands.is_empty())
+            .then(|| judged_bands.iter().copied().fold(f64::INFINITY, f64::min)),
+        judged_bands.len() == margins.len(),
     );
     // 4. Active most effective below 4 Hz.
     let reduction = |band: (f64, f64)| {
@@ -230,6 +267,34 @@ mod tests {
         let over = curve("passive", oscillator(1.3, 0.9), all);
         let s = check(&over, &semi, &active);
         assert!(!s[0].holds, "{:?}", s[0]);
+    }
+
+    #[test]
+    fn the_penalty_vanishes_with_margin_and_grows_with_the_shortfall() {
+        let all = |_: f64| 0.95;
+        let semi = curve(
+            "semi-active",
+            |f| oscillator(1.3, 0.42)(f) * if f < 2.5 { 0.8 } else { 1.0 },
+            all,
+        );
+        let active = curve(
+            "active",
+            |f| oscillator(1.3, 0.42)(f) * if f < 4.0 { 0.4 } else { 0.8 },
+            all,
+        );
+        let at = |z: f64| {
+            let passive = curve("passive", oscillator(1.3, z), all);
+            penalty(&[check(&passive, &semi, &active)])
+        };
+        // Peak 1.56 (z 0.42) is within the band with margin; overdamped seats fall short by
+        // more and more.
+        assert!(at(0.42) < 1e-9, "{}", at(0.42));
+        assert!(
+            at(0.6) > 0.0 && at(0.9) > at(0.6),
+            "{} {}",
+            at(0.6),
+            at(0.9)
+        );
     }
 
     #[test]

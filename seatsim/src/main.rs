@@ -201,6 +201,11 @@ enum Command {
         /// What the search minimizes.
         #[arg(long, value_enum, default_value_t = calibrate::Objective::LeastSquares)]
         objective: calibrate::Objective,
+        /// Weight of the Fig. 8 statements beside Table 1 (0: Table 1 alone). Each statement
+        /// of both masses short of a margin of 0.05 adds weight x (shortfall / 0.05)^2; the
+        /// other seats' curves are those of the current systems.
+        #[arg(long, default_value_t = 0.0)]
+        fig8_weight: f64,
     },
     /// How each Table 1 row of a seat kind answers each free parameter, around its calibrated
     /// values: writes <calibration-dir>/<kind>-sensitivity.md.
@@ -425,21 +430,13 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Figure8, String>
         sim.threads(),
         &|case: &Case| {
             let (_, rec) = experiments::run_case(case, &settings)?;
-            let i0 = rec
-                .time
-                .iter()
-                .position(|&t| t >= settings.settle)
-                .unwrap_or(0);
-            let x = &rec.column("floor.a_s").expect("recorded")[i0..];
-            let y = &rec.column("seat.a_1").expect("recorded")[i0..];
-            // 0.2 Hz resolution: about 140 averages (Hann, half overlap) in 360 s.
-            let n = ((1.0 / settings.step) / 0.2).round() as usize;
-            let t = seat_criteria::transmissibility(x, y, 1.0 / settings.step, n.min(x.len()));
-            Ok(fig8::Curve {
-                kind: case.kind.to_owned(),
-                mass: case.body_mass,
-                t,
-            })
+            Ok(fig8::curve(
+                case.kind,
+                case.body_mass,
+                &rec,
+                settings.settle,
+                settings.step,
+            ))
         },
         &|_: &Case| bar.inc(1),
     )?;
@@ -648,8 +645,10 @@ fn main() -> ExitCode {
             out,
             restart,
             objective,
+            fig8_weight,
         } => (|| {
             let settings = sim.settings()?;
+            let fig8_term = calibrate::Fig8Term::new(fig8_weight, &settings, sim.threads())?;
             for k in kinds(&kind)? {
                 eprintln!("calibrating the {k} seat ({} free parameters, at most {evaluations} evaluations)", calibrate::free_parameters(k).len());
                 let f = calibrate::calibrate(
@@ -660,6 +659,7 @@ fn main() -> ExitCode {
                     &out,
                     restart,
                     objective,
+                    &fig8_term,
                 )?;
                 println!(
                     "{k}: cost {:.5} after {} evaluations",
