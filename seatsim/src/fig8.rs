@@ -248,20 +248,29 @@ mod tests {
         }
     }
 
+    /// Semi-active and active curves of the paper's shape: lower at low frequencies, the active
+    /// one everywhere and most below 4 Hz.
+    fn controlled() -> (Curve, Curve) {
+        let all = |_: f64| 0.95;
+        (
+            curve(
+                "semi-active",
+                |f| oscillator(1.3, 0.42)(f) * if f < 2.5 { 0.8 } else { 1.0 },
+                all,
+            ),
+            curve(
+                "active",
+                |f| oscillator(1.3, 0.42)(f) * if f < 4.0 { 0.4 } else { 0.8 },
+                all,
+            ),
+        )
+    }
+
     #[test]
     fn the_paper_s_shape_meets_all_four_and_an_overdamped_passive_seat_fails_the_first() {
         let all = |_: f64| 0.95;
         let passive = curve("passive", oscillator(1.3, 0.42), all);
-        let semi = curve(
-            "semi-active",
-            |f| oscillator(1.3, 0.42)(f) * if f < 2.5 { 0.8 } else { 1.0 },
-            all,
-        );
-        let active = curve(
-            "active",
-            |f| oscillator(1.3, 0.42)(f) * if f < 4.0 { 0.4 } else { 0.8 },
-            all,
-        );
+        let (semi, active) = controlled();
         let s = check(&passive, &semi, &active);
         assert!(s.iter().all(|s| s.holds), "{s:#?}");
         let over = curve("passive", oscillator(1.3, 0.9), all);
@@ -272,16 +281,7 @@ mod tests {
     #[test]
     fn the_penalty_vanishes_with_margin_and_grows_with_the_shortfall() {
         let all = |_: f64| 0.95;
-        let semi = curve(
-            "semi-active",
-            |f| oscillator(1.3, 0.42)(f) * if f < 2.5 { 0.8 } else { 1.0 },
-            all,
-        );
-        let active = curve(
-            "active",
-            |f| oscillator(1.3, 0.42)(f) * if f < 4.0 { 0.4 } else { 0.8 },
-            all,
-        );
+        let (semi, active) = controlled();
         let at = |z: f64| {
             let passive = curve("passive", oscillator(1.3, z), all);
             penalty(&[check(&passive, &semi, &active)])
