@@ -23,7 +23,10 @@ use nalgebra::{Complex, SMatrix};
 use serde::{Deserialize, Serialize};
 
 use crate::floor::FloorPath;
-use crate::plant::{Controls, Forces, Kind, Plant, State, A_E, A_I, I_MR, N_MASS, N_STATE, P_AS};
+use crate::plant::{
+    BodyCoefficients, Controls, Forces, Kind, Plant, State, A_E, A_I, I_MR, LINKS, N_MASS, N_STATE,
+    P_AS,
+};
 
 /// The most substeps one communication step may take (about 4 ms of work): a step that needs
 /// more fails with a message rather than keeping the master waiting.
@@ -102,8 +105,8 @@ impl StepRule {
         let spring = s.linear_stiffness(plant.p_as0);
 
         // Mechanical modes: M q'' + D' q' + C' q = 0 with the seat terms added at DOF 1.
-        let mut c = BodyLinks::matrix(plant.body.c);
-        let mut d = BodyLinks::matrix(plant.body.d);
+        let mut c = BodyCoefficients::link_matrix(plant.body.c);
+        let mut d = BodyCoefficients::link_matrix(plant.body.d);
         c[(0, 0)] += spring + s.k_es;
         d[(0, 0)] += friction + damper + s.d_es;
         let mut a = SMatrix::<f64, { 2 * N_MASS }, { 2 * N_MASS }>::zeros();
@@ -185,9 +188,9 @@ impl StepRule {
             ),
         });
         let names = ["m_1", "m_2", "m_3", "m_4", "m_5"];
-        for (k, (i, j)) in BodyLinks::PAIRS.into_iter().enumerate() {
+        for (k, (i, j)) in LINKS.into_iter().enumerate() {
             let w = inv(m[i]) + inv(m[j]);
-            let (ck, dk) = (BodyLinks::STIFFNESS[k], BodyLinks::DAMPING[k]);
+            let (ck, dk) = (STIFFNESS[k], DAMPING[k]);
             terms.push((
                 (plant.body.c[k] * w).sqrt(),
                 format!(
@@ -248,18 +251,9 @@ fn pneumatic_rate(plant: &Plant) -> f64 {
     s.n_poly * pn.r_gas * pn.t0 * pn.a_max * pn.orifice().psi_choked() / v
 }
 
-/// The body's links and the parameter names of their coefficients.
-struct BodyLinks;
-
-impl BodyLinks {
-    const PAIRS: [(usize, usize); 4] = [(0, 1), (1, 2), (1, 3), (3, 4)];
-    const STIFFNESS: [&'static str; 4] = ["c_12", "c_23", "c_24", "c_45"];
-    const DAMPING: [&'static str; 4] = ["d_12", "d_23", "d_24", "d_45"];
-
-    fn matrix(k: [f64; 4]) -> SMatrix<f64, N_MASS, N_MASS> {
-        crate::plant::BodyCoefficients::link_matrix(k)
-    }
-}
+/// The parameter names of the body links' coefficients, in the order of `plant::LINKS`.
+const STIFFNESS: [&str; 4] = ["c_12", "c_23", "c_24", "c_45"];
+const DAMPING: [&str; 4] = ["d_12", "d_23", "d_24", "d_45"];
 
 /// The local error allowed per substep, per state (absolute: the states are deviations from
 /// equilibrium or bounded physical quantities).

@@ -62,6 +62,10 @@ pub type Mat5 = SMatrix<f64, N_MASS, N_MASS>;
 pub type Vec5 = SVector<f64, N_MASS>;
 pub type State = [f64; N_STATE];
 
+/// The masses (0 seat, 1 pelvis, 2 viscera, 3 torso, 4 head) each body link joins, in the
+/// order of the coefficients c_12, c_23, c_24, c_45 (and d_..).
+pub const LINKS: [(usize, usize); 4] = [(0, 1), (1, 2), (1, 3), (3, 4)];
+
 /// The ISO 5982-type body coefficients for the reference body mass (MODEL.md 1.1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BodyCoefficients {
@@ -101,18 +105,13 @@ impl BodyCoefficients {
 
     /// The link matrix of eq. 4-5 for link coefficients k = (k_12, k_23, k_24, k_45).
     pub fn link_matrix(k: [f64; 4]) -> Mat5 {
-        let [k12, k23, k24, k45] = k;
         let mut a = Mat5::zeros();
-        let mut link = |i: usize, j: usize, k: f64| {
+        for (&(i, j), &k) in LINKS.iter().zip(&k) {
             a[(i, i)] += k;
             a[(j, j)] += k;
             a[(i, j)] -= k;
             a[(j, i)] -= k;
-        };
-        link(0, 1, k12);
-        link(1, 2, k23);
-        link(1, 3, k24);
-        link(3, 4, k45);
+        }
         a
     }
 
@@ -206,7 +205,13 @@ impl Suspension {
 
     /// Closed chamber, fixed air mass: p V^n = p_as0 V0^n.
     pub fn closed_pressure(&self, p_as0: f64, r: f64) -> f64 {
-        let ratio = self.v0() / self.volume(r);
+        self.pressure_at(p_as0, self.v0(), self.volume(r))
+    }
+
+    /// The closed chamber's pressure at volume `vol`, from p_as0 at `v0`; exactly p_as0 there.
+    #[inline]
+    pub fn pressure_at(&self, p_as0: f64, v0: f64, vol: f64) -> f64 {
+        let ratio = v0 / vol;
         if self.n_poly == 1.0 {
             p_as0 * ratio
         } else {
@@ -340,25 +345,17 @@ impl Plant {
         self
     }
 
-    /// Closed chamber pressure at volume `vol` (p V^n = p_as0 V0^n); exactly p_as0 at V0.
-    #[inline]
-    fn closed_pressure_at(&self, vol: f64) -> f64 {
-        let ratio = self.v0 / vol;
-        if self.susp.n_poly == 1.0 {
-            self.p_as0 * ratio
-        } else {
-            self.p_as0 * ratio.powf(self.susp.n_poly)
-        }
-    }
-
     /// The forces of the body links on their lower and upper masses: link k between masses
     /// (i, j) pulls i with +f_k and j with -f_k.
     #[inline]
     fn link_forces(&self, x: &State) -> [f64; 4] {
         let (c, d) = (&self.link_c, &self.link_d);
         let v = &x[N_MASS..2 * N_MASS];
-        let link = |k: usize, i: usize, j: usize| c[k] * (x[j] - x[i]) + d[k] * (v[j] - v[i]);
-        [link(0, 0, 1), link(1, 1, 2), link(2, 1, 3), link(3, 3, 4)]
+        let link = |k: usize| {
+            let (i, j) = LINKS[k];
+            c[k] * (x[j] - x[i]) + d[k] * (v[j] - v[i])
+        };
+        [link(0), link(1), link(2), link(3)]
     }
 
     /// The same plant as a seat of another kind, with its MR damper and valves.
@@ -417,7 +414,7 @@ impl Plant {
         let (i_mr, a_i, a_e) = self.actuators(x, u);
         let p_as = match self.kind {
             Kind::Active => x[P_AS],
-            _ => self.closed_pressure_at(s.volume(r)),
+            _ => s.pressure_at(self.p_as0, self.v0, s.volume(r)),
         };
         let (m_i, m_e) = match self.kind {
             Kind::Active => (

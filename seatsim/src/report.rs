@@ -114,12 +114,16 @@ impl Study {
             .join(", ")
     }
 
-    /// Largest |change| of TFE_z [%] against `other`, and its row.
-    fn largest_change(&self, other: &[Criteria]) -> (f64, String) {
+    /// Largest |change(row, other row)| against `other`, and its row.
+    fn largest(
+        &self,
+        other: &[Criteria],
+        change: impl Fn(&Row, &Criteria) -> f64,
+    ) -> (f64, String) {
         self.rows
             .iter()
             .zip(other)
-            .map(|(r, c)| (pct(c.tfe, r.tfe), label(r)))
+            .map(|(r, c)| (change(r, c), label(r)))
             .fold((0.0, String::new()), |b, x| {
                 if x.0.abs() > b.0.abs() {
                     x
@@ -129,25 +133,15 @@ impl Study {
             })
     }
 
-    /// Largest |change| of s_tz [mm] against `other`, and its row.
-    fn largest_stroke_change(&self, other: &[Criteria]) -> (f64, String) {
-        self.rows
-            .iter()
-            .zip(other)
-            .map(|(r, c)| (c.s_tz_mm - r.s_tz_mm, label(r)))
-            .fold((0.0, String::new()), |b, x| {
-                if x.0.abs() > b.0.abs() {
-                    x
-                } else {
-                    b
-                }
-            })
+    /// Largest |change| of TFE_z [%] against `other`, and its row.
+    fn largest_change(&self, other: &[Criteria]) -> (f64, String) {
+        self.largest(other, |r, c| pct(c.tfe, r.tfe))
     }
 
     /// The sentence on the automatic internal step against the fine fixed one.
     pub fn internal_step(&self) -> String {
         let (t, tr) = self.largest_change(&self.fine_step);
-        let (m, mr) = self.largest_stroke_change(&self.fine_step);
+        let (m, mr) = self.largest(&self.fine_step, |r, c| c.s_tz_mm - r.s_tz_mm);
         let within = t.abs() <= 0.1 && m.abs() <= 0.2;
         format!(
             "The automatic internal step (internalStep = 0) against internalStep = {FINE_STEP:e} s: \
