@@ -111,6 +111,26 @@ pub struct Transmissibility {
     /// that is linearly explained by the input. Where it is low (little input power, or the
     /// seat's friction and end-stops acting nonlinearly) |H1| is not a sound estimate.
     pub coherence: Vec<f64>,
+    /// Independent averages behind each bin: the record over the segment length (the half
+    /// overlap is not counted, so the error below is on the safe side).
+    pub averages: f64,
+}
+
+impl Transmissibility {
+    /// Normalized random error of |H1| in bin `i` (Bendat & Piersol, eq. 9.90):
+    /// sqrt(1 - coherence) / (sqrt(coherence) sqrt(2 averages)). About 2x it is the half
+    /// width of the 95 % interval; low coherence is affordable with many averages.
+    pub fn error(&self, i: usize) -> f64 {
+        h1_error(self.coherence[i], self.averages)
+    }
+}
+
+/// Normalized random error of an H1 magnitude from `averages` averages at `coherence`.
+pub fn h1_error(coherence: f64, averages: f64) -> f64 {
+    if coherence <= 0.0 || averages <= 0.0 {
+        return f64::INFINITY;
+    }
+    ((1.0 - coherence.min(1.0)) / coherence).sqrt() / (2.0 * averages).sqrt()
 }
 
 /// Transmissibility from input `x` to output `y`, Welch segments of `n`.
@@ -139,12 +159,23 @@ pub fn transmissibility(x: &[f64], y: &[f64], fs: f64, n: usize) -> Transmissibi
         f: c.f,
         h,
         coherence,
+        averages: (x.len() / n) as f64,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Uniform white noise in [-1, 1) from a seed (a 64-bit LCG: reproducible, no crate).
+    fn white_noise(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
 
     #[test]
     fn w_k_matches_the_reference_magnitudes() {
@@ -212,13 +243,7 @@ mod tests {
             }
         }
         // White input, and the output half the input's, half independent noise: coherence 1/2.
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut white = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        };
+        let mut white = white_noise(0x9e37_79b9_7f4a_7c15);
         let x: Vec<f64> = (0..40_000).map(|_| white()).collect();
         let z: Vec<f64> = (0..x.len())
             .map(|i| 0.5 * if i == 0 { 0.0 } else { x[i - 1] } + 0.5 * white())
@@ -234,5 +259,34 @@ mod tests {
         assert!((mean_g - 0.5).abs() < 0.1, "mean coherence {mean_g}");
         assert_eq!(tfe(&y, &x), rms(&y) / rms(&x));
         assert_eq!(s_tz(&[0.01, -0.02, 0.005]), 0.03);
+    }
+
+    #[test]
+    fn the_h1_error_bounds_the_scatter_of_a_noisy_estimate() {
+        assert!((h1_error(0.5, 50.0) - 0.1).abs() < 1e-12);
+        assert_eq!(h1_error(0.0, 50.0), f64::INFINITY);
+        // White input, output 0.5 x plus independent noise of twice its power: coherence 1/3.
+        // Bins of white noise are independent repetitions, so their scatter measures the error.
+        let mut white = white_noise(0x2545_f491_4f6c_dd1d);
+        let x: Vec<f64> = (0..200_000).map(|_| white()).collect();
+        let y: Vec<f64> = x
+            .iter()
+            .map(|&v| 0.5 * v + 0.5 * 2f64.sqrt() * white())
+            .collect();
+        let t = transmissibility(&x, &y, 1000.0, 1000);
+        assert_eq!(t.averages, 200.0);
+        let idx: Vec<usize> = (5..t.f.len() - 5).collect();
+        let mean = idx.iter().map(|&i| t.h[i]).sum::<f64>() / idx.len() as f64;
+        let spread = (idx.iter().map(|&i| (t.h[i] - mean).powi(2)).sum::<f64>() / idx.len() as f64)
+            .sqrt()
+            / mean;
+        let predicted = idx.iter().map(|&i| t.error(i)).sum::<f64>() / idx.len() as f64;
+        assert!((mean - 0.5).abs() < 0.01, "mean |H1| {mean}");
+        // The half overlap adds averages the error does not count: the scatter is below it,
+        // but of its order.
+        assert!(
+            spread < predicted && spread > 0.5 * predicted,
+            "scatter {spread}, predicted {predicted}"
+        );
     }
 }

@@ -4,20 +4,26 @@
 //! above; the active seat the lowest over the whole range, most effective below 4 Hz.
 //!
 //! The curves are H1 estimates from the EM5 records (seat over floor acceleration, Welch,
-//! 0.2 Hz bins). EM5 has little power below about 0.6 Hz and the friction and end-stops make the
-//! seat nonlinear, so every figure here uses only the bins whose ordinary coherence is at least
-//! [`COHERENCE_MIN`] (for a comparison, in both curves): there at least that share of the seat's
-//! acceleration power follows linearly from the floor's, and |H1| is a sound estimate.
+//! Hann, half overlap), as the paper's. The friction, the end-stops and the MR damper's
+//! switching make the seats nonlinear, and EM5 has little power below about 0.6 Hz, so the
+//! coherence drops (to 0.1-0.2 above 4 Hz for the semi-active seat): part of the seat's
+//! acceleration there does not follow linearly from the floor's. H1 is still the best linear
+//! estimate; what low coherence costs is random error, which averages buy back. So every
+//! figure uses only the bins whose normalized random error ([`Transmissibility::error`],
+//! Bendat & Piersol) is at most [`ERROR_MAX`] (for a comparison, in every curve compared), and
+//! above [`SPLIT`] the bins are 1 Hz wide (five times the averages of the 0.2 Hz bins below,
+//! where the peak needs the resolution).
 
 use seat_criteria::Transmissibility;
 
-/// Bins with a lower coherence are left out of every figure.
-pub const COHERENCE_MIN: f64 = 0.8;
+/// The largest normalized random error of |H1| a bin may have to count (its 95 % interval
+/// about +-20 %).
+pub const ERROR_MAX: f64 = 0.1;
 /// Around the seats' natural frequency (1.2-1.3 Hz with the body as a rigid load).
 pub const LOW: (f64, f64) = (0.5, 2.5);
 /// Above it, to the end of Fig. 8.
 pub const HIGH: (f64, f64) = (2.5, 20.0);
-/// "Most effective below 4 Hz".
+/// "Most effective below 4 Hz"; also where the bins widen from 0.2 to 1 Hz.
 pub const SPLIT: f64 = 4.0;
 /// "About 50 %": the passive peak |H| within this range.
 pub const PEAK: (f64, f64) = (1.35, 1.65);
@@ -25,24 +31,25 @@ pub const PEAK: (f64, f64) = (1.35, 1.65);
 pub const ISOLATION_FROM: f64 = 3.0;
 /// "Not worse above": the semi-active seat within this factor of the passive one.
 pub const NOT_WORSE: f64 = 1.05;
+/// Bin widths below and above [`SPLIT`] [Hz].
+pub const BINS: (f64, f64) = (0.2, 1.0);
 
-/// The H1 estimate of a run's recording (floor.a_s to seat.a_1, from `settle`), in 0.2 Hz bins.
+/// The H1 estimate of a run's recording (floor.a_s to seat.a_1, from `settle`): 0.2 Hz bins
+/// below [`SPLIT`] (about 70 independent averages in 360 s), 1 Hz bins from it (about 360).
 pub fn curve(kind: &str, mass: f64, rec: &fmi_master::Recording, settle: f64, step: f64) -> Curve {
     let i0 = rec.time.iter().position(|&t| t >= settle).unwrap_or(0);
     let x = &rec.column("floor.a_s").expect("recorded")[i0..];
     let y = &rec.column("seat.a_1").expect("recorded")[i0..];
-    // 0.2 Hz resolution: about 140 averages (Hann, half overlap) in 360 s.
-    let n = ((1.0 / step) / 0.2).round() as usize;
-    Curve {
-        kind: kind.to_owned(),
-        mass,
-        t: seat_criteria::transmissibility(x, y, 1.0 / step, n.min(x.len())),
-    }
+    let estimate = |width: f64| {
+        let n = ((1.0 / step) / width).round() as usize;
+        seat_criteria::transmissibility(x, y, 1.0 / step, n.min(x.len()))
+    };
+    Curve::merged(kind, mass, &estimate(BINS.0), &estimate(BINS.1))
 }
 
 /// The calibration's Fig. 8 term: for every statement of both masses whose margin is below
 /// [`MARGIN`], (MARGIN - margin) / MARGIN squared; 0 when all hold with that margin. A
-/// statement without any coherent bin adds nothing (no parameter can be judged by it).
+/// statement without any usable bin adds nothing (no parameter can be judged by it).
 pub fn penalty(checks: &[Vec<Statement>]) -> f64 {
     checks
         .iter()
@@ -58,56 +65,88 @@ pub fn penalty(checks: &[Vec<Statement>]) -> f64 {
 /// The margin the calibration asks of each statement (in the statements' relative units).
 pub const MARGIN: f64 = 0.05;
 
-/// One seat's transmissibility.
+/// One seat's transmissibility: |H1|, coherence and the random error of every bin.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
     pub kind: String,
     pub mass: f64,
-    pub t: Transmissibility,
+    pub f: Vec<f64>,
+    pub h: Vec<f64>,
+    pub coherence: Vec<f64>,
+    pub error: Vec<f64>,
 }
 
 impl Curve {
-    fn coherent(&self, i: usize) -> bool {
-        self.t.coherence[i] >= COHERENCE_MIN
+    /// The bins of `fine` below [`SPLIT`] and those of `coarse` from it.
+    pub fn merged(
+        kind: &str,
+        mass: f64,
+        fine: &Transmissibility,
+        coarse: &Transmissibility,
+    ) -> Curve {
+        let mut c = Curve {
+            kind: kind.to_owned(),
+            mass,
+            f: Vec::new(),
+            h: Vec::new(),
+            coherence: Vec::new(),
+            error: Vec::new(),
+        };
+        for (t, keep) in [
+            (fine, &(|f: f64| f < SPLIT) as &dyn Fn(f64) -> bool),
+            (coarse, &|f: f64| f >= SPLIT),
+        ] {
+            for i in (0..t.f.len()).filter(|&i| keep(t.f[i])) {
+                c.f.push(t.f[i]);
+                c.h.push(t.h[i]);
+                c.coherence.push(t.coherence[i]);
+                c.error.push(t.error(i));
+            }
+        }
+        c
     }
 
-    /// Bin indices in [a, b) coherent in this curve and every one of `others`.
+    fn usable(&self, i: usize) -> bool {
+        self.error[i] <= ERROR_MAX
+    }
+
+    /// Bin indices in [a, b) usable in this curve and every one of `others` (same bins).
     fn bins<'a>(
         &'a self,
         (a, b): (f64, f64),
         others: &'a [&Curve],
     ) -> impl Iterator<Item = usize> + 'a {
-        (0..self.t.f.len()).filter(move |&i| {
-            let f = self.t.f[i];
-            f >= a && f < b && self.coherent(i) && others.iter().all(|o| o.coherent(i))
+        (0..self.f.len()).filter(move |&i| {
+            let f = self.f[i];
+            f >= a && f < b && self.usable(i) && others.iter().all(|o| o.usable(i))
         })
     }
 
-    /// Mean |H| over [a, b) on the bins coherent here and in `others`.
+    /// Mean |H| over [a, b) on the bins usable here and in `others`.
     pub fn mean(&self, band: (f64, f64), others: &[&Curve]) -> Option<f64> {
-        let v: Vec<f64> = self.bins(band, others).map(|i| self.t.h[i]).collect();
+        let v: Vec<f64> = self.bins(band, others).map(|i| self.h[i]).collect();
         (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
     }
 
-    /// The largest |H| over [a, b) on coherent bins, and its frequency.
+    /// The largest |H| over [a, b) on usable bins, and its frequency.
     pub fn peak(&self, band: (f64, f64)) -> Option<(f64, f64)> {
         self.bins(band, &[])
-            .map(|i| (self.t.f[i], self.t.h[i]))
+            .map(|i| (self.f[i], self.h[i]))
             .fold(None, |b, x| match b {
                 Some((_, h)) if h >= x.1 => b,
                 _ => Some(x),
             })
     }
 
-    /// The share of bins in [a, b) that are coherent.
-    pub fn coherent_share(&self, (a, b): (f64, f64)) -> f64 {
-        let all = self.t.f.iter().filter(|&&f| f >= a && f < b).count();
+    /// The share of bins in [a, b) that are usable.
+    pub fn usable_share(&self, (a, b): (f64, f64)) -> f64 {
+        let all = self.f.iter().filter(|&&f| f >= a && f < b).count();
         self.bins((a, b), &[]).count() as f64 / all.max(1) as f64
     }
 }
 
 /// One statement of Fig. 8 evaluated: what was measured, whether it holds, and a margin
-/// (positive when it holds, in relative units, over the parts that have coherent bins; None
+/// (positive when it holds, in relative units, over the parts that have usable bins; None
 /// where no part has). A statement holds only if every part of it could be judged.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Statement {
@@ -227,17 +266,29 @@ pub fn check(passive: &Curve, semi: &Curve, active: &Curve) -> Vec<Statement> {
 mod tests {
     use super::*;
 
-    fn curve(kind: &str, h: impl Fn(f64) -> f64, coherence: impl Fn(f64) -> f64) -> Curve {
-        let f: Vec<f64> = (0..=100).map(|i| i as f64 * 0.2).collect();
-        Curve {
-            kind: kind.into(),
-            mass: 55.0,
-            t: Transmissibility {
+    /// A curve on the 0.2 / 1 Hz grid with `averages` independent averages in every bin.
+    fn curve_with(
+        kind: &str,
+        h: impl Fn(f64) -> f64,
+        coherence: impl Fn(f64) -> f64,
+        averages: f64,
+    ) -> Curve {
+        let t = |width: f64| {
+            let f: Vec<f64> = (0..=(20.0 / width) as usize)
+                .map(|i| i as f64 * width)
+                .collect();
+            Transmissibility {
                 h: f.iter().map(|&x| h(x)).collect(),
                 coherence: f.iter().map(|&x| coherence(x)).collect(),
                 f,
-            },
-        }
+                averages,
+            }
+        };
+        Curve::merged(kind, 55.0, &t(BINS.0), &t(BINS.1))
+    }
+
+    fn curve(kind: &str, h: impl Fn(f64) -> f64, coherence: impl Fn(f64) -> f64) -> Curve {
+        curve_with(kind, h, coherence, 70.0)
     }
 
     /// A base-excited oscillator's transmissibility at natural frequency `fn_hz`, damping `z`.
@@ -298,8 +349,9 @@ mod tests {
     }
 
     #[test]
-    fn incoherent_bins_are_left_out() {
-        // A spurious peak of 3 where the coherence is 0.3 does not count.
+    fn bins_with_a_large_random_error_are_left_out() {
+        // A spurious peak of 3 where the coherence is 0.1 (error 0.25 with 70 averages) does
+        // not count.
         let passive = curve(
             "passive",
             |f| {
@@ -309,13 +361,25 @@ mod tests {
                     oscillator(1.3, 0.42)(f)
                 }
             },
-            |f| if f < 0.7 { 0.3 } else { 0.95 },
+            |f| if f < 0.7 { 0.1 } else { 0.95 },
         );
         let (f, h) = passive.peak(LOW).unwrap();
         assert!(f > 0.7 && (h - 1.5).abs() < 0.2, "{f} {h}");
-        assert!(passive.coherent_share(LOW) < 1.0);
+        assert!(passive.usable_share(LOW) < 1.0);
         let none = curve("passive", |_| 1.0, |_| 0.1);
         assert_eq!(none.peak(LOW), None);
         assert!(!check(&none, &none, &none)[0].holds);
+        // The same coherence with enough averages is a sound estimate.
+        let many = curve_with("passive", |_| 1.0, |_| 0.1, 500.0);
+        assert_eq!(many.usable_share(LOW), 1.0);
+    }
+
+    #[test]
+    fn the_merged_curve_has_fine_bins_below_the_split_and_coarse_ones_above() {
+        let c = curve("passive", oscillator(1.3, 0.42), |_| 0.95);
+        let below = c.f.iter().filter(|&&f| f < SPLIT).count();
+        let above = c.f.iter().filter(|&&f| f >= SPLIT).count();
+        assert_eq!((below, above), (20, 17));
+        assert!(c.f.windows(2).all(|w| w[1] > w[0]));
     }
 }

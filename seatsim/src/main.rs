@@ -446,8 +446,8 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Figure8, String>
         .map(|c| {
             (
                 format!("{} {} kg", c.kind, c.mass),
-                c.t.f.clone(),
-                c.t.h.clone(),
+                c.f.clone(),
+                c.h.clone(),
             )
         })
         .collect();
@@ -457,12 +457,14 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Figure8, String>
     let mut header = vec!["f_hz".to_owned()];
     header.extend(curves.iter().map(|c| c.0.clone()));
     header.extend(curves.iter().map(|c| format!("{} coherence", c.0)));
+    header.extend(curves.iter().map(|c| format!("{} error", c.0)));
     w.write_record(&header).map_err(|e| e.to_string())?;
     for (i, f) in curves[0].1.iter().enumerate() {
         if (0.5..=20.0).contains(f) {
             let mut row = vec![format!("{f}")];
             row.extend(curves.iter().map(|c| format!("{:.5}", c.2[i])));
-            row.extend(estimates.iter().map(|c| format!("{:.3}", c.t.coherence[i])));
+            row.extend(estimates.iter().map(|c| format!("{:.3}", c.coherence[i])));
+            row.extend(estimates.iter().map(|c| format!("{:.3}", c.error[i])));
             w.write_record(&row).map_err(|e| e.to_string())?;
         }
     }
@@ -486,14 +488,14 @@ fn transmissibility(sim: &Sim, out: &std::path::Path) -> Result<Figure8, String>
         let c = report::CurveSummary::new(case.kind, case.body_mass, f, h);
         println!(
             "{name:>22}: peak {:.2} at {:.1} Hz, mean {:.2} over 0.5-4 Hz, {:.2} over 4-20 Hz; \
-             coherence >= {} in {:.0} % of the bins 0.5-2.5 Hz, {:.0} % of 2.5-20 Hz",
+             random error <= {} in {:.0} % of the bins 0.5-2.5 Hz, {:.0} % of 2.5-20 Hz",
             c.peak,
             c.peak_hz,
             c.mean_low,
             c.mean_high,
-            fig8::COHERENCE_MIN,
-            100.0 * e.coherent_share(fig8::LOW),
-            100.0 * e.coherent_share(fig8::HIGH)
+            fig8::ERROR_MAX,
+            100.0 * e.usable_share(fig8::LOW),
+            100.0 * e.usable_share(fig8::HIGH)
         );
         summaries.push(c);
     }

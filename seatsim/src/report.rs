@@ -428,10 +428,11 @@ impl Study {
         }
         let _ = write!(
             r,
-            "\n### Fig. 8 targets\n\nThe paper's statements as checks on the H1 estimates, over the \
-             bins whose coherence is at least {} (for a comparison, in both curves): {}.\n\n\
+            "\n### Fig. 8 targets\n\nThe paper's statements as checks on the H1 estimates (0.2 Hz bins \
+             below 4 Hz, 1 Hz bins above), over the bins whose normalized random error is at most {} \
+             (for a comparison, in every curve compared): {}.\n\n\
              | mass | statement | measured | holds |\n|---|---|---|---|\n",
-            crate::fig8::COHERENCE_MIN,
+            crate::fig8::ERROR_MAX,
             self.fig8_agreement()
         );
         for (mass, statements) in &self.fig8 {

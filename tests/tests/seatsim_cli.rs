@@ -121,21 +121,36 @@ fn iso7096_run_and_transmissibility_commands() {
         })
         .count();
     assert_eq!(judged, 8, "{printed}");
-    assert!(printed.contains("coherence >= 0.8 in"), "{printed}");
+    assert!(printed.contains("random error <= 0.1 in"), "{printed}");
     let tr = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
     let header = tr.lines().next().unwrap();
     assert!(header.contains("semi-active 98 kg") && header.contains("active 55 kg coherence"));
-    // Coherence is a share: within [0, 1] in every row.
+    assert!(header.contains("active 98 kg error"));
+    // Six curves, their coherences (a share, in [0, 1]) and the random errors that follow from
+    // them and the averages: 38 s in 5 s segments below 4 Hz (0.2 Hz bins), in 1 s ones above.
     let columns = header.split(',').count();
+    assert_eq!(columns, 19);
+    let mut f_prev = 0.0;
     for line in tr.lines().skip(1) {
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         assert_eq!(v.len(), columns);
         assert!(
-            v[7..].iter().all(|g| (0.0..=1.0 + 1e-9).contains(g)),
+            v[0] > f_prev && (v[0] < 4.0 || v[0].fract() == 0.0),
             "{line}"
         );
+        f_prev = v[0];
+        for (g, e) in v[7..13].iter().zip(&v[13..]) {
+            assert!((0.0..=1.0 + 1e-9).contains(g), "{line}");
+            let want = seat_criteria::h1_error(*g, if v[0] < 4.0 { 7.0 } else { 38.0 });
+            // Both printed to three decimals.
+            assert!(
+                (e - want).abs() <= 2e-3 * want.max(1.0) || want > 1e3,
+                "{line}"
+            );
+        }
     }
-    assert!(tr.lines().count() > 90);
+    // 0.6-3.8 Hz in 0.2 Hz bins, 4-20 Hz in 1 Hz ones, and the header.
+    assert_eq!(tr.lines().count(), 1 + 17 + 17);
     for mass in ["55", "98"] {
         let png = std::fs::read(out.join(format!("transmissibility_{mass}kg.png"))).unwrap();
         assert_eq!(&png[1..4], b"PNG");

@@ -202,12 +202,29 @@ pub fn set_parameter(ssv: &str, name: &str, value: f64) -> Result<String, String
     }
 }
 
+/// Calibrated hardware one seat system shares with another: the active seat keeps the
+/// passive seat's hydraulic damper (MODEL.md 2.2), so it takes its calibrated coefficients.
+pub const SHARED: &[(&str, &str, &[&str])] =
+    &[("active", "passive", &["seat.c_d", "seat.c_d_rebound"])];
+
 /// The parameter set of a seat system, `ssp/<name>.ssv`, with the calibrated parameters of
-/// `calibration/<name>.json` (if that file exists) written into it.
+/// `calibration/<name>.json` (if that file exists) written into it, after those it shares
+/// ([`SHARED`]) from another system's calibration.
 pub fn calibrated_parameters(name: &str) -> Result<String, String> {
     let ssv_path = workspace_root().join("ssp").join(format!("{name}.ssv"));
     let mut ssv =
         std::fs::read_to_string(&ssv_path).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
+    for (to, from, paths) in SHARED {
+        if *to == name {
+            ssv = write_calibration(ssv, from, Some(paths))?;
+        }
+    }
+    write_calibration(ssv, name, None)
+}
+
+/// `ssv` with the values of `calibration/<name>.json` written into it (only those of `only`
+/// if given).
+fn write_calibration(mut ssv: String, name: &str, only: Option<&[&str]>) -> Result<String, String> {
     let cal_path = workspace_root()
         .join("calibration")
         .join(format!("{name}.json"));
@@ -232,6 +249,9 @@ pub fn calibrated_parameters(name: &str) -> Result<String, String> {
             let factor = target[1].as_f64().ok_or_else(|| bad("bad factor"))?;
             if !path.contains('.') {
                 return Err(bad("target is not component.variable"));
+            }
+            if only.is_some_and(|o| !o.contains(&path)) {
+                continue;
             }
             ssv = set_parameter(&ssv, path, value * factor).map_err(|e| bad(&e))?;
         }
@@ -375,6 +395,37 @@ mod tests {
             "    <ssv:Parameter name=\"seat.F_c\"><ssv:Real value=\"55\"/></ssv:Parameter>\n  </ssv:Parameters>"
         ));
         assert!(set_parameter("<ssv:ParameterSet/>", "seat.x", 1.0).is_err());
+    }
+
+    #[test]
+    fn the_active_system_takes_the_passive_calibration_s_damper() {
+        let passive: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(workspace_root().join("calibration").join("passive.json"))
+                .unwrap(),
+        )
+        .unwrap();
+        let value = |name: &str| {
+            passive["parameters"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|p| p["name"] == name)
+                .unwrap()["value"]
+                .as_f64()
+                .unwrap()
+        };
+        let active = calibrated_parameters("active").unwrap();
+        let passive_ssv = calibrated_parameters("passive").unwrap();
+        for (path, name) in [("seat.c_d", "c_d"), ("seat.c_d_rebound", "c_d_rebound")] {
+            let line = format!(
+                "<ssv:Parameter name=\"{path}\"><ssv:Real value=\"{}\"/></ssv:Parameter>",
+                value(name)
+            );
+            assert!(active.contains(&line), "active lacks {line}");
+            assert!(passive_ssv.contains(&line), "passive lacks {line}");
+        }
+        // Only the damper: the passive spring and friction stay the passive seat's.
+        assert!(!active.contains("\"seat.l_s0\"") && !active.contains("\"seat.F_c\""));
     }
 
     #[test]
