@@ -141,12 +141,13 @@ fn iso7096_run_and_transmissibility_commands() {
         f_prev = v[0];
         for (g, e) in v[7..13].iter().zip(&v[13..]) {
             assert!((0.0..=1.0 + 1e-9).contains(g), "{line}");
-            let want = seat_criteria::h1_error(*g, if v[0] < 4.0 { 7.0 } else { 38.0 });
-            // Both printed to three decimals.
-            assert!(
-                (e - want).abs() <= 2e-3 * want.max(1.0) || want > 1e3,
-                "{line}"
+            let n = if v[0] < 4.0 { 7.0 } else { 38.0 };
+            // Both printed to three decimals: the error of the coherence's rounding interval.
+            let (lo, hi) = (
+                seat_criteria::h1_error(g + 5e-4, n) - 5e-4,
+                seat_criteria::h1_error((g - 5e-4).max(0.0), n) + 5e-4,
             );
+            assert!((lo..=hi).contains(e) || hi.is_infinite(), "{line}");
         }
     }
     // 0.6-3.8 Hz in 0.2 Hz bins, 4-20 Hz in 1 Hz ones, and the header.
