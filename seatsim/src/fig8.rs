@@ -92,16 +92,17 @@ impl Curve {
             coherence: Vec::new(),
             error: Vec::new(),
         };
-        for (t, keep) in [
-            (fine, &(|f: f64| f < SPLIT) as &dyn Fn(f64) -> bool),
-            (coarse, &|f: f64| f >= SPLIT),
-        ] {
-            for i in (0..t.f.len()).filter(|&i| keep(t.f[i])) {
-                c.f.push(t.f[i]);
-                c.h.push(t.h[i]);
-                c.coherence.push(t.coherence[i]);
-                c.error.push(t.error(i));
-            }
+        let below = (0..fine.f.len())
+            .filter(|&i| fine.f[i] < SPLIT)
+            .map(|i| (fine, i));
+        let above = (0..coarse.f.len())
+            .filter(|&i| coarse.f[i] >= SPLIT)
+            .map(|i| (coarse, i));
+        for (t, i) in below.chain(above) {
+            c.f.push(t.f[i]);
+            c.h.push(t.h[i]);
+            c.coherence.push(t.coherence[i]);
+            c.error.push(t.error(i));
         }
         c
     }

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use fmi_master::{Experiment, Fmu, Instance, Recording};
+use fmi_master::{Experiment, Fmu, Instance, Recording, SspSystem};
 
 /// Builds and packages every FMU once per process; returns `target/fmu/<id>.fmu`.
 pub fn fmu_path(model_identifier: &str) -> PathBuf {
@@ -197,4 +197,31 @@ pub fn criteria(rec: &Recording) -> (f64, f64) {
     let s_tz =
         r.iter().cloned().fold(f64::MIN, f64::max) - r.iter().cloned().fold(f64::MAX, f64::min);
     (rms(a_1) / rms(a_s), s_tz)
+}
+
+/// The first seconds of a seat run (the floor's fade-in and the start from rest) are not
+/// evaluated.
+pub const SETTLE: f64 = 2.0;
+
+/// The packaged system `target/fmu/<kind>.ssp` ("passive", "semi-active" or "active").
+pub fn open_ssp(kind: &str) -> SspSystem {
+    fmu_path("SeatPlant");
+    let path = xtask::default_out_dir().join(format!("{kind}.ssp"));
+    SspSystem::open(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// TFE_z and s_tz [m] from [`SETTLE`] on, of the floor's and seat's accelerations and the
+/// deflection sampled at `time`.
+pub fn settled_criteria(time: &[f64], a_s: &[f64], a_1: &[f64], r: &[f64]) -> (f64, f64) {
+    let i0 = time.iter().position(|&t| t >= SETTLE - 1e-9).unwrap();
+    (
+        seat_criteria::tfe(&a_1[i0..], &a_s[i0..]),
+        seat_criteria::s_tz(&r[i0..]),
+    )
+}
+
+/// [`settled_criteria`] of a recording with `floor.a_s`, `seat.a_1` and `seat.r`.
+pub fn settled_record_criteria(rec: &Recording) -> (f64, f64) {
+    let col = |n: &str| rec.column(n).unwrap();
+    settled_criteria(&rec.time, col("floor.a_s"), col("seat.a_1"), col("seat.r"))
 }

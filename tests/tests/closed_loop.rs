@@ -2,33 +2,13 @@
 //! its couplings, and in fmpy's own SSP master: the same answer everywhere; the controllable
 //! seats isolate better than the passive one, the active best, within the stroke.
 
-use fmi_master::{Coupling, Recording, SspSystem, Value};
-use integration_tests::{fmu_path, python, python_script, run_command, scratch_dir};
+use fmi_master::{Coupling, SspSystem, Value};
+use integration_tests::{
+    fmu_path, open_ssp, python, python_script, run_command, scratch_dir, settled_criteria,
+    settled_record_criteria,
+};
 
 const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
-
-/// The first seconds (the floor's fade-in and the start from rest) are not evaluated.
-const SETTLE: f64 = 2.0;
-
-fn open(kind: &str) -> SspSystem {
-    fmu_path("SeatPlant");
-    let path = xtask::default_out_dir().join(format!("{kind}.ssp"));
-    SspSystem::open(&path).unwrap_or_else(|e| panic!("{e}"))
-}
-
-/// TFE_z and s_tz [m] from `SETTLE` on.
-fn criteria(time: &[f64], a_s: &[f64], a_1: &[f64], r: &[f64]) -> (f64, f64) {
-    let i0 = time.iter().position(|&t| t >= SETTLE - 1e-9).unwrap();
-    (
-        seat_criteria::tfe(&a_1[i0..], &a_s[i0..]),
-        seat_criteria::s_tz(&r[i0..]),
-    )
-}
-
-fn record_criteria(rec: &Recording) -> (f64, f64) {
-    let col = |n: &str| rec.column(n).unwrap();
-    criteria(&rec.time, col("floor.a_s"), col("seat.a_1"), col("seat.r"))
-}
 
 fn run_ssp(
     kind: &str,
@@ -38,7 +18,7 @@ fn run_ssp(
     step: f64,
     coupling: Coupling,
 ) -> (f64, f64) {
-    let mut ssp = open(kind);
+    let mut ssp = open_ssp(kind);
     ssp.system.coupling = coupling;
     ssp.system
         .parameter("floor", "spectralClass", Value::Integer(class))
@@ -80,7 +60,7 @@ fn run_ssp(
             "the MR damper was never energized"
         );
     }
-    record_criteria(&rec)
+    settled_record_criteria(&rec)
 }
 
 /// The issue's agreement targets: TFE_z within 0.5 %, s_tz within 1 mm.
@@ -94,7 +74,7 @@ fn assert_agrees(what: &str, theirs: (f64, f64), ours: (f64, f64)) {
 #[test]
 fn the_system_files_name_their_systems_as_every_tool_accepts() {
     for kind in KINDS {
-        let ssp = open(kind);
+        let ssp = open_ssp(kind);
         assert_eq!(ssp.name, format!("{}_seat", kind.replace('-', "_")));
         assert_eq!(ssp.experiment.stop_time, Some(180.0));
     }
@@ -198,7 +178,7 @@ fn other_master(script: &str, kind: &str, mass: f64) -> (f64, f64) {
         col(4).iter().all(|&k| k == code),
         "{script}: {kind} ran another seat kind"
     );
-    criteria(&col(0), &col(1), &col(2), &col(3))
+    settled_criteria(&col(0), &col(1), &col(2), &col(3))
 }
 
 #[test]
@@ -309,7 +289,7 @@ fn fmpy_runs_the_semi_active_closed_loop_like_the_rust_master() {
         .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
         .collect();
     let col = |i: usize| rows.iter().map(|r| r[i]).collect::<Vec<f64>>();
-    let fmpy = criteria(&col(0), &col(1), &col(2), &col(3));
+    let fmpy = settled_criteria(&col(0), &col(1), &col(2), &col(3));
     let ours = run_ssp("semi-active", 5, 98.0, 30.0, 1e-3, Coupling::Propagating);
     println!(
         "semi-active, EM5, 98 kg, 30 s: TFE_z fmpy loop {:.5}, Rust master {:.5}",

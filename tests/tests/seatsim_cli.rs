@@ -183,21 +183,18 @@ fn report_has_table_spread_convergence_calibration_and_reading() {
             .args(sim_args("12")),
     );
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    let agreement = printed
-        .lines()
-        .find(|l| l.starts_with("TFE_z within 10 %"))
-        .expect("agreement line");
-    assert!(report.contains(agreement), "{report}");
-    let convergence = printed
-        .lines()
-        .find(|l| l.starts_with("Halving the communication step"))
-        .expect("convergence line");
-    assert!(report.contains(convergence), "{report}");
-    let internal = printed
-        .lines()
-        .find(|l| l.starts_with("The automatic internal step"))
-        .expect("internal step line");
-    assert!(report.contains(internal), "{report}");
+    // The summary lines it printed are the report's.
+    for start in [
+        "TFE_z within 10 %",
+        "Halving the communication step",
+        "The automatic internal step",
+    ] {
+        let line = printed
+            .lines()
+            .find(|l| l.starts_with(start))
+            .unwrap_or_else(|| panic!("no line starting {start:?} in {printed}"));
+        assert!(report.contains(line), "{report}");
+    }
     let fig8 = printed
         .lines()
         .find(|l| l.contains("Fig. 8 statements hold"))

@@ -3,10 +3,8 @@
 //! systems; and parameter sets beyond what the rule can handle, which must fail naming the
 //! parameters, never return NaN.
 
-use fmi_master::{Instance, SspSystem, Value};
-use integration_tests::{fmu_path, instance, open};
-
-const SETTLE: f64 = 2.0;
+use fmi_master::{Instance, Value};
+use integration_tests::{instance, open, open_ssp, settled_record_criteria};
 
 /// The issue's accuracy target against internalStep = 1e-5 s.
 const TFE_TOLERANCE: f64 = 1e-3;
@@ -14,9 +12,7 @@ const STROKE_TOLERANCE: f64 = 0.2e-3;
 
 /// TFE_z, s_tz [m] and the most substeps any step took, EM5 at 55 kg.
 fn run(kind: &str, seat: &[(&str, f64)], stop: f64) -> (f64, f64, f64) {
-    fmu_path("SeatPlant");
-    let path = xtask::default_out_dir().join(format!("{kind}.ssp"));
-    let mut ssp = SspSystem::open(&path).unwrap_or_else(|e| panic!("{e}"));
+    let mut ssp = open_ssp(kind);
     ssp.system
         .parameter("seat", "bodyMass", Value::Real(55.0))
         .unwrap();
@@ -34,14 +30,14 @@ fn run(kind: &str, seat: &[(&str, f64)], stop: f64) -> (f64, f64, f64) {
             &["floor.a_s", "seat.a_1", "seat.r", "seat.substeps"],
         )
         .unwrap_or_else(|e| panic!("{kind} {seat:?}: {e}"));
-    let col = |n: &str| rec.column(n).unwrap();
-    let i0 = rec.time.iter().position(|&t| t >= SETTLE - 1e-9).unwrap();
-    let most = col("seat.substeps").iter().cloned().fold(0.0, f64::max);
-    (
-        seat_criteria::tfe(&col("seat.a_1")[i0..], &col("floor.a_s")[i0..]),
-        seat_criteria::s_tz(&col("seat.r")[i0..]),
-        most,
-    )
+    let most = rec
+        .column("seat.substeps")
+        .unwrap()
+        .iter()
+        .cloned()
+        .fold(0.0, f64::max);
+    let (tfe, s_tz) = settled_record_criteria(&rec);
+    (tfe, s_tz, most)
 }
 
 fn assert_close(what: &str, auto: (f64, f64, f64), fine: (f64, f64, f64)) {

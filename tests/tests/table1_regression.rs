@@ -14,18 +14,26 @@ fn load(p: std::path::PathBuf) -> Vec<serde_json::Value> {
         .clone()
 }
 
-#[test]
-fn full_table1_reproduces_the_committed_results() {
+/// Runs `seatsim <command>` on the packaged systems at full length, writing into a scratch
+/// directory `name`; returns what it printed and that directory.
+fn full_run(command: &str, name: &str, extra: &[&str]) -> (String, std::path::PathBuf) {
     fmu_path("SeatPlant");
-    let out = scratch_dir("table1_full");
+    let out = scratch_dir(name);
     let printed = run_command(
         Command::new(seatsim())
-            .arg("table1")
+            .arg(command)
             .arg("--fmu-dir")
             .arg(xtask::default_out_dir())
             .arg("--out")
-            .arg(&out),
+            .arg(&out)
+            .args(extra),
     );
+    (printed, out)
+}
+
+#[test]
+fn full_table1_reproduces_the_committed_results() {
+    let (printed, out) = full_run("table1", "table1_full", &[]);
     let now = load(out.join("table1.json"));
     let committed = load(xtask::workspace_root().join("results").join("table1.json"));
     assert_eq!(now.len(), committed.len());
@@ -60,17 +68,10 @@ fn full_table1_reproduces_the_committed_results() {
 /// and 0.2 mm s_tz of the same row with the plant's internalStep fixed at 1e-5 s.
 #[test]
 fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
-    fmu_path("SeatPlant");
-    let out = scratch_dir("table1_fine");
-    run_command(
-        Command::new(seatsim())
-            .arg("table1")
-            .arg("--fmu-dir")
-            .arg(xtask::default_out_dir())
-            .arg("--out")
-            .arg(&out)
-            .arg("--set")
-            .arg("seat.internalStep=1e-5"),
+    let (_, out) = full_run(
+        "table1",
+        "table1_fine",
+        &["--set", "seat.internalStep=1e-5"],
     );
     let fine = load(out.join("table1.json"));
     let committed = load(xtask::workspace_root().join("results").join("table1.json"));
@@ -94,16 +95,7 @@ fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
 /// The committed report states the Fig. 8 checks a fresh full-length run gives.
 #[test]
 fn the_committed_fig8_checks_are_those_of_a_fresh_run() {
-    fmu_path("SeatPlant");
-    let out = scratch_dir("fig8_full");
-    let printed = run_command(
-        Command::new(seatsim())
-            .arg("transmissibility")
-            .arg("--fmu-dir")
-            .arg(xtask::default_out_dir())
-            .arg("--out")
-            .arg(&out),
-    );
+    let (printed, _) = full_run("transmissibility", "fig8_full", &[]);
     let report =
         std::fs::read_to_string(xtask::workspace_root().join("results").join("report.md")).unwrap();
     let judged: Vec<&str> = printed
