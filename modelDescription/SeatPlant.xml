@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{849c23ea-d0d7-26c2-62e3-327c3bc2cf8b}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{a687ea4e-971e-7093-fc61-e5fcafdd8b88}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -155,175 +155,181 @@
     <ScalarVariable name="substeps" valueReference="24" description="RK4 substeps the last communication step took (0 before the first step): what internalStep = 0 chose for it" causality="output" variability="discrete" initial="calculated">
       <Real min="0" max="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="seatKind" valueReference="25" description="The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which warns about a plant of another kind" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="F_base" valueReference="25" description="Vertical force of the seat on the cabin floor at its mounting, positive up: the reaction to F_sz plus the weight the suspension carries, so -g m_carried at rest. It depends directly on q_s and v_s (through the deflection and its rate): connect it to a cab model's seat force input" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="seatKind" valueReference="26" description="The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which warns about a plant of another kind" causality="output" variability="discrete" initial="calculated">
       <Real min="1" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension" valueReference="26" description="Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension" valueReference="27" description="Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="bodyMass" valueReference="27" description="Operator body mass; every body coefficient is scaled by bodyMass / bodyMassRef" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bodyMass" valueReference="28" description="Operator body mass; every body coefficient is scaled by bodyMass / bodyMassRef" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" max="250" start="75"/>
     </ScalarVariable>
-    <ScalarVariable name="bodyMassRef" valueReference="28" description="Body mass that m_2..m_5, c_ij, d_ij describe" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bodyMassRef" valueReference="29" description="Body mass that m_2..m_5, c_ij, d_ij describe" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1" max="250" start="75"/>
     </ScalarVariable>
-    <ScalarVariable name="m_1" valueReference="29" description="Suspended seat mass (frame, cushion base)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_1" valueReference="30" description="Suspended seat mass (frame, cushion base)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.1" max="500" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="m_2" valueReference="30" description="Pelvis and thighs mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_2" valueReference="31" description="Pelvis and thighs mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="m_3" valueReference="31" description="Viscera mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_3" valueReference="32" description="Viscera mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="m_4" valueReference="32" description="Upper torso mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_4" valueReference="33" description="Upper torso mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="17"/>
     </ScalarVariable>
-    <ScalarVariable name="m_5" valueReference="33" description="Head and neck mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_5" valueReference="34" description="Head and neck mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="c_12" valueReference="34" description="Cushion / buttocks stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_12" valueReference="35" description="Cushion / buttocks stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="c_23" valueReference="35" description="Pelvis-viscera stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_23" valueReference="36" description="Pelvis-viscera stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="c_24" valueReference="36" description="Pelvis-torso stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_24" valueReference="37" description="Pelvis-torso stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="30000"/>
     </ScalarVariable>
-    <ScalarVariable name="c_45" valueReference="37" description="Torso-head stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_45" valueReference="38" description="Torso-head stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="90000"/>
     </ScalarVariable>
-    <ScalarVariable name="d_12" valueReference="38" description="Cushion / buttocks damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_12" valueReference="39" description="Cushion / buttocks damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="1500"/>
     </ScalarVariable>
-    <ScalarVariable name="d_23" valueReference="39" description="Pelvis-viscera damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_23" valueReference="40" description="Pelvis-viscera damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="700"/>
     </ScalarVariable>
-    <ScalarVariable name="d_24" valueReference="40" description="Pelvis-torso damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_24" valueReference="41" description="Pelvis-torso damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="1200"/>
     </ScalarVariable>
-    <ScalarVariable name="d_45" valueReference="41" description="Torso-head damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_45" valueReference="42" description="Torso-head damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="42" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="43" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="A_ef" valueReference="43" description="Air spring effective area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_ef" valueReference="44" description="Air spring effective area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0.00001" max="1" start="0.0065"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_s" valueReference="44" description="Spring leverage: the spring moves delta_s r" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_s" valueReference="45" description="Spring leverage: the spring moves delta_s r" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="l_s0" valueReference="45" description="Air spring length at ride height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_s0" valueReference="46" description="Air spring length at ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.115"/>
     </ScalarVariable>
-    <ScalarVariable name="V_res" valueReference="46" description="Additional fixed reservoir volume" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_res" valueReference="47" description="Additional fixed reservoir volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_0" valueReference="47" description="Atmospheric pressure" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_0" valueReference="48" description="Atmospheric pressure" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" max="10000000" start="101325"/>
     </ScalarVariable>
-    <ScalarVariable name="n_poly" valueReference="48" description="Polytropic exponent of the air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_poly" valueReference="49" description="Polytropic exponent of the air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1" max="1.67" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="c_d" valueReference="49" description="Hydraulic damper coefficient at the element, compression" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_d" valueReference="50" description="Hydraulic damper coefficient at the element, compression" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
     </ScalarVariable>
-    <ScalarVariable name="c_d_rebound" valueReference="50" description="Hydraulic damper coefficient at the element, rebound" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_d_rebound" valueReference="51" description="Hydraulic damper coefficient at the element, rebound" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_d" valueReference="51" description="Damper leverage: the damper moves delta_d r" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_d" valueReference="52" description="Damper leverage: the damper moves delta_d r" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="F_c" valueReference="52" description="Linkage Coulomb friction force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_c" valueReference="53" description="Linkage Coulomb friction force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="100000" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="v_eps" valueReference="53" description="Velocity that regularizes sgn as tanh(v / v_eps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_eps" valueReference="54" description="Velocity that regularizes sgn as tanh(v / v_eps)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.000001" max="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="r_free" valueReference="54" description="Free travel either side of ride height before the buffers" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_free" valueReference="55" description="Free travel either side of ride height before the buffers" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="k_es" valueReference="55" description="End-stop buffer stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_es" valueReference="56" description="End-stop buffer stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="d_es" valueReference="56" description="End-stop buffer damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_es" valueReference="57" description="End-stop buffer damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="a1_mr" valueReference="57" description="MR damping per ampere: d_mr = a1_mr i + a0_mr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a1_mr" valueReference="58" description="MR damping per ampere: d_mr = a1_mr i + a0_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/(m.A)" start="1600"/>
     </ScalarVariable>
-    <ScalarVariable name="a0_mr" valueReference="58" description="MR damping at zero current" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a0_mr" valueReference="59" description="MR damping at zero current" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="b2_mr" valueReference="59" description="MR friction, quadratic: f_mr = b2_mr i^2 + b1_mr i + b0_mr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b2_mr" valueReference="60" description="MR friction, quadratic: f_mr = b2_mr i^2 + b1_mr i + b0_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/A2" start="-150"/>
     </ScalarVariable>
-    <ScalarVariable name="b1_mr" valueReference="60" description="MR friction, linear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b1_mr" valueReference="61" description="MR friction, linear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/A" start="700"/>
     </ScalarVariable>
-    <ScalarVariable name="b0_mr" valueReference="61" description="MR friction at zero current" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b0_mr" valueReference="62" description="MR friction at zero current" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="i_max" valueReference="62" description="Largest MR current" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_max" valueReference="63" description="Largest MR current" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A" min="0" max="100" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="k_mr" valueReference="63" description="MR current driver gain: t_mr i' + i = k_mr u_mr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_mr" valueReference="64" description="MR current driver gain: t_mr i' + i = k_mr u_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A/V" min="0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="t_mr" valueReference="64" description="MR current driver time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_mr" valueReference="65" description="MR current driver time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="u_mr_max" valueReference="65" description="Largest MR control voltage (u_mr is clamped to [0, u_mr_max])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_mr_max" valueReference="66" description="Largest MR control voltage (u_mr is clamped to [0, u_mr_max])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="R" valueReference="66" description="Gas constant of air" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R" valueReference="67" description="Gas constant of air" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J/(kg.K)" min="1" max="10000" start="287"/>
     </ScalarVariable>
-    <ScalarVariable name="T_0" valueReference="67" description="Air temperature" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_0" valueReference="68" description="Air temperature" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="1" max="10000" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="kappa" valueReference="68" description="Isentropic exponent of the orifice flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kappa" valueReference="69" description="Isentropic exponent of the orifice flow" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.01" max="2" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="p_s" valueReference="69" description="Supply pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_s" valueReference="70" description="Supply pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" max="100000000" start="800000"/>
     </ScalarVariable>
-    <ScalarVariable name="A_max" valueReference="70" description="Largest valve effective area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_max" valueReference="71" description="Largest valve effective area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="1" start="0.00002"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max" valueReference="71" description="Largest valve control voltage (u_I, u_E are clamped to [0, u_max])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_max" valueReference="72" description="Largest valve control voltage (u_I, u_E are clamped to [0, u_max])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="k_I" valueReference="72" description="Inlet valve gain: t_I A_I' + A_I = k_I u_I" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_I" valueReference="73" description="Inlet valve gain: t_I A_I' + A_I = k_I u_I" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/V" min="0" start="0.0000020000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="k_E" valueReference="73" description="Exhaust valve gain: t_E A_E' + A_E = k_E u_E" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_E" valueReference="74" description="Exhaust valve gain: t_E A_E' + A_E = k_E u_E" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/V" min="0" start="0.0000020000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="t_I" valueReference="74" description="Inlet valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_I" valueReference="75" description="Inlet valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="t_E" valueReference="75" description="Exhaust valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_E" valueReference="76" description="Exhaust valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="r_0" valueReference="76" description="Initial deflection from ride height (free-decay tests)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_0" valueReference="77" description="Initial deflection from ride height (free-decay tests)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.2" max="0.2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="77" description="Internal RK4 step: 0 (default) chooses the substeps automatically from the stability limit of these parameters and an error estimate; a positive value fixes the longest substep (each communication step is split evenly)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="internalStep" valueReference="78" description="Internal RK4 step: 0 (default) chooses the substeps automatically from the stability limit of these parameters and an error estimate; a positive value fixes the longest substep (each communication step is split evenly)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_as0" valueReference="78" description="Static air spring pressure carrying seat and operator at ride height" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="p_as0" valueReference="79" description="Static air spring pressure carrying seat and operator at ride height" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="m_supported" valueReference="79" description="Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="m_carried" valueReference="80" description="Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="stableStep" valueReference="80" description="Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope F_c / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="m_supported" valueReference="81" description="Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="stableStep" valueReference="82" description="Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope F_c / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n" valueReference="81" description="Linearized natural frequency of the seat with the body as a rigid load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n" valueReference="83" description="Linearized natural frequency of the seat with the body as a rigid load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
@@ -349,34 +355,37 @@
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
+      <Unknown index="26" dependencies="1 2"/>
+      <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="6" dependencies="28 29 30 31 32 33 34 43 44 45 46 47 48 49 55 56 77"/>
+      <Unknown index="6" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
       <Unknown index="7" dependencies="2"/>
-      <Unknown index="8" dependencies="1 77"/>
-      <Unknown index="9" dependencies="77"/>
+      <Unknown index="8" dependencies="1 78"/>
+      <Unknown index="9" dependencies="78"/>
       <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies="28 29 30 31 32 33 34 43 44 45 46 47 48 49 77"/>
-      <Unknown index="12" dependencies="28 29 30 31 32 33 34 43 44 45 46 47 48 49 77"/>
+      <Unknown index="11" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 78"/>
+      <Unknown index="12" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 78"/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies="28 29 30 31 32 33 34 43 44 45 46 47 48 49 55 56 77"/>
-      <Unknown index="20" dependencies="2 28 29 30 31 32 33 34 43 44 45 46 47 48 49 55 56 77"/>
+      <Unknown index="19" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
+      <Unknown index="20" dependencies="2 29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies="27"/>
-      <Unknown index="79" dependencies="28 29 30 31 32 33 34 43 44 45 48"/>
-      <Unknown index="80" dependencies="28 29 31 32 33 34"/>
-      <Unknown index="81" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 65 67 68 69 71 75 76"/>
-      <Unknown index="82" dependencies="28 29 30 31 32 33 34 43 44 45 46 47 48 49"/>
+      <Unknown index="26" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
+      <Unknown index="27" dependencies="28"/>
+      <Unknown index="80" dependencies="29 30 31 32 33 34 35 44 45 46 49"/>
+      <Unknown index="81" dependencies="29 30 31 32 33 34 35"/>
+      <Unknown index="82" dependencies="29 30 32 33 34 35"/>
+      <Unknown index="83" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 66 68 69 70 72 76 77"/>
+      <Unknown index="84" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

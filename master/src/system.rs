@@ -275,6 +275,19 @@ impl System {
     }
 
     /// Connects `a.y` to `b.u` (Real variables: an output to an input).
+    /// Removes the connection into input `to` (the input then keeps the value it is given, its
+    /// start value by default): e.g. a one-way coupling of a system read from an SSP file.
+    pub fn disconnect(&mut self, to: &str) -> Result<(), Error> {
+        let t = self.resolve(to)?;
+        let before = self.connections.len();
+        self.connections.retain(|c| c.to != t);
+        if self.connections.len() == before {
+            return Err(Error::System(format!("{to} is not connected")));
+        }
+        self.plan = None;
+        Ok(())
+    }
+
     pub fn connect(&mut self, from: &str, to: &str) -> Result<(), Error> {
         let (f, t) = (self.resolve(from)?, self.resolve(to)?);
         let check = |(c, vr): (usize, u32), causality: &str, path: &str| -> Result<bool, Error> {

@@ -1,7 +1,9 @@
-//! Physics of the operator-seat system (MODEL.md 1-3): the ISO 5982-type body, the scissor
-//! seat's air spring, dampers, friction and end-stops, the MR damper and the valves, and the
-//! inverse models the controllers use. No FMI here: the FMU crates wrap these functions.
+//! Physics of the operator-seat system (MODEL.md 1-3) and of the cab it stands on: the ISO
+//! 5982-type body, the scissor seat's air spring, dampers, friction and end-stops, the MR damper
+//! and the valves, the inverse models the controllers use, and the cab on its mounts. No FMI
+//! here: the FMU crates wrap these functions.
 
+pub mod cabin;
 pub mod control;
 pub mod floor;
 pub mod integrate;
@@ -10,6 +12,7 @@ pub mod mr;
 pub mod plant;
 pub mod pneumatics;
 
+pub use cabin::{Cab, CabState};
 pub use floor::{FloorHistory, FloorPath, InputConsistency};
 pub use integrate::{ControlPath, Mode, StepError, StepRule, Stepper, Tolerance};
 pub use mr::MrDamper;

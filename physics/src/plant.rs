@@ -366,6 +366,18 @@ impl Plant {
         self.derived()
     }
 
+    /// The mass the suspension carries: seat frame and supported body.
+    pub fn carried_mass(&self) -> f64 {
+        self.m_1 + self.body.supported_mass()
+    }
+
+    /// The vertical force of the seat on the floor at its mounting, positive up: the reaction
+    /// to the suspension's force on the seat plus the static weight it carries (the linkage is
+    /// massless, so it passes both on). At rest -g times [`Plant::carried_mass`].
+    pub fn floor_force(&self, forces: &Forces, g: f64) -> f64 {
+        -(forces.f_sz + g * self.carried_mass())
+    }
+
     pub fn masses(&self) -> [f64; N_MASS] {
         [
             self.m_1,

@@ -175,6 +175,7 @@ pub mod vars {
         mdot_I = Variable::real_output("Air mass flow into the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
         mdot_E = Variable::real_output("Air mass flow out of the spring (active seat)").unit("kg/s").range(0.0, 1e3).depends_on(NONE).initially_depends_on(NONE);
         substeps = Variable::real_output("RK4 substeps the last communication step took (0 before the first step): what internalStep = 0 chose for it").discrete().range(0.0, 20000.0).depends_on(NONE).initially_depends_on(NONE);
+        F_base = Variable::real_output("Vertical force of the seat on the cabin floor at its mounting, positive up: the reaction to F_sz plus the weight the suspension carries, so -g m_carried at rest. It depends directly on q_s and v_s (through the deflection and its rate): connect it to a cab model's seat force input").unit("N").range(-1e6, 1e6).depends_on(&[q_s, v_s]).initially_depends_on(F_DEPS);
         seatKind = Variable::real_output("The seat kind this plant runs (the suspension parameter): connect it to a controller's seatKind, which warns about a plant of another kind").discrete().range(1.0, 3.0).depends_on(NONE).initially_depends_on(&[suspension]);
 
         // ---- seat kind and operator
@@ -245,6 +246,7 @@ pub mod vars {
 
         // ---- calculated
         p_as0 = Variable::real_calculated_parameter("Static air spring pressure carrying seat and operator at ride height").unit("Pa").initially_depends_on(P0_DEPS);
+        m_carried = Variable::real_calculated_parameter("Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5]);
         m_supported = Variable::real_calculated_parameter("Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_2, m_3, m_4, m_5]);
         stableStep = Variable::real_calculated_parameter("Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope F_c / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most").unit("s").initially_depends_on(STEP_DEPS);
         f_n = Variable::real_calculated_parameter("Linearized natural frequency of the seat with the body as a rigid load").unit("Hz").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly]);
@@ -309,6 +311,9 @@ pub struct SeatPlant {
     /// Whether q_s follows v_s, and a warning about it not yet reported.
     inputs: InputConsistency,
     warning: Option<String>,
+    /// The floor inputs the last step started from and the floor it ended on: until the master
+    /// sets other inputs, F_base is the force on that end floor.
+    stepped: Option<(Floor, Floor)>,
 }
 
 fn read_plant(store: &Store) -> Plant {
@@ -443,6 +448,7 @@ fn write_outputs(
         (v::A_Ev, f.a_e),
         (v::mdot_I, f.m_i),
         (v::mdot_E, f.m_e),
+        (v::F_base, plant.floor_force(f, store.real(v::g))),
         (v::seatKind, plant.kind as i32 as f64),
         (v::substeps, substeps as f64),
     ];
@@ -484,6 +490,7 @@ impl Model for SeatPlant {
             anchor: None,
             inputs: InputConsistency::default(),
             warning: None,
+            stepped: None,
         }
     }
 
@@ -509,6 +516,7 @@ impl Model for SeatPlant {
         self.history.clear();
         self.inputs = InputConsistency::default();
         self.warning = None;
+        self.stepped = None;
         let stepper = Stepper::new(&plant, mode(store), Tolerance::DEFAULT);
         let rule = &stepper.rule;
         if rule.max_substep() < MIN_SUBSTEP {
@@ -532,6 +540,7 @@ impl Model for SeatPlant {
         }
         store.set_real(v::p_as0, plant.p_as0);
         store.set_real(v::m_supported, plant.body.supported_mass());
+        store.set_real(v::m_carried, plant.carried_mass());
         store.set_real(v::f_n, plant.rigid_load_natural_frequency());
         store.set_real(v::stableStep, stepper.rule.stable_step);
         let (dx, f) = plant.rhs(&self.x, floor, controls_now(store));
@@ -545,11 +554,31 @@ impl Model for SeatPlant {
         self.warning.take()
     }
 
+    /// F_base at the inputs now set; until the master sets new ones after a step, at the floor
+    /// that step ended on (the plant's own estimate of the floor there, so a master that reads
+    /// the outputs before it sets the inputs gets the force at t + h, not at a stale floor).
+    fn calculate(&mut self, store: &mut Store, _t: f64) -> Result<(), ModelError> {
+        let Some(plant) = self.plant.as_ref() else {
+            return Ok(());
+        };
+        let now = floor_now(store);
+        let floor = match self.stepped {
+            Some((given, end)) if given == now => end,
+            _ => now,
+        };
+        let f = plant.forces(&self.x, floor, controls_now(store));
+        store.set_real(v::F_base, plant.floor_force(&f, store.real(v::g)));
+        Ok(())
+    }
+
     fn validate_state(&self, store: &Store) -> Result<(), String> {
         let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
         let mut extra = vec![];
         if let Some((f, r_0)) = self.anchor {
             extra.extend([f.q_s, f.v_s, r_0]);
+        }
+        if let Some((a, b)) = self.stepped {
+            extra.extend([a.q_s, a.v_s, b.q_s, b.v_s]);
         }
         let positions_ok = self.plant.is_none()
             || (self.x[..N_MASS].iter().all(|q| q.abs() < 100.0)
@@ -603,6 +632,7 @@ impl Model for SeatPlant {
             self.warning = Some(w);
         }
         let floor = path.at(h);
+        self.stepped = Some((floor_now(store), floor));
         let r = self.x[0] - floor.q_s;
         if plant.susp.volume(r) <= 0.0 {
             return Err(ModelError(format!(

@@ -45,7 +45,7 @@ impl std::fmt::Debug for Archives {
 }
 
 impl Archives {
-    fn get(&self, path: &Path) -> Result<Arc<SspArchive>, fmi_master::Error> {
+    pub(crate) fn get(&self, path: &Path) -> Result<Arc<SspArchive>, fmi_master::Error> {
         let mut cache = self.0.lock().expect("no thread panics holding the lock");
         if let Some((_, a)) = cache.iter().find(|(p, _)| p == path) {
             return Ok(a.clone());

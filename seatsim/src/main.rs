@@ -4,12 +4,14 @@
 //!   FMUs, beside the paper's values, written to `results/table1.{csv,json,md}`;
 //! - `seatsim iso7096`: TFE_z, s_tz, SEAT and VDV of one seat, class and body mass;
 //! - `seatsim run`: one system with parameter overrides, as a CSV time series;
+//! - `seatsim cabin`: each seat on a light and a heavy cab, two-way against one-way coupled;
 //! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
 //! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`;
 //! - `seatsim calibrate`: the seat parameters identified from the paper's simulated Table 1;
 //! - `seatsim report`: `results/report.md` (Table 1, its spread over seeds, convergence,
 //!   calibration, Fig. 8, a reading).
 
+mod cabin;
 mod calibrate;
 mod experiments;
 mod fig8;
@@ -236,6 +238,19 @@ enum Command {
         #[arg(long, default_value = "calibration")]
         calibration_dir: PathBuf,
     },
+    /// The seats on a cab (the cabin-<kind> systems): a light and a heavy cab, 55 and 98 kg,
+    /// the seat's force fed back to the cab (two-way) or not (one-way); TFE_z from the frame
+    /// and from the cab floor. Writes <out>/cabin.{md,csv}.
+    Cabin {
+        #[command(flatten)]
+        sim: Sim,
+        /// Input spectral class moving the frame: 1..9 for EM1..EM9.
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(i32).range(1..=9))]
+        class: i32,
+        /// Output directory.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+    },
     /// Seat/floor acceleration transmissibility (Fig. 8): EM5, 55 and 98 kg, the three seats.
     Transmissibility {
         #[command(flatten)]
@@ -401,6 +416,22 @@ fn run(
         rec.time.len(),
         c.tfe,
         c.s_tz_mm
+    );
+    Ok(())
+}
+
+fn cabin_study(sim: &Sim, class: i32, out: &std::path::Path) -> Result<(), String> {
+    let settings = sim.settings()?;
+    let start = std::time::Instant::now();
+    let rows = cabin::study(&settings, class, sim.threads())?;
+    cabin::write(out, &rows, class)?;
+    print!("{}", cabin::markdown(&rows, class));
+    eprintln!(
+        "{} runs of {} s in {:.1} s wall; wrote {}/cabin.{{md,csv}}",
+        2 * rows.len(),
+        settings.duration,
+        start.elapsed().as_secs_f64(),
+        out.display()
     );
     Ok(())
 }
@@ -612,6 +643,7 @@ fn main() -> ExitCode {
             system,
         } => run(&sim, &case, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
+        Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out),
         Command::Report {
             sim,
             out,

@@ -35,6 +35,11 @@ pub const FMUS: &[FmuCrate] = &[
         lib_name: "active_controller",
         model_identifier: "ActiveController",
     },
+    FmuCrate {
+        package: "cabin",
+        lib_name: "cabin",
+        model_identifier: "Cabin",
+    },
 ];
 
 pub fn workspace_root() -> PathBuf {
@@ -175,8 +180,21 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
     Ok(path)
 }
 
-/// The seat systems, `ssp/<name>.ssd`, packaged as `<out_dir>/<name>.ssp`.
-pub const SYSTEMS: &[&str] = &["passive", "semi-active", "active"];
+/// The seat systems, `ssp/<name>.ssd`, packaged as `<out_dir>/<name>.ssp`: each seat kind on
+/// the ISO 7096 floor, and on a cab (`cabin-<kind>`) that the excitation moves from below.
+pub const SYSTEMS: &[&str] = &[
+    "passive",
+    "semi-active",
+    "active",
+    "cabin-passive",
+    "cabin-semi-active",
+    "cabin-active",
+];
+
+/// The seat kind whose calibration a system takes: `cabin-<kind>` carries the `<kind>` seat.
+pub fn seat_kind(system: &str) -> &str {
+    system.strip_prefix("cabin-").unwrap_or(system)
+}
 
 /// Where a system's parameter set sits inside its `.ssp` (the SSD binds it at system level).
 pub const PARAMETER_SET: &str = "resources/parameters.ssv";
@@ -208,18 +226,19 @@ pub const SHARED: &[(&str, &str, &[&str])] =
     &[("active", "passive", &["seat.c_d", "seat.c_d_rebound"])];
 
 /// The parameter set of a seat system, `ssp/<name>.ssv`, with the calibrated parameters of
-/// `calibration/<name>.json` (if that file exists) written into it, after those it shares
-/// ([`SHARED`]) from another system's calibration.
+/// its seat kind's `calibration/<kind>.json` (if that file exists) written into it, after those
+/// it shares ([`SHARED`]) from another kind's calibration.
 pub fn calibrated_parameters(name: &str) -> Result<String, String> {
     let ssv_path = workspace_root().join("ssp").join(format!("{name}.ssv"));
     let mut ssv =
         std::fs::read_to_string(&ssv_path).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
+    let kind = seat_kind(name);
     for (to, from, paths) in SHARED {
-        if *to == name {
+        if *to == kind {
             ssv = write_calibration(ssv, from, Some(paths))?;
         }
     }
-    write_calibration(ssv, name, None)
+    write_calibration(ssv, kind, None)
 }
 
 /// `ssv` with the values of `calibration/<name>.json` written into it (only those of `only`
@@ -426,6 +445,24 @@ mod tests {
         }
         // Only the damper: the passive spring and friction stay the passive seat's.
         assert!(!active.contains("\"seat.l_s0\"") && !active.contains("\"seat.F_c\""));
+    }
+
+    #[test]
+    fn each_cabin_system_carries_its_seat_kind_s_calibrated_seat() {
+        for kind in ["passive", "semi-active", "active"] {
+            let seat = calibrated_parameters(kind).unwrap();
+            let cabin = calibrated_parameters(&format!("cabin-{kind}")).unwrap();
+            let lines = |ssv: &str| -> Vec<String> {
+                ssv.lines()
+                    .map(str::trim)
+                    .filter(|l| l.contains("\"seat.") || l.contains("\"control."))
+                    .map(String::from)
+                    .collect()
+            };
+            assert!(!lines(&seat).is_empty());
+            assert_eq!(lines(&seat), lines(&cabin), "{kind}");
+            assert!(cabin.contains("\"cab.m_seat\"") && !seat.contains("\"cab."));
+        }
     }
 
     #[test]
