@@ -15,6 +15,7 @@ fn fmpy_validate_finds_no_problems() {
         "SeatExcitation",
         "SemiActiveController",
         "ActiveController",
+        "Cabin",
     ] {
         // `fmpy validate X.fmu`, through the interpreter so that no PATH shim is needed.
         let out = run_command(

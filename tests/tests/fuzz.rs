@@ -53,3 +53,8 @@ fn semi_active_controller_survives_random_call_sequences() {
 fn active_controller_survives_random_call_sequences() {
     fuzz("ActiveController");
 }
+
+#[test]
+fn cabin_survives_random_call_sequences() {
+    fuzz("Cabin");
+}

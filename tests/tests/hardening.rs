@@ -62,6 +62,7 @@ fn corrupted_states_of_every_fmu_are_refused() {
         "SeatExcitation",
         "SemiActiveController",
         "ActiveController",
+        "Cabin",
     ] {
         let fmu = open(id);
         // The active controller alone has no plant pressure to take p_as0 from.

@@ -49,24 +49,57 @@ fn zip_archive(path: &std::path::Path) -> zip::ZipArchive<std::fs::File> {
 }
 
 #[test]
-fn no_fmu_declares_direct_feedthrough() {
-    // Outputs depend on the state only (the controllers publish each sample one period
-    // later): no algebraic loop, and no dependence on the order of a master's transfers.
-    for id in [
-        "SeatPlant",
-        "SeatExcitation",
-        "SemiActiveController",
-        "ActiveController",
-    ] {
+fn direct_feedthrough_is_only_where_declared() {
+    // Outputs depend on the state only (the controllers publish each sample one period later),
+    // except the seat's force on the floor and the cab's acceleration and mount outputs, which
+    // follow their inputs directly; no pair of them closes a loop (the cab's q_s, v_s that the
+    // seat reads are states).
+    let expected: &[(&str, &[(&str, &[&str])])] = &[
+        ("SeatPlant", &[("F_base", &["q_s", "v_s"])]),
+        ("SeatExcitation", &[]),
+        ("SemiActiveController", &[]),
+        ("ActiveController", &[]),
+        (
+            "Cabin",
+            &[
+                ("a_s", &["q_f", "v_f", "F_seat"]),
+                ("delta_m", &["q_f"]),
+                ("F_mount", &["q_f", "v_f"]),
+            ],
+        ),
+    ];
+    assert_eq!(expected.len(), xtask::FMUS.len());
+    for (id, feedthrough) in expected {
         let xml = std::fs::read_to_string(xtask::committed_description(id)).unwrap();
         let md = fmi_master::ModelDescription::parse(&xml).unwrap();
+        let index = |name: &str| {
+            1 + md
+                .variables
+                .iter()
+                .position(|v| v.name == name)
+                .unwrap_or_else(|| panic!("{id}: {name}"))
+        };
         let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
         let n = outputs.matches("<Unknown ").count();
         assert_eq!(n, md.outputs().count());
-        assert_eq!(
-            outputs.matches("dependencies=\"\"").count(),
-            n,
-            "{id}: {outputs}"
-        );
+        for o in md.outputs() {
+            let line = format!("<Unknown index=\"{}\" dependencies=\"", index(&o.name));
+            let deps = outputs[outputs.find(&line).unwrap() + line.len()..]
+                .split('"')
+                .next()
+                .unwrap();
+            let want = feedthrough.iter().find(|(name, _)| *name == o.name).map_or(
+                String::new(),
+                |(_, inputs)| {
+                    let mut i: Vec<usize> = inputs.iter().map(|n| index(n)).collect();
+                    i.sort();
+                    i.iter()
+                        .map(|k| k.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                },
+            );
+            assert_eq!(deps, want, "{id}.{}", o.name);
+        }
     }
 }
