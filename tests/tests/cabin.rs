@@ -514,3 +514,78 @@ fn the_cabin_study_shows_the_coupling_on_the_light_cab_and_little_on_the_heavy_o
         .unwrap()
         .contains("| passive | 300 | 98 |"));
 }
+
+#[test]
+fn the_cab_alone_moves_as_the_analytic_oscillator_in_fmpy_and_in_the_rust_master() {
+    // No seat on it (m_seat = 0, F_seat = 0): base excitation of one mass on a spring and a
+    // damper. Steady state at 5 Hz: a_s = T a_f, T = (k + i d w) / (k - m w^2 + i d w).
+    let fmu = open("Cabin");
+    let frame = integration_tests::SineFloor { amp: 1e-3, f: 5.0 };
+    let (stop, step) = (3.0, 1e-3);
+    let exp = fmi_master::Experiment::new(stop, step).real("m_seat", 0.0);
+    let cab = Cab {
+        m_seat: 0.0,
+        ..Cab::DEFAULT
+    };
+    let w = frame.w();
+    let (re, im) = (cab.k_m - cab.m_c * w * w, cab.d_m * w);
+    let t_abs = ((cab.k_m.powi(2) + (cab.d_m * w).powi(2)) / (re * re + im * im)).sqrt();
+    let amplitude = |t: &[f64], a: &[f64]| {
+        let tail: Vec<f64> = t
+            .iter()
+            .zip(a)
+            .filter(|(t, _)| **t >= 2.0)
+            .map(|(_, a)| *a)
+            .collect();
+        (2.0 * tail.iter().map(|x| x * x).sum::<f64>() / tail.len() as f64).sqrt()
+    };
+    let expected = t_abs * frame.amp * w * w;
+    // Ours: held inputs (the plain way) and with input derivatives.
+    for derivatives in [false, true] {
+        let mut inst = instance(&fmu, "cab");
+        let mut e = exp.clone().inputs(&["q_f", "v_f"]).outputs(&["a_s", "q_s"]);
+        e.input_derivatives = derivatives;
+        let rec = e.run(&mut inst, frame.input()).unwrap();
+        let got = amplitude(&rec.time, rec.column("a_s").unwrap());
+        println!(
+            "cab alone, 5 Hz, derivatives {derivatives}: |a_s| {got:.5} vs analytic {expected:.5}"
+        );
+        assert!((got / expected - 1.0).abs() < 2e-3, "{got} vs {expected}");
+    }
+    // fmpy's simulate_fmu, inputs from a CSV (it holds them over each step).
+    let dir = scratch_dir("cabin_fmpy");
+    let input = dir.join("input.csv");
+    let mut csv = String::from("time,q_f,v_f\n");
+    for k in 0..=exp.steps() {
+        let t = exp.time(k);
+        csv.push_str(&format!("{t:e},{:e},{:e}\n", frame.q(t), frame.v(t)));
+    }
+    std::fs::write(&input, csv).unwrap();
+    let output = dir.join("fmpy.csv");
+    run_command(
+        std::process::Command::new(python())
+            .arg(python_script("fmpy_simulate.py"))
+            .arg(fmu_path("Cabin"))
+            .arg(&input)
+            .arg(&output)
+            .arg(stop.to_string())
+            .arg(step.to_string())
+            .arg("a_s,q_s")
+            .arg("m_seat=0.0"),
+    );
+    let mut reader = csv::Reader::from_path(&output).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let t: Vec<f64> = rows.iter().map(|r| r[at("time")]).collect();
+    let a: Vec<f64> = rows.iter().map(|r| r[at("a_s")]).collect();
+    let got = amplitude(&t, &a);
+    println!("cab alone in fmpy simulate_fmu: |a_s| {got:.5} vs analytic {expected:.5}");
+    assert!(
+        (got / expected - 1.0).abs() < 2e-3,
+        "fmpy: {got} vs {expected}"
+    );
+}

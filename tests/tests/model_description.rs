@@ -48,13 +48,16 @@ fn zip_archive(path: &std::path::Path) -> zip::ZipArchive<std::fs::File> {
     zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap()
 }
 
+/// Outputs with direct feedthrough and the inputs each depends on.
+type Feedthrough<'a> = &'a [(&'a str, &'a [&'a str])];
+
 #[test]
 fn direct_feedthrough_is_only_where_declared() {
     // Outputs depend on the state only (the controllers publish each sample one period later),
     // except the seat's force on the floor and the cab's acceleration and mount outputs, which
     // follow their inputs directly; no pair of them closes a loop (the cab's q_s, v_s that the
     // seat reads are states).
-    let expected: &[(&str, &[(&str, &[&str])])] = &[
+    let expected: &[(&str, Feedthrough)] = &[
         ("SeatPlant", &[("F_base", &["q_s", "v_s"])]),
         ("SeatExcitation", &[]),
         ("SemiActiveController", &[]),
