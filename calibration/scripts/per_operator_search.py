@@ -1,16 +1,18 @@
 #!/usr/bin/env python3
-"""Passive seat, one operator mass at a time: can any parameter set give the Fig. 8 peak together
-with that mass's three Table 1 rows? (calibration/README.md, "Per-operator parameter sets").
+"""One seat kind, one operator mass at a time: can any parameter set give that mass's three Table 1
+rows (and, for the passive seat, the Fig. 8 peak) together? (calibration/README.md, "Per-operator
+parameter sets").
 
 Every parameter may take another value for each mass, so the search covers every law that makes
-damping, friction or stiffness depend on the load. Nelder-Mead over c_d, c_d_rebound, F_c, v_eps,
-l_s0, r_free (bounds as in `seatsim calibrate`), cost as `--objective targets` for the three rows
-plus W ((1.40 - peak) / 0.05)^2 below 1.40 (and above 1.60). The peak is max |H1| in 0.5-2.5 Hz,
+them depend on the load. Nelder-Mead over the kind's parameters of `seatsim calibrate` (passive:
+c_d, c_d_rebound, F_c, v_eps, l_s0, r_free; active: K_a1, K_a2, A_max, t_v, bounds as there or
+wider), cost as `--objective targets` for the three rows plus, for the passive seat,
+W ((1.40 - peak) / 0.05)^2 below 1.40 (and above 1.60). The peak is max |H1| in 0.5-2.5 Hz,
 0.2 Hz bins (5 s Hann segments, half overlap) of `seatsim run` (EM5, 360 s after 2 s), as
 `seatsim transmissibility` computes it. Needs `cargo xtask fmu` and numpy; about 2 s per
 evaluation. Each evaluation is one line of LOG.
 
-usage: per_operator_search.py MASS EVALUATIONS W LOG [c_d c_d_rebound F_c v_eps l_s0 r_free]
+usage: per_operator_search.py [--kind active] MASS EVALUATIONS W LOG [START VALUES...]
 """
 import re
 import subprocess
@@ -20,11 +22,31 @@ import tempfile
 import numpy as np
 
 SEATSIM = "target/release/seatsim"
-PAPER = {(3, 55): (0.891, 83), (3, 98): (0.783, 102), (5, 55): (0.547, 48),
-         (5, 98): (0.472, 54), (6, 55): (0.576, 8), (6, 98): (0.432, 10)}
-PARAMS = [("c_d", 300, 5000, True), ("c_d_rebound", 300, 5000, True), ("F_c", 1, 200, True),
-          ("v_eps", 0.001, 0.05, True), ("l_s0", 0.06, 0.3, False), ("r_free", 0.015, 0.05, False)]
-KEPT = [2547.5, 2547.5, 39.4, 0.005, 0.1235, 0.04]
+PAPER = {
+    "passive": {(3, 55): (0.891, 83), (3, 98): (0.783, 102), (5, 55): (0.547, 48),
+                (5, 98): (0.472, 54), (6, 55): (0.576, 8), (6, 98): (0.432, 10)},
+    "active": {(3, 55): (0.444, 77), (3, 98): (0.465, 80), (5, 55): (0.332, 40),
+               (5, 98): (0.381, 47), (6, 55): (0.384, 12), (6, 98): (0.322, 15)},
+}
+# name, lower, upper, logarithmic, what it sets (path, factor)
+PARAMS = {
+    "passive": [("c_d", 300, 5000, True, [("seat.c_d", 1)]),
+                ("c_d_rebound", 300, 5000, True, [("seat.c_d_rebound", 1)]),
+                ("F_c", 1, 200, True, [("seat.F_c", 1)]),
+                ("v_eps", 0.001, 0.05, True, [("seat.v_eps", 1)]),
+                ("l_s0", 0.06, 0.3, False, [("seat.l_s0", 1)]),
+                ("r_free", 0.015, 0.05, False, [("seat.r_free", 1)])],
+    # K_a1 and A_max twice as far as `seatsim calibrate` goes (its search ended at both bounds).
+    "active": [("K_a1", 1000, 40000, True, [("control.K_a1", -1)]),
+               ("K_a2", 100, 20000, True, [("control.K_a2", -1)]),
+               ("A_max", 2e-6, 8e-5, True, [("seat.A_max", 1), ("control.A_max", 1),
+                                            ("seat.k_I", 0.1), ("seat.k_E", 0.1),
+                                            ("control.k_I", 0.1), ("control.k_E", 0.1)]),
+               ("t_v", 0.002, 0.08, True, [("seat.t_I", 1), ("seat.t_E", 1),
+                                           ("control.t_I", 1), ("control.t_E", 1)])],
+}
+KEPT = {"passive": [2547.5, 2547.5, 39.4, 0.005, 0.1235, 0.04],
+        "active": [19982.6, 2600.7, 3.9917e-5, 0.02484]}
 
 
 def seatsim(*args):
@@ -32,8 +54,8 @@ def seatsim(*args):
                           check=True).stdout
 
 
-def row(em, mass, sets):
-    out = seatsim("iso7096", "--kind", "passive", "--class", str(em), "--mass", str(mass), *sets)
+def row(kind, em, mass, sets):
+    out = seatsim("iso7096", "--kind", kind, "--class", str(em), "--mass", str(mass), *sets)
     return (float(re.search(r"TFE_z\s+([\d.]+)", out).group(1)),
             float(re.search(r"s_tz\s+([\d.]+)", out).group(1)))
 
@@ -53,41 +75,48 @@ def peak(mass, sets, csv):
     return h[band][j], f[band][j]
 
 
-def decode(u):
-    u = np.clip(u, 0, 1)
-    return [lo * (hi / lo) ** x if log else lo + x * (hi - lo)
-            for x, (_, lo, hi, log) in zip(u, PARAMS)]
-
-
-def encode(v):
-    return np.array([np.log(x / lo) / np.log(hi / lo) if log else (x - lo) / (hi - lo)
-                     for x, (_, lo, hi, log) in zip(v, PARAMS)])
-
-
 def main():
-    mass, evaluations, weight, log = int(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
-    start = [float(a) for a in sys.argv[5:]] or KEPT
+    args = sys.argv[1:]
+    kind = "passive"
+    if args[0] == "--kind":
+        kind, args = args[1], args[2:]
+    params = PARAMS[kind]
+    mass, evaluations, weight, log = int(args[0]), int(args[1]), float(args[2]), args[3]
+    start = [float(a) for a in args[4:]] or KEPT[kind]
     csv = tempfile.mktemp(suffix=".csv")
     out = open(log, "a")
 
+    def decode(u):
+        u = np.clip(u, 0, 1)
+        return [lo * (hi / lo) ** x if log else lo + x * (hi - lo)
+                for x, (_, lo, hi, log, _) in zip(u, params)]
+
+    def encode(v):
+        return np.array([np.log(x / lo) / np.log(hi / lo) if log else (x - lo) / (hi - lo)
+                         for x, (_, lo, hi, log, _) in zip(v, params)])
+
     def cost(u):
         v = decode(u)
-        sets = [a for (name, *_), x in zip(PARAMS, v) for a in ("--set", f"seat.{name}={x}")]
+        sets = [a for (*_, targets), x in zip(params, v) for path, factor in targets
+                for a in ("--set", f"{path}={x * factor}")]
         c, parts = 0.0, []
         for em in (3, 5, 6):
-            t, s = row(em, mass, sets)
-            pt, ps = PAPER[(em, mass)]
+            t, s = row(kind, em, mass, sets)
+            pt, ps = PAPER[kind][(em, mass)]
             e_t, e_s = (t / pt - 1) / 0.1, (s - ps) / max(0.15 * ps, 5)
             c += e_t ** 2 + 0.5 * e_s ** 2 + 200 * (max(0, abs(e_t) - 0.9) ** 2 + max(0, abs(e_s) - 0.9) ** 2)
             parts.append(f"EM{em} {t:.3f} ({(t / pt - 1) * 100:+.1f} %) {s:.1f} mm ({s - ps:+.1f})")
-        p, fp = peak(mass, sets, csv)
-        c += weight * ((max(0, 1.40 - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
-        print(f"{c:9.3f} peak {p:.3f} at {fp:.1f} Hz | " + " | ".join(parts) + " | "
-              + " ".join(f"{x:.4g}" for x in v), file=out, flush=True)
+        head = f"{c:9.3f}"
+        if kind == "passive":
+            p, fp = peak(mass, sets, csv)
+            c += weight * ((max(0, 1.40 - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
+            head = f"{c:9.3f} peak {p:.3f} at {fp:.1f} Hz"
+        print(head + " | " + " | ".join(parts) + " | " + " ".join(f"{x:.4g}" for x in v),
+              file=out, flush=True)
         return c
 
     # Nelder-Mead on the unit cube.
-    d = len(PARAMS)
+    d = len(params)
     simplex = [encode(start)]
     simplex += [simplex[0] + 0.12 * np.eye(d)[i] * (1 if simplex[0][i] < 0.8 else -1) for i in range(d)]
     values = [cost(s) for s in simplex]
