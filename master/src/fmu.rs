@@ -63,7 +63,7 @@ macro_rules! api {
                 // SAFETY: loading an FMU binary runs its initializers; that is what importing
                 // an FMU means, and the archive was chosen by the caller.
                 let lib = unsafe { libloading::Library::new(path) }
-                    .map_err(|e| Error::Library(format!("{}: {e}", path.display())))?;
+                    .map_err(|e| Error::Library(format!("{}: {}", path.display(), chain(&e))))?;
                 let mut missing = Vec::new();
                 $(
                     // SAFETY: the symbol has the FMI 2.0 signature declared here.
@@ -131,14 +131,19 @@ impl Fmu {
     /// Unpacks `path` into a temporary directory, reads its model description and resolves all
     /// FMI functions from `binaries/<platform>/<modelIdentifier>.so`.
     pub fn open(path: impl AsRef<Path>) -> Result<Arc<Fmu>, Error> {
+        Self::open_in(path, &std::env::temp_dir())
+    }
+
+    /// [`Fmu::open`], unpacking into a new directory under `parent`.
+    pub fn open_in(path: impl AsRef<Path>, parent: &Path) -> Result<Arc<Fmu>, Error> {
         let path = path.as_ref();
         let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
         let mut zip = zip::ZipArchive::new(file)
             .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
         let dir = tempfile::Builder::new()
             .prefix("fmi-master-")
-            .tempdir()
-            .map_err(|e| Error::io(Path::new("temporary directory"), e))?;
+            .tempdir_in(parent)
+            .map_err(|e| Error::io(parent, e))?;
         zip.extract(dir.path())
             .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
         let md_path = dir.path().join("modelDescription.xml");
@@ -168,13 +173,49 @@ impl Fmu {
         }))
     }
 
+    /// The `resources` directory as a file URI (RFC 3986, RFC 8089): `file:///...`, every byte
+    /// of the path but unreserved characters and `/` percent-encoded.
     pub fn resource_uri(&self) -> String {
-        format!("file://{}/resources", self.dir.path().display())
+        file_uri(&self.dir.path().join("resources"))
     }
 
     pub fn unpacked_dir(&self) -> PathBuf {
         self.dir.path().to_owned()
     }
+}
+
+/// `path` (absolute) as a `file:///` URI, percent-encoded.
+pub fn file_uri(path: &Path) -> String {
+    #[cfg(unix)]
+    let bytes = std::os::unix::ffi::OsStrExt::as_bytes(path.as_os_str()).to_vec();
+    // Elsewhere the UTF-8 of the path with `/` separators, under a leading `/`.
+    #[cfg(not(unix))]
+    let bytes = format!("/{}", path.to_string_lossy().replace('\\', "/")).into_bytes();
+    let mut uri = String::from("file://");
+    for &b in &bytes {
+        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+            uri.push(b as char);
+        } else {
+            uri.push_str(&format!("%{b:02X}"));
+        }
+    }
+    uri
+}
+
+/// An error with its sources, as `outer: inner: ...` (libloading says only "dlopen failed" and
+/// keeps the loader's reason in its source).
+fn chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        let inner = s.to_string();
+        if !text.contains(&inner) {
+            text.push_str(": ");
+            text.push_str(&inner);
+        }
+        source = s.source();
+    }
+    text
 }
 
 fn platform_folder() -> &'static str {
@@ -260,6 +301,22 @@ unsafe extern "C" fn release(p: *mut c_void) {
 /// A handle to an FMU state held by an instance; free it with [`Instance::free_state`].
 #[derive(Debug)]
 pub struct FmuState(FmuStatePtr);
+
+/// fmi2StatusKind values.
+pub const LAST_SUCCESSFUL_TIME: i32 = 2;
+pub const TERMINATED: i32 = 3;
+
+/// What became of a step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Step {
+    Done,
+    /// fmi2Discard: the FMU could not complete the step, or asks to end the simulation.
+    Discarded {
+        terminated: bool,
+        last_successful_time: Option<f64>,
+        messages: Vec<String>,
+    },
+}
 
 /// A value for [`Instance::set_by_name`].
 #[derive(Debug, Clone, PartialEq)]
@@ -450,9 +507,59 @@ impl Instance {
         self.call("fmi2Reset", |a, c| unsafe { (a.reset)(c) })
     }
 
+    /// A step; fmi2Discard is an error here (see [`Instance::do_step_status`]).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         // SAFETY: a live component.
         self.call("fmi2DoStep", |a, c| unsafe { (a.do_step)(c, t, h, 1) })
+    }
+
+    /// A step that may be discarded: fmi2OK and fmi2Warning give [`Step::Done`], fmi2Discard
+    /// [`Step::Discarded`] with whether the FMU asked to terminate (fmi2GetBooleanStatus
+    /// fmi2Terminated), the last time it reached (fmi2GetRealStatus fmi2LastSuccessfulTime, if
+    /// it says) and its messages; anything else an error.
+    pub fn do_step_status(&mut self, t: f64, h: f64) -> Result<Step, Error> {
+        let mark = self.message_count();
+        // SAFETY: a live component.
+        let status = unsafe { (self.fmu.api.do_step)(self.c, t, h, 1) };
+        if status != DISCARD {
+            return self.check("fmi2DoStep", status, mark).map(|_| Step::Done);
+        }
+        let messages = self
+            .sink
+            .messages
+            .lock()
+            .map(|m| {
+                m[mark.min(m.len())..]
+                    .iter()
+                    .map(|m| m.message.clone())
+                    .collect()
+            })
+            .unwrap_or_default();
+        Ok(Step::Discarded {
+            terminated: self.get_boolean_status(TERMINATED).unwrap_or(false),
+            last_successful_time: self.get_real_status(LAST_SUCCESSFUL_TIME).ok(),
+            messages,
+        })
+    }
+
+    /// fmi2GetBooleanStatus of `kind` (fmi2StatusKind: 3 is fmi2Terminated).
+    pub fn get_boolean_status(&mut self, kind: i32) -> Result<bool, Error> {
+        let mut v: Bool = 0;
+        // SAFETY: a live component and a valid out pointer.
+        self.call("fmi2GetBooleanStatus", |a, c| unsafe {
+            (a.get_boolean_status)(c, kind, &mut v)
+        })?;
+        Ok(v != 0)
+    }
+
+    /// fmi2GetRealStatus of `kind` (2 is fmi2LastSuccessfulTime).
+    pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Error> {
+        let mut v = 0.0;
+        // SAFETY: a live component and a valid out pointer.
+        self.call("fmi2GetRealStatus", |a, c| unsafe {
+            (a.get_real_status)(c, kind, &mut v)
+        })?;
+        Ok(v)
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {

@@ -2,12 +2,38 @@
 
 use std::path::Path;
 
-use crate::fmu::{Instance, Value};
+use crate::description::ModelDescription;
+use crate::fmu::{Instance, Step, Value};
 use crate::Error;
+
+/// The number of steps from `start` to `stop` of at most `step` each: a stop time that is a
+/// multiple of the step within rounding (`0.3 / 0.1` is 2.9999999999999996) takes that many, any
+/// other one more, whose last step is shortened to end exactly at `stop`.
+pub fn step_count(start: f64, stop: f64, step: f64) -> usize {
+    let x = (stop - start) / step;
+    let n = x.round();
+    if (x - n).abs() <= 1e-9 * n.max(1.0) {
+        n as usize
+    } else {
+        x.ceil() as usize
+    }
+}
+
+/// Communication point `k` of `n` steps: `start + k step`, the last exactly `stop`.
+pub fn communication_point(start: f64, stop: f64, step: f64, n: usize, k: usize) -> f64 {
+    if k >= n {
+        stop
+    } else {
+        start + k as f64 * step
+    }
+}
 
 /// A fixed-step experiment on one instance, in the order fmpy uses: setup, initialization mode,
 /// parameters, inputs at the start time, exit; then for each step: inputs at t, `fmi2DoStep`,
-/// outputs at t + h. Communication points are `start + k * step`, not sums of steps.
+/// outputs at t + h; fmi2Terminate at the end. Communication points are `start + k * step`, not
+/// sums of steps, and the last one is `stop` (the last step shortened where the step does not
+/// divide the interval). A step the FMU discards ends the run early: the rows so far are
+/// returned, with the reason in [`Recording::ended`].
 #[derive(Debug, Clone)]
 pub struct Experiment {
     pub start: f64,
@@ -35,6 +61,19 @@ impl Experiment {
         }
     }
 
+    /// The experiment the model description proposes (DefaultExperiment), as fmpy takes it:
+    /// start 0, stop 1 and 500 steps where it says nothing.
+    pub fn from_description(md: &ModelDescription) -> Experiment {
+        let d = md.default_experiment.clone().unwrap_or_default();
+        let start = d.start_time.unwrap_or(0.0);
+        let stop = d.stop_time.unwrap_or(start + 1.0);
+        let step = d.step_size.unwrap_or((stop - start) / 500.0);
+        Experiment {
+            start,
+            ..Experiment::new(stop, step)
+        }
+    }
+
     pub fn parameter(mut self, name: &str, value: Value) -> Self {
         self.parameters.push((name.to_owned(), value));
         self
@@ -55,15 +94,16 @@ impl Experiment {
     }
 
     pub fn steps(&self) -> usize {
-        ((self.stop - self.start) / self.step).round() as usize
+        step_count(self.start, self.stop, self.step)
     }
 
     pub fn time(&self, k: usize) -> f64 {
-        self.start + k as f64 * self.step
+        communication_point(self.start, self.stop, self.step, self.steps(), k)
     }
 
     /// Runs the experiment. `input(t, values, derivatives)` fills the inputs at time t (and
-    /// their first derivatives, used when `input_derivatives` is set).
+    /// their first derivatives, passed when `input_derivatives` is set and the FMU declares
+    /// canInterpolateInputs; otherwise the inputs are held, as the standard asks).
     pub fn run(
         &self,
         inst: &mut Instance,
@@ -79,6 +119,13 @@ impl Experiment {
         let in_vrs = resolve(&self.inputs)?;
         let out_vrs = resolve(&self.outputs)?;
         let orders = vec![1; in_vrs.len()];
+        let derivatives = self.input_derivatives && md.can_interpolate_inputs;
+        if self.input_derivatives && !derivatives {
+            log::warn!(
+                "{}: canInterpolateInputs is false, so the inputs are held (no derivatives)",
+                md.model_identifier
+            );
+        }
         let mut u = vec![0.0; in_vrs.len()];
         let mut du = vec![0.0; in_vrs.len()];
         let mut y = vec![0.0; out_vrs.len()];
@@ -91,7 +138,7 @@ impl Experiment {
             }
             input(t, u, du);
             inst.set_real(&in_vrs, u)?;
-            if self.input_derivatives {
+            if derivatives {
                 inst.set_real_input_derivatives(&in_vrs, &orders, du)?;
             }
             Ok::<(), Error>(())
@@ -106,14 +153,74 @@ impl Experiment {
         inst.exit_initialization_mode()?;
         inst.get_real(&out_vrs, &mut y)?;
         rec.push(self.start, &y);
+        let point = |k| communication_point(self.start, self.stop, self.step, n, k);
         for k in 0..n {
-            let t = self.time(k);
+            let t = point(k);
             apply(inst, t, &mut u, &mut du)?;
-            inst.do_step(t, self.time(k + 1) - t)?;
+            if let Step::Discarded {
+                terminated,
+                last_successful_time,
+                messages,
+            } = inst.do_step_status(t, point(k + 1) - t)?
+            {
+                rec.ended = Some(Ended::discarded(
+                    t,
+                    terminated,
+                    last_successful_time,
+                    &messages,
+                ));
+                // After terminateSimulation the outputs at the end of the step are valid.
+                if terminated && last_successful_time.is_some_and(|l| l > t) {
+                    inst.get_real(&out_vrs, &mut y)?;
+                    rec.push(point(k + 1), &y);
+                }
+                break;
+            }
             inst.get_real(&out_vrs, &mut y)?;
-            rec.push(self.time(k + 1), &y);
+            rec.push(point(k + 1), &y);
         }
+        inst.terminate()?;
         Ok(rec)
+    }
+}
+
+/// Why a run ended before its stop time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ended {
+    /// The start of the step that was not completed (or that completed and asked to end).
+    pub time: f64,
+    /// The FMU asked to end the simulation (terminateSimulation, fmi2Terminated), rather than
+    /// failing to complete a step it could retry shorter.
+    pub terminated: bool,
+    pub last_successful_time: Option<f64>,
+    pub reason: String,
+}
+
+impl Ended {
+    pub fn discarded(
+        time: f64,
+        terminated: bool,
+        last_successful_time: Option<f64>,
+        messages: &[String],
+    ) -> Ended {
+        Ended {
+            time,
+            terminated,
+            last_successful_time,
+            reason: format!(
+                "fmi2DoStep from t = {time} returned fmi2Discard ({}){}",
+                if terminated {
+                    "the FMU terminated the simulation"
+                } else {
+                    "the step was not completed"
+                },
+                if messages.is_empty() {
+                    String::new()
+                } else {
+                    format!(": {}", messages.join("; "))
+                }
+            ),
+        }
     }
 }
 
@@ -124,6 +231,8 @@ pub struct Recording {
     pub time: Vec<f64>,
     /// One column per name.
     pub columns: Vec<Vec<f64>>,
+    /// Set when the run ended early (a step was discarded): why.
+    pub ended: Option<Ended>,
 }
 
 impl Recording {
@@ -133,6 +242,7 @@ impl Recording {
             names,
             time: Vec::with_capacity(capacity),
             columns,
+            ended: None,
         }
     }
 

@@ -36,8 +36,8 @@
 //! first output derivative (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives), so
 //! the target can follow its inputs within the step.
 
-use crate::fmu::{Instance, Value};
-use crate::sim::Recording;
+use crate::fmu::{Instance, Step, Value};
+use crate::sim::{Ended, Recording};
 use crate::Error;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -486,7 +486,8 @@ impl System {
             .iter()
             .map(|p| self.resolve(p))
             .collect::<Result<_, _>>()?;
-        let n = ((stop - start) / step).round() as usize;
+        let n = crate::sim::step_count(start, stop, step);
+        let point = |k| crate::sim::communication_point(start, stop, step, n, k);
         let mut rec = Recording::new(record.iter().map(|s| s.to_string()).collect(), n + 1);
         self.plan = Some(self.make_plan(&probes));
         for c in &mut self.components {
@@ -509,30 +510,48 @@ impl System {
         self.sample(&mut row)?;
         rec.push(start, &row);
         for k in 0..n {
-            let t = start + k as f64 * step;
-            let h = start + (k + 1) as f64 * step - t;
-            match self.stepping {
+            let t = point(k);
+            let h = point(k + 1) - t;
+            let ended = match self.stepping {
                 Stepping::Jacobi if self.coupling == Coupling::PlainStepFirst => {
-                    self.step_all(t, h)?;
-                    // Read (outputs and recorded values at once), then write every input.
-                    self.sample(&mut row)?;
-                    self.transfer_at_once(false)?;
+                    let ended = self.step_all(t, h)?;
+                    if ended.is_none() {
+                        // Read (outputs and recorded values at once), then write every input.
+                        self.sample(&mut row)?;
+                        self.transfer_at_once(false)?;
+                    }
+                    ended
                 }
                 Stepping::Jacobi => {
                     self.transfer_into(None, true)?;
-                    self.step_all(t, h)?;
-                    self.sample(&mut row)?;
+                    let ended = self.step_all(t, h)?;
+                    if ended.is_none() {
+                        self.sample(&mut row)?;
+                    }
+                    ended
                 }
                 Stepping::GaussSeidel => {
                     if let Some(plan) = self.plan.as_mut() {
                         plan.fresh = false;
                     }
+                    let mut ended = None;
                     for i in 0..self.components.len() {
                         self.transfer_into(Some(i), false)?;
-                        self.components[i].instance.do_step(t, h)?;
+                        ended = self.step_one(i, t, h)?;
+                        if ended.is_some() {
+                            break;
+                        }
                     }
-                    self.sample(&mut row)?;
+                    if ended.is_none() {
+                        self.sample(&mut row)?;
+                    }
+                    ended
                 }
+            };
+            if let Some(e) = ended {
+                // The components are no longer at one time: the rows end at t.
+                rec.ended = Some(e);
+                break;
             }
             rec.push(t + h, &row);
         }
@@ -542,14 +561,33 @@ impl System {
         Ok(rec)
     }
 
-    fn step_all(&mut self, t: f64, h: f64) -> Result<(), Error> {
+    /// Steps every component; the first discard (if any) ends the run.
+    fn step_all(&mut self, t: f64, h: f64) -> Result<Option<Ended>, Error> {
         if let Some(plan) = self.plan.as_mut() {
             plan.fresh = false;
         }
-        for c in &mut self.components {
-            c.instance.do_step(t, h)?;
+        let mut ended = None;
+        for i in 0..self.components.len() {
+            let e = self.step_one(i, t, h)?;
+            ended = ended.or(e);
         }
-        Ok(())
+        Ok(ended)
+    }
+
+    fn step_one(&mut self, i: usize, t: f64, h: f64) -> Result<Option<Ended>, Error> {
+        let c = &mut self.components[i];
+        Ok(match c.instance.do_step_status(t, h)? {
+            Step::Done => None,
+            Step::Discarded {
+                terminated,
+                last_successful_time,
+                messages,
+            } => {
+                let mut e = Ended::discarded(t, terminated, last_successful_time, &messages);
+                e.reason = format!("{}: {}", c.name, e.reason);
+                Some(e)
+            }
+        })
     }
 
     /// The recorded variables and the connected outputs, one get per FMU.

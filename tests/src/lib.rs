@@ -225,3 +225,42 @@ pub fn settled_record_criteria(rec: &Recording) -> (f64, f64) {
     let col = |n: &str| rec.column(n).unwrap();
     settled_criteria(&rec.time, col("floor.a_s"), col("seat.a_1"), col("seat.r"))
 }
+
+/// `HarnessProbe.fmu`, the C test FMU of `tests/fmus/probe` (not built with this project's
+/// layer): compiled with the system's C compiler and zipped once per test process, into
+/// `target/test-output/probe/`.
+pub fn probe_fmu() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let src = xtask::workspace_root()
+                .join("tests")
+                .join("fmus")
+                .join("probe");
+            let dir = scratch_dir("probe").join(format!("build-{}", std::process::id()));
+            let _ = std::fs::remove_dir_all(&dir);
+            std::fs::create_dir_all(&dir).unwrap();
+            let lib = dir.join("HarnessProbe.so");
+            run_command(
+                Command::new("cc")
+                    .args(["-shared", "-fPIC", "-O2", "-Wall", "-Wextra", "-Werror"])
+                    .args(["-fvisibility=hidden", "-o"])
+                    .arg(&lib)
+                    .arg(src.join("probe.c")),
+            );
+            let fmu = dir.join("HarnessProbe.fmu");
+            let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+            let opts = zip::write::SimpleFileOptions::default();
+            for (entry, path) in [
+                ("modelDescription.xml", src.join("modelDescription.xml")),
+                ("resources/probe.txt", src.join("probe.txt")),
+                ("binaries/linux64/HarnessProbe.so", lib),
+            ] {
+                zip.start_file(entry, opts).unwrap();
+                std::io::Write::write_all(&mut zip, &std::fs::read(path).unwrap()).unwrap();
+            }
+            zip.finish().unwrap();
+            fmu
+        })
+        .clone()
+}
