@@ -177,47 +177,91 @@ impl ModelDescription {
 }
 
 #[derive(Deserialize)]
-struct RawMd {
+pub(crate) struct RawMd {
     #[serde(rename = "@fmiVersion")]
-    fmi_version: String,
+    pub(crate) fmi_version: String,
     #[serde(rename = "@modelName")]
     model_name: String,
     #[serde(rename = "@guid")]
     guid: String,
     #[serde(rename = "CoSimulation")]
-    co_simulation: Option<RawCs>,
+    pub(crate) co_simulation: Option<RawCs>,
     #[serde(rename = "DefaultExperiment")]
-    default_experiment: Option<RawDefaultExperiment>,
+    pub(crate) default_experiment: Option<RawDefaultExperiment>,
     #[serde(rename = "ModelVariables")]
-    model_variables: Option<RawVariables>,
+    pub(crate) model_variables: Option<RawVariables>,
     #[serde(rename = "ModelStructure")]
-    model_structure: Option<RawStructure>,
+    pub(crate) model_structure: Option<RawStructure>,
+    #[serde(rename = "UnitDefinitions")]
+    pub(crate) unit_definitions: Option<RawUnits>,
+    #[serde(rename = "TypeDefinitions")]
+    pub(crate) type_definitions: Option<RawTypeDefinitions>,
 }
 
 #[derive(Deserialize)]
-struct RawStructure {
+pub(crate) struct RawUnits {
+    #[serde(rename = "Unit", default)]
+    pub(crate) items: Vec<RawUnit>,
+}
+
+#[derive(Deserialize)]
+pub(crate) struct RawUnit {
+    #[serde(rename = "@name")]
+    pub(crate) name: String,
+}
+
+#[derive(Deserialize)]
+pub(crate) struct RawTypeDefinitions {
+    #[serde(rename = "SimpleType", default)]
+    pub(crate) types: Vec<RawSimpleType>,
+}
+
+#[derive(Deserialize)]
+pub(crate) struct RawSimpleType {
+    #[serde(rename = "@name")]
+    pub(crate) name: String,
+    #[serde(rename = "Enumeration")]
+    pub(crate) enumeration: Option<RawEnumerationType>,
+}
+
+#[derive(Deserialize)]
+pub(crate) struct RawEnumerationType {
+    #[serde(rename = "Item", default)]
+    pub(crate) items: Vec<RawItem>,
+}
+
+#[derive(Deserialize)]
+pub(crate) struct RawItem {
+    #[serde(rename = "@value")]
+    pub(crate) value: i64,
+}
+
+#[derive(Deserialize)]
+pub(crate) struct RawStructure {
     #[serde(rename = "Outputs")]
-    outputs: Option<RawUnknowns>,
+    pub(crate) outputs: Option<RawUnknowns>,
+    #[serde(rename = "InitialUnknowns")]
+    pub(crate) initial_unknowns: Option<RawUnknowns>,
 }
 
 #[derive(Deserialize)]
-struct RawUnknowns {
+pub(crate) struct RawUnknowns {
     #[serde(rename = "Unknown", default)]
-    unknowns: Vec<RawUnknown>,
+    pub(crate) unknowns: Vec<RawUnknown>,
 }
 
 #[derive(Deserialize)]
-struct RawUnknown {
+pub(crate) struct RawUnknown {
     #[serde(rename = "@index")]
-    index: usize,
+    pub(crate) index: usize,
     #[serde(rename = "@dependencies")]
-    dependencies: Option<String>,
+    pub(crate) dependencies: Option<String>,
 }
 
 #[derive(Deserialize)]
-struct RawCs {
+pub(crate) struct RawCs {
     #[serde(rename = "@modelIdentifier")]
-    model_identifier: String,
+    pub(crate) model_identifier: String,
     #[serde(rename = "@canGetAndSetFMUstate")]
     can_get_and_set_fmu_state: Option<bool>,
     #[serde(rename = "@canSerializeFMUstate")]
@@ -229,51 +273,57 @@ struct RawCs {
 }
 
 #[derive(Deserialize)]
-struct RawDefaultExperiment {
+pub(crate) struct RawDefaultExperiment {
     #[serde(rename = "@startTime")]
-    start_time: Option<f64>,
+    pub(crate) start_time: Option<f64>,
     #[serde(rename = "@stopTime")]
-    stop_time: Option<f64>,
+    pub(crate) stop_time: Option<f64>,
     #[serde(rename = "@stepSize")]
-    step_size: Option<f64>,
+    pub(crate) step_size: Option<f64>,
 }
 
 #[derive(Deserialize)]
-struct RawVariables {
+pub(crate) struct RawVariables {
     #[serde(rename = "ScalarVariable", default)]
-    variables: Vec<RawVariable>,
+    pub(crate) variables: Vec<RawVariable>,
 }
 
 #[derive(Deserialize)]
-struct RawVariable {
+pub(crate) struct RawVariable {
     #[serde(rename = "@name")]
-    name: String,
+    pub(crate) name: String,
     #[serde(rename = "@valueReference")]
-    value_reference: u32,
+    pub(crate) value_reference: u32,
     #[serde(rename = "@description")]
     description: Option<String>,
     #[serde(rename = "@causality")]
-    causality: Option<String>,
+    pub(crate) causality: Option<String>,
     #[serde(rename = "@variability")]
-    variability: Option<String>,
+    pub(crate) variability: Option<String>,
     #[serde(rename = "@initial")]
-    initial: Option<String>,
+    pub(crate) initial: Option<String>,
     #[serde(rename = "Real")]
-    real: Option<RawType>,
+    pub(crate) real: Option<RawType>,
     #[serde(rename = "Integer")]
-    integer: Option<RawType>,
+    pub(crate) integer: Option<RawType>,
     #[serde(rename = "Boolean")]
-    boolean: Option<RawType>,
+    pub(crate) boolean: Option<RawType>,
     #[serde(rename = "String")]
-    string: Option<RawType>,
+    pub(crate) string: Option<RawType>,
     #[serde(rename = "Enumeration")]
-    enumeration: Option<RawType>,
+    pub(crate) enumeration: Option<RawType>,
 }
 
 #[derive(Deserialize)]
-struct RawType {
+pub(crate) struct RawType {
     #[serde(rename = "@start")]
-    start: Option<String>,
+    pub(crate) start: Option<String>,
     #[serde(rename = "@unit")]
-    unit: Option<String>,
+    pub(crate) unit: Option<String>,
+    #[serde(rename = "@declaredType")]
+    pub(crate) declared_type: Option<String>,
+    #[serde(rename = "@min")]
+    pub(crate) min: Option<String>,
+    #[serde(rename = "@max")]
+    pub(crate) max: Option<String>,
 }

@@ -123,6 +123,8 @@ api! {
 /// An unpacked FMU with its binary loaded.
 pub struct Fmu {
     pub description: ModelDescription,
+    /// What [`crate::validate`] found in the model description (empty when not checked).
+    pub problems: Vec<String>,
     pub api: Api,
     dir: tempfile::TempDir,
 }
@@ -136,6 +138,16 @@ impl Fmu {
 
     /// [`Fmu::open`], unpacking into a new directory under `parent`.
     pub fn open_in(path: impl AsRef<Path>, parent: &Path) -> Result<Arc<Fmu>, Error> {
+        Self::open_with(path, parent, crate::Validation::Warn)
+    }
+
+    /// [`Fmu::open_in`] with the model description checked as `validation` says: problems
+    /// logged as warnings and kept in [`Fmu::problems`], or the FMU refused with them.
+    pub fn open_with(
+        path: impl AsRef<Path>,
+        parent: &Path,
+        validation: crate::Validation,
+    ) -> Result<Arc<Fmu>, Error> {
         let path = path.as_ref();
         let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
         let mut zip = zip::ZipArchive::new(file)
@@ -148,7 +160,28 @@ impl Fmu {
             .map_err(|e| Error::Archive(format!("{}: {e}", path.display())))?;
         let md_path = dir.path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path).map_err(|e| Error::io(&md_path, e))?;
-        let description = ModelDescription::parse(&xml)?;
+        let problems = match validation {
+            crate::Validation::Off => Vec::new(),
+            _ => crate::validate(&xml)?,
+        };
+        if !problems.is_empty() {
+            if validation == crate::Validation::Refuse {
+                return Err(Error::Description(format!(
+                    "{}: {}",
+                    path.display(),
+                    problems.join("; ")
+                )));
+            }
+            for p in &problems {
+                log::warn!("{}: modelDescription.xml: {p}", path.display());
+            }
+        }
+        let description = ModelDescription::parse(&xml).map_err(|e| match e {
+            Error::Description(m) if !problems.is_empty() => {
+                Error::Description(format!("{m} (its problems: {})", problems.join("; ")))
+            }
+            e => e,
+        })?;
         let lib = dir
             .path()
             .join("binaries")
@@ -168,6 +201,7 @@ impl Fmu {
         let api = Api::load(&lib)?;
         Ok(Arc::new(Fmu {
             description,
+            problems,
             api,
             dir,
         }))
@@ -318,13 +352,62 @@ pub enum Step {
     },
 }
 
-/// A value for [`Instance::set_by_name`].
+/// A value of any FMI 2.0 type (an Enumeration's is its Integer).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
     Real(f64),
     Integer(i32),
     Boolean(bool),
     String(String),
+}
+
+impl Value {
+    /// The number a numeric value stands for (Boolean 0 or 1); NaN for a String.
+    pub fn as_f64(&self) -> f64 {
+        match self {
+            Value::Real(x) => *x,
+            Value::Integer(i) => *i as f64,
+            Value::Boolean(b) => *b as i32 as f64,
+            Value::String(_) => f64::NAN,
+        }
+    }
+
+    /// Parses `text` as a value of `ty` (Booleans as true/false or 1/0).
+    pub fn parse(ty: crate::VarType, text: &str) -> Result<Value, String> {
+        use crate::VarType as T;
+        let t = text.trim();
+        let bad = || format!("{text:?} is not a {ty:?}");
+        Ok(match ty {
+            T::Real => Value::Real(t.parse().map_err(|_| bad())?),
+            T::Integer | T::Enumeration => Value::Integer(match t.parse::<i32>() {
+                Ok(i) => i,
+                // "3.0" from a tool that writes every column as a float.
+                Err(_) => {
+                    let x: f64 = t.parse().map_err(|_| bad())?;
+                    if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {
+                        return Err(bad());
+                    }
+                    x as i32
+                }
+            }),
+            T::Boolean => Value::Boolean(match t.to_ascii_lowercase().as_str() {
+                "true" | "1" | "1.0" => true,
+                "false" | "0" | "0.0" => false,
+                _ => return Err(bad()),
+            }),
+            T::String => Value::String(text.to_owned()),
+        })
+    }
+
+    /// As text for a CSV cell: Reals with full precision, Booleans as 1 / 0.
+    pub fn to_text(&self) -> String {
+        match self {
+            Value::Real(x) => format!("{x:e}"),
+            Value::Integer(i) => i.to_string(),
+            Value::Boolean(b) => (*b as i32).to_string(),
+            Value::String(s) => s.clone(),
+        }
+    }
 }
 
 /// A co-simulation instance. Its methods check the status of every call: fmi2OK and fmi2Warning
@@ -552,6 +635,41 @@ impl Instance {
         Ok(v != 0)
     }
 
+    /// fmi2GetStatus of `kind` (0 is fmi2DoStepStatus, 1 fmi2PendingStatus): a status code.
+    pub fn get_status(&mut self, kind: i32) -> Result<i32, Error> {
+        let mut v: Status = OK;
+        // SAFETY: a live component and a valid out pointer.
+        self.call("fmi2GetStatus", |a, c| unsafe {
+            (a.get_status)(c, kind, &mut v)
+        })?;
+        Ok(v)
+    }
+
+    /// fmi2GetIntegerStatus of `kind` (FMI 2.0 defines none; an FMU may).
+    pub fn get_integer_status(&mut self, kind: i32) -> Result<i32, Error> {
+        let mut v: c_int = 0;
+        // SAFETY: a live component and a valid out pointer.
+        self.call("fmi2GetIntegerStatus", |a, c| unsafe {
+            (a.get_integer_status)(c, kind, &mut v)
+        })?;
+        Ok(v)
+    }
+
+    /// fmi2GetStringStatus of `kind` (1 is fmi2PendingStatus: the pending step's description).
+    pub fn get_string_status(&mut self, kind: i32) -> Result<String, Error> {
+        let mut v: Str = std::ptr::null();
+        // SAFETY: a live component and a valid out pointer.
+        self.call("fmi2GetStringStatus", |a, c| unsafe {
+            (a.get_string_status)(c, kind, &mut v)
+        })?;
+        Ok(if v.is_null() {
+            String::new()
+        } else {
+            // SAFETY: the FMU returns a NUL-terminated string valid until its next call.
+            unsafe { CStr::from_ptr(v) }.to_string_lossy().into_owned()
+        })
+    }
+
     /// fmi2GetRealStatus of `kind` (2 is fmi2LastSuccessfulTime).
     pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Error> {
         let mut v = 0.0;
@@ -560,6 +678,91 @@ impl Instance {
             (a.get_real_status)(c, kind, &mut v)
         })?;
         Ok(v)
+    }
+
+    /// Values of one type (Integer for Enumerations).
+    pub fn get_values(&mut self, ty: crate::VarType, vrs: &[u32]) -> Result<Vec<Value>, Error> {
+        use crate::VarType as T;
+        Ok(match ty {
+            T::Real => {
+                let mut v = vec![0.0; vrs.len()];
+                self.get_real(vrs, &mut v)?;
+                v.into_iter().map(Value::Real).collect()
+            }
+            T::Integer | T::Enumeration => {
+                let mut v = vec![0; vrs.len()];
+                self.get_integer(vrs, &mut v)?;
+                v.into_iter().map(Value::Integer).collect()
+            }
+            T::Boolean => {
+                let mut v = vec![false; vrs.len()];
+                self.get_boolean(vrs, &mut v)?;
+                v.into_iter().map(Value::Boolean).collect()
+            }
+            T::String => self
+                .get_string(vrs)?
+                .into_iter()
+                .map(Value::String)
+                .collect(),
+        })
+    }
+
+    /// Sets values of one type; each must be of it (an Integer for a Real is taken).
+    pub fn set_values(
+        &mut self,
+        ty: crate::VarType,
+        vrs: &[u32],
+        values: &[Value],
+    ) -> Result<(), Error> {
+        use crate::VarType as T;
+        let wrong = |v: &Value| Error::Type {
+            name: format!("value reference of {}", self.name),
+            expected: format!("{ty:?}"),
+            got: format!("{v:?}"),
+        };
+        match ty {
+            T::Real => {
+                let v = values
+                    .iter()
+                    .map(|v| match v {
+                        Value::Real(x) => Ok(*x),
+                        Value::Integer(i) => Ok(*i as f64),
+                        v => Err(wrong(v)),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                self.set_real(vrs, &v)
+            }
+            T::Integer | T::Enumeration => {
+                let v = values
+                    .iter()
+                    .map(|v| match v {
+                        Value::Integer(i) => Ok(*i),
+                        v => Err(wrong(v)),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                self.set_integer(vrs, &v)
+            }
+            T::Boolean => {
+                let v = values
+                    .iter()
+                    .map(|v| match v {
+                        Value::Boolean(b) => Ok(*b),
+                        v => Err(wrong(v)),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                self.set_boolean(vrs, &v)
+            }
+            T::String => {
+                let v = values
+                    .iter()
+                    .map(|v| match v {
+                        Value::String(s) => Ok(s.as_str()),
+                        v => Err(wrong(v)),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                self.set_string(vrs, &v)
+            }
+        }
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {

@@ -8,12 +8,14 @@ pub mod fuzz;
 pub mod sim;
 pub mod ssp;
 pub mod system;
+pub mod validate;
 
 pub use description::{ModelDescription, ScalarVariable, VarType};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, Value};
-pub use sim::{Experiment, Recording};
+pub use sim::{Ended, Experiment, InputTable, Recording};
 pub use ssp::{SspArchive, SspExperiment, SspSystem};
 pub use system::{Coupling, Stepping, System};
+pub use validate::{validate, Validation};
 
 use std::path::Path;
 

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::description::ModelDescription;
+use crate::description::{ModelDescription, VarType};
 use crate::fmu::{Instance, Step, Value};
 use crate::Error;
 
@@ -46,6 +46,9 @@ pub struct Experiment {
     pub inputs: Vec<String>,
     /// Also pass each input's first derivative with fmi2SetRealInputDerivatives.
     pub input_derivatives: bool,
+    /// As most masters do: no inputs set in initialization mode (the FMU starts from their
+    /// start values and gets them first before the first step), and no derivatives.
+    pub plain: bool,
 }
 
 impl Experiment {
@@ -58,6 +61,7 @@ impl Experiment {
             outputs: Vec::new(),
             inputs: Vec::new(),
             input_derivatives: false,
+            plain: false,
         }
     }
 
@@ -101,25 +105,30 @@ impl Experiment {
         communication_point(self.start, self.stop, self.step, self.steps(), k)
     }
 
-    /// Runs the experiment. `input(t, values, derivatives)` fills the inputs at time t (and
-    /// their first derivatives, passed when `input_derivatives` is set and the FMU declares
-    /// canInterpolateInputs; otherwise the inputs are held, as the standard asks).
+    /// Runs the experiment. `input(t, values, derivatives)` fills the Real inputs named in
+    /// `inputs` at time t (and their first derivatives, passed when `input_derivatives` is set
+    /// and the FMU declares canInterpolateInputs; otherwise the inputs are held, as the
+    /// standard asks). Outputs of every type are recorded (see [`Recording`]).
     pub fn run(
         &self,
         inst: &mut Instance,
         mut input: impl FnMut(f64, &mut [f64], &mut [f64]),
     ) -> Result<Recording, Error> {
         let md = inst.description().clone();
-        let resolve = |names: &[String]| -> Result<Vec<u32>, Error> {
-            names
-                .iter()
-                .map(|n| md.variable(n).map(|v| v.value_reference))
-                .collect()
-        };
-        let in_vrs = resolve(&self.inputs)?;
-        let out_vrs = resolve(&self.outputs)?;
+        let mut in_vrs = Vec::new();
+        for n in &self.inputs {
+            let v = md.variable(n)?;
+            if v.ty != VarType::Real {
+                return Err(Error::Type {
+                    name: n.clone(),
+                    expected: "a Real input (use Experiment::run_table for other types)".into(),
+                    got: format!("{:?}", v.ty),
+                });
+            }
+            in_vrs.push(v.value_reference);
+        }
         let orders = vec![1; in_vrs.len()];
-        let derivatives = self.input_derivatives && md.can_interpolate_inputs;
+        let derivatives = self.input_derivatives && md.can_interpolate_inputs && !self.plain;
         if self.input_derivatives && !derivatives {
             log::warn!(
                 "{}: canInterpolateInputs is false, so the inputs are held (no derivatives)",
@@ -128,35 +137,95 @@ impl Experiment {
         }
         let mut u = vec![0.0; in_vrs.len()];
         let mut du = vec![0.0; in_vrs.len()];
-        let mut y = vec![0.0; out_vrs.len()];
-        let n = self.steps();
-        let mut rec = Recording::new(self.outputs.clone(), n + 1);
-
-        let mut apply = |inst: &mut Instance, t: f64, u: &mut [f64], du: &mut [f64]| {
+        self.run_with(inst, |inst, t| {
             if in_vrs.is_empty() {
                 return Ok(());
             }
-            input(t, u, du);
-            inst.set_real(&in_vrs, u)?;
+            input(t, &mut u, &mut du);
+            inst.set_real(&in_vrs, &u)?;
             if derivatives {
-                inst.set_real_input_derivatives(&in_vrs, &orders, du)?;
+                inst.set_real_input_derivatives(&in_vrs, &orders, &du)?;
             }
-            Ok::<(), Error>(())
-        };
+            Ok(())
+        })
+    }
+
+    /// Runs the experiment with the inputs of `table` (any types; columns named as the FMU's
+    /// inputs): Reals interpolated linearly between its rows, other types held from the last
+    /// row at or before each communication point; before the first row the first, after the
+    /// last the last. The `inputs` field is not used.
+    pub fn run_table(&self, inst: &mut Instance, table: &InputTable) -> Result<Recording, Error> {
+        let md = inst.description().clone();
+        let mut groups: Vec<(VarType, Vec<u32>, Vec<usize>)> = Vec::new();
+        for (k, name) in table.names.iter().enumerate() {
+            let v = md.variable(name)?;
+            if v.causality != "input" && v.causality != "parameter" {
+                return Err(Error::Type {
+                    name: name.clone(),
+                    expected: "an input".into(),
+                    got: v.causality.clone(),
+                });
+            }
+            if api_type(v.ty) != api_type(table.types[k]) {
+                return Err(Error::Type {
+                    name: name.clone(),
+                    expected: format!("{:?}", v.ty),
+                    got: format!("{:?} column", table.types[k]),
+                });
+            }
+            // Tunable parameters may change in step mode; fixed ones only at the start.
+            if v.causality == "parameter" && v.variability != "tunable" {
+                continue;
+            }
+            match groups.iter_mut().find(|g| g.0 == api_type(v.ty)) {
+                Some(g) => {
+                    g.1.push(v.value_reference);
+                    g.2.push(k);
+                }
+                None => groups.push((api_type(v.ty), vec![v.value_reference], vec![k])),
+            }
+        }
+        self.run_with(inst, |inst, t| {
+            for (ty, vrs, cols) in &groups {
+                let values: Vec<Value> = cols.iter().map(|&k| table.value(k, t)).collect();
+                inst.set_values(*ty, vrs, &values)?;
+            }
+            Ok(())
+        })
+    }
+
+    /// The loop: `apply(inst, t)` sets the inputs at each communication point (and at the
+    /// start, in initialization mode).
+    fn run_with(
+        &self,
+        inst: &mut Instance,
+        mut apply: impl FnMut(&mut Instance, f64) -> Result<(), Error>,
+    ) -> Result<Recording, Error> {
+        let md = inst.description().clone();
+        let mut outputs = Vec::new();
+        for n in &self.outputs {
+            let v = md.variable(n)?;
+            outputs.push((v.ty, v.value_reference));
+        }
+        let mut reader = Reader::new(&outputs);
+        let n = self.steps();
+        let types = outputs.iter().map(|o| o.0).collect();
+        let mut rec = Recording::typed(self.outputs.clone(), types, n + 1);
 
         inst.setup_experiment(self.start, Some(self.stop))?;
         inst.enter_initialization_mode()?;
         for (name, value) in &self.parameters {
             inst.set_by_name(name, value)?;
         }
-        apply(inst, self.start, &mut u, &mut du)?;
+        if !self.plain {
+            apply(inst, self.start)?;
+        }
         inst.exit_initialization_mode()?;
-        inst.get_real(&out_vrs, &mut y)?;
-        rec.push(self.start, &y);
+        reader.read(inst, &mut rec, self.start)?;
         let point = |k| communication_point(self.start, self.stop, self.step, n, k);
         for k in 0..n {
             let t = point(k);
-            apply(inst, t, &mut u, &mut du)?;
+            apply(inst, t)?;
             if let Step::Discarded {
                 terminated,
                 last_successful_time,
@@ -171,16 +240,161 @@ impl Experiment {
                 ));
                 // After terminateSimulation the outputs at the end of the step are valid.
                 if terminated && last_successful_time.is_some_and(|l| l > t) {
-                    inst.get_real(&out_vrs, &mut y)?;
-                    rec.push(point(k + 1), &y);
+                    reader.read(inst, &mut rec, point(k + 1))?;
                 }
                 break;
             }
-            inst.get_real(&out_vrs, &mut y)?;
-            rec.push(point(k + 1), &y);
+            reader.read(inst, &mut rec, point(k + 1))?;
         }
         inst.terminate()?;
         Ok(rec)
+    }
+}
+
+/// The FMI function family a type is read and written with.
+fn api_type(ty: VarType) -> VarType {
+    match ty {
+        VarType::Enumeration => VarType::Integer,
+        t => t,
+    }
+}
+
+/// Reads the recorded variables of every type, one get per type; Reals without allocating.
+struct Reader {
+    real: (Vec<u32>, Vec<usize>, Vec<f64>),
+    other: Vec<(VarType, Vec<u32>, Vec<usize>)>,
+    row: Vec<f64>,
+}
+
+impl Reader {
+    fn new(outputs: &[(VarType, u32)]) -> Reader {
+        let mut r = Reader {
+            real: (vec![], vec![], vec![]),
+            other: vec![],
+            row: vec![0.0; outputs.len()],
+        };
+        for (k, &(ty, vr)) in outputs.iter().enumerate() {
+            if ty == VarType::Real {
+                r.real.0.push(vr);
+                r.real.1.push(k);
+                r.real.2.push(0.0);
+            } else {
+                match r.other.iter_mut().find(|g| g.0 == api_type(ty)) {
+                    Some(g) => {
+                        g.1.push(vr);
+                        g.2.push(k);
+                    }
+                    None => r.other.push((api_type(ty), vec![vr], vec![k])),
+                }
+            }
+        }
+        r
+    }
+
+    fn read(&mut self, inst: &mut Instance, rec: &mut Recording, t: f64) -> Result<(), Error> {
+        let (vrs, slots, buf) = &mut self.real;
+        if !vrs.is_empty() {
+            inst.get_real(vrs, buf)?;
+            for (&k, &y) in slots.iter().zip(buf.iter()) {
+                self.row[k] = y;
+            }
+        }
+        for (ty, vrs, slots) in &self.other {
+            for (&k, v) in slots.iter().zip(inst.get_values(*ty, vrs)?) {
+                self.row[k] = v.as_f64();
+                if let Value::String(s) = v {
+                    rec.text[k].push(s);
+                }
+            }
+        }
+        rec.push(t, &self.row);
+        Ok(())
+    }
+}
+
+/// Input values over time, one typed column per input (e.g. read from a CSV file whose
+/// column types come from the model description).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputTable {
+    pub names: Vec<String>,
+    pub types: Vec<VarType>,
+    pub time: Vec<f64>,
+    /// `columns[k][row]`.
+    pub columns: Vec<Vec<Value>>,
+}
+
+impl InputTable {
+    /// Reads `time,<input>...` from CSV text, each column parsed as its variable's type in
+    /// `md` (Booleans as true/false or 1/0). Times must not decrease.
+    pub fn from_csv(text: &str, md: &ModelDescription) -> Result<InputTable, Error> {
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::Headers)
+            .from_reader(text.as_bytes());
+        let header: Vec<String> = reader
+            .headers()
+            .map_err(|e| Error::Csv(e.to_string()))?
+            .iter()
+            .map(String::from)
+            .collect();
+        if header.first().map(String::as_str) != Some("time") {
+            return Err(Error::Csv("the first column must be time".into()));
+        }
+        let names: Vec<String> = header[1..].to_vec();
+        let types = names
+            .iter()
+            .map(|n| md.variable(n).map(|v| v.ty))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut table = InputTable {
+            columns: vec![Vec::new(); names.len()],
+            names,
+            types,
+            time: Vec::new(),
+        };
+        for (line, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| Error::Csv(e.to_string()))?;
+            let bad = |what: String| Error::Csv(format!("row {}: {what}", line + 2));
+            let t: f64 = record
+                .get(0)
+                .and_then(|x| x.trim().parse().ok())
+                .ok_or_else(|| bad("no time".into()))?;
+            if table.time.last().is_some_and(|&last| t < last) {
+                return Err(bad(format!("time {t} goes back")));
+            }
+            table.time.push(t);
+            for k in 0..table.names.len() {
+                let cell = record
+                    .get(k + 1)
+                    .ok_or_else(|| bad("too few columns".into()))?;
+                let v = Value::parse(table.types[k], cell)
+                    .map_err(|e| bad(format!("{}: {e}", table.names[k])))?;
+                table.columns[k].push(v);
+            }
+        }
+        if table.time.is_empty() {
+            return Err(Error::Csv("no rows".into()));
+        }
+        Ok(table)
+    }
+
+    /// Column `k` at time `t`.
+    pub fn value(&self, k: usize, t: f64) -> Value {
+        let col = &self.columns[k];
+        let tol = 1e-12 * t.abs().max(1.0);
+        // The last row at or before t (the first if t is before it).
+        let i = self.time.partition_point(|&x| x <= t + tol).max(1) - 1;
+        match (&col[i], col.get(i + 1)) {
+            (Value::Real(a), Some(Value::Real(b))) if self.time[i] <= t => {
+                let (t0, t1) = (self.time[i], self.time[i + 1]);
+                if t1 > t0 {
+                    // The weights as fmpy computes them, so that both give the same bits.
+                    let w0 = (t1 - t) / (t1 - t0);
+                    Value::Real(w0 * a + (1.0 - w0) * b)
+                } else {
+                    Value::Real(*b)
+                }
+            }
+            (v, _) => v.clone(),
+        }
     }
 }
 
@@ -229,21 +443,46 @@ impl Ended {
 pub struct Recording {
     pub names: Vec<String>,
     pub time: Vec<f64>,
-    /// One column per name.
+    /// One column per name: the value, a Boolean as 0 / 1, an Enumeration as its Integer;
+    /// NaN for a String, whose values are in `text`.
     pub columns: Vec<Vec<f64>>,
+    /// Each column's variable type.
+    pub types: Vec<VarType>,
+    /// The values of String columns (empty for the others).
+    pub text: Vec<Vec<String>>,
     /// Set when the run ended early (a step was discarded): why.
     pub ended: Option<Ended>,
 }
 
 impl Recording {
+    /// A recording of Real columns.
     pub fn new(names: Vec<String>, capacity: usize) -> Recording {
+        let types = vec![VarType::Real; names.len()];
+        Recording::typed(names, types, capacity)
+    }
+
+    pub fn typed(names: Vec<String>, types: Vec<VarType>, capacity: usize) -> Recording {
         let columns = names.iter().map(|_| Vec::with_capacity(capacity)).collect();
         Recording {
+            text: names.iter().map(|_| Vec::new()).collect(),
             names,
             time: Vec::with_capacity(capacity),
             columns,
+            types,
             ended: None,
         }
+    }
+
+    /// Row `i` of column `name` as its type.
+    pub fn value(&self, name: &str, i: usize) -> Option<Value> {
+        let k = self.names.iter().position(|n| n == name)?;
+        let x = *self.columns[k].get(i)?;
+        Some(match self.types[k] {
+            VarType::Real => Value::Real(x),
+            VarType::Integer | VarType::Enumeration => Value::Integer(x as i32),
+            VarType::Boolean => Value::Boolean(x != 0.0),
+            VarType::String => Value::String(self.text[k].get(i)?.clone()),
+        })
     }
 
     pub fn push(&mut self, t: f64, values: &[f64]) {
@@ -270,7 +509,11 @@ impl Recording {
             .map_err(|e| Error::Csv(e.to_string()))?;
         for (i, t) in self.time.iter().enumerate() {
             let mut row = vec![format!("{t:e}")];
-            row.extend(self.columns.iter().map(|c| format!("{:e}", c[i])));
+            row.extend((0..self.names.len()).map(|k| match self.types[k] {
+                VarType::Real => format!("{:e}", self.columns[k][i]),
+                VarType::String => self.text[k][i].clone(),
+                _ => format!("{}", self.columns[k][i]),
+            }));
             w.write_record(&row)
                 .map_err(|e| Error::Csv(e.to_string()))?;
         }

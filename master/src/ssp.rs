@@ -4,10 +4,12 @@
 //! Read: the components of the top-level system (FMUs, by `source`), the parameter bindings of
 //! the system and of its components (an inline `ssv:ParameterSet`, or a `.ssv` file inside the
 //! archive named by the binding's `source`, with Real, Integer, Boolean or String values; at
-//! system level the names are `component.variable`), the connections and the
-//! `DefaultExperiment`. Vendor annotations are skipped, as SSP asks. Not read: nested systems,
-//! signal dictionaries, parameter mappings and units; a file that needs them is refused with
-//! the element named, rather than run differently from what it says.
+//! system level the names are `component.variable`), the connections between variables of any
+//! one type (Real, Integer or Enumeration, Boolean, String) and the `DefaultExperiment`. Vendor
+//! annotations are skipped, as SSP asks. Not read: nested systems, signal dictionaries,
+//! parameter mappings, units and unit conversions on connections, and `ssv:Enumeration` values
+//! given by item name (give the Integer); a file that needs them is refused with the element
+//! named, rather than run differently from what it says.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -36,6 +36,7 @@
 //! first output derivative (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives), so
 //! the target can follow its inputs within the step.
 
+use crate::description::VarType;
 use crate::fmu::{Instance, Step, Value};
 use crate::sim::{Ended, Recording};
 use crate::Error;
@@ -88,6 +89,23 @@ struct Component {
     name: String,
     instance: Instance,
     parameters: Vec<(String, Value)>,
+}
+
+/// A connection of Integer, Enumeration, Boolean or String variables (copied one by one:
+/// they are rare, and never on a hot path of the seat systems).
+#[derive(Debug, Clone, Copy)]
+struct TypedConnection {
+    from: (usize, u32),
+    to: (usize, u32),
+    ty: VarType,
+}
+
+/// The FMI function family of a type.
+fn api_type(ty: VarType) -> VarType {
+    match ty {
+        VarType::Enumeration => VarType::Integer,
+        t => t,
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -203,6 +221,7 @@ impl Plan {
 pub struct System {
     components: Vec<Component>,
     connections: Vec<Connection>,
+    typed: Vec<TypedConnection>,
     pub stepping: Stepping,
     pub coupling: Coupling,
     /// The grouped transfers of the current run.
@@ -220,6 +239,7 @@ impl System {
         System {
             components: Vec::new(),
             connections: Vec::new(),
+            typed: Vec::new(),
             stepping: Stepping::Jacobi,
             coupling: Coupling::Propagating,
             plan: None,
@@ -256,6 +276,29 @@ impl System {
         Ok((i, v.value_reference))
     }
 
+    /// Every output of every component, as `component.variable`, in the order added.
+    pub fn outputs(&self) -> Vec<String> {
+        self.components
+            .iter()
+            .flat_map(|c| {
+                c.instance
+                    .description()
+                    .outputs()
+                    .map(|v| format!("{}.{}", c.name, v.name))
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    /// The type of `component.variable`.
+    pub fn variable_type(&self, path: &str) -> Result<VarType, Error> {
+        let (comp, var) = path
+            .split_once('.')
+            .ok_or_else(|| Error::System(format!("{path}: expected component.variable")))?;
+        let i = self.component(comp)?;
+        Ok(self.components[i].instance.description().variable(var)?.ty)
+    }
+
     /// Sets a parameter (or start value) of a component, applied in initialization mode.
     pub fn parameter(
         &mut self,
@@ -274,38 +317,70 @@ impl System {
         Ok(())
     }
 
-    /// Connects `a.y` to `b.u` (Real variables: an output to an input).
     /// Removes the connection into input `to` (the input then keeps the value it is given, its
     /// start value by default): e.g. a one-way coupling of a system read from an SSP file.
     pub fn disconnect(&mut self, to: &str) -> Result<(), Error> {
         let t = self.resolve(to)?;
-        let before = self.connections.len();
-        self.connections.retain(|c| c.to != t);
-        if self.connections.len() == before {
+        let (_, var) = to.split_once('.').expect("resolved");
+        let ty = api_type(
+            self.components[t.0]
+                .instance
+                .description()
+                .variable(var)?
+                .ty,
+        );
+        let before = self.connections.len() + self.typed.len();
+        if ty == VarType::Real {
+            self.connections.retain(|c| c.to != t);
+        } else {
+            self.typed.retain(|c| c.to != t || c.ty != ty);
+        }
+        if self.connections.len() + self.typed.len() == before {
             return Err(Error::System(format!("{to} is not connected")));
         }
         self.plan = None;
         Ok(())
     }
 
+    /// Connects output `a.y` to input `b.u` of the same type (Integer and Enumeration go
+    /// together: both are set with fmi2SetInteger).
     pub fn connect(&mut self, from: &str, to: &str) -> Result<(), Error> {
         let (f, t) = (self.resolve(from)?, self.resolve(to)?);
-        let check = |(c, vr): (usize, u32), causality: &str, path: &str| -> Result<bool, Error> {
-            let md = self.components[c].instance.description();
-            let v = md
-                .variables
-                .iter()
-                .find(|v| v.value_reference == vr)
-                .expect("resolved");
-            if v.causality != causality || v.ty != crate::VarType::Real {
-                return Err(Error::System(format!("{path} is not a Real {causality}")));
+        let check = |(c, _): (usize, u32), causality: &str, path: &str| -> Result<VarType, Error> {
+            let (_, var) = path.split_once('.').expect("resolved");
+            let v = self.components[c].instance.description().variable(var)?;
+            if v.causality != causality {
+                return Err(Error::System(format!(
+                    "{path} is not an {causality} (it is a {})",
+                    v.causality
+                )));
             }
-            Ok(true)
+            Ok(v.ty)
         };
-        check(f, "output", from)?;
-        check(t, "input", to)?;
-        if self.connections.iter().any(|c| c.to == t) {
+        let (from_ty, to_ty) = (check(f, "output", from)?, check(t, "input", to)?);
+        if api_type(from_ty) != api_type(to_ty) {
+            return Err(Error::System(format!(
+                "{from} ({from_ty:?}) and {to} ({to_ty:?}) have different types"
+            )));
+        }
+        // Value references are unique per type only.
+        let taken = if to_ty == VarType::Real {
+            self.connections.iter().any(|c| c.to == t)
+        } else {
+            self.typed
+                .iter()
+                .any(|c| c.to == t && c.ty == api_type(to_ty))
+        };
+        if taken {
             return Err(Error::System(format!("{to} is connected twice")));
+        }
+        if from_ty != VarType::Real {
+            self.typed.push(TypedConnection {
+                from: f,
+                to: t,
+                ty: api_type(from_ty),
+            });
+            return Ok(());
         }
         let with_derivative = self.components[f.0]
             .instance
@@ -343,7 +418,7 @@ impl System {
     }
 
     /// Groups the connections and `probes` for a run.
-    fn make_plan(&self, probes: &[(usize, u32)]) -> Plan {
+    fn make_plan(&self, probes: &[(usize, u32, usize)]) -> Plan {
         let n = self.connections.len();
         let conns = || self.connections.iter().enumerate();
         let gets = Batch::group(conns().map(|(k, c)| (c.from.0, c.from.1, k)));
@@ -352,12 +427,9 @@ impl System {
         let derivative_gets = Batch::group(with_d().map(|(k, c)| (c.from.0, c.from.1, k)));
         let derivative_sets = Batch::group(with_d().map(|(k, c)| (c.to.0, c.to.1, k)));
         let reads = Batch::group(
-            conns().map(|(k, c)| (c.from.0, c.from.1, k)).chain(
-                probes
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &(c, vr))| (c, vr, n + k)),
-            ),
+            conns()
+                .map(|(k, c)| (c.from.0, c.from.1, k))
+                .chain(probes.iter().map(|&(c, vr, k)| (c, vr, n + k))),
         );
         let settles_at_once = self.connections.iter().all(|out| {
             let md = self.components[out.from.0].instance.description();
@@ -416,7 +488,8 @@ impl System {
             })()
         };
         self.plan = Some(plan);
-        result
+        result?;
+        self.transfer_typed(target, false)
     }
 
     /// Reads every connection's source, then writes every target, grouped per FMU; with
@@ -460,7 +533,8 @@ impl System {
         let mut plan = self.plan.take().expect("a plan for the run");
         let result = self.transfer_grouped(&mut plan, zero, false);
         self.plan = Some(plan);
-        result
+        result?;
+        self.transfer_typed(None, zero)
     }
 
     /// Runs from `start` to `stop` with step `step` and records `component.variable` Reals at
@@ -482,13 +556,24 @@ impl System {
                 "the plain-step-first coupling steps every component together (Jacobi)".into(),
             ));
         }
-        let probes: Vec<(usize, u32)> = record
-            .iter()
-            .map(|p| self.resolve(p))
-            .collect::<Result<_, _>>()?;
+        let mut probes = Vec::new();
+        let mut typed_probes = Vec::new();
+        let mut types = Vec::new();
+        for (k, p) in record.iter().enumerate() {
+            let (c, vr) = self.resolve(p)?;
+            let (_, var) = p.split_once('.').expect("resolved");
+            let ty = self.components[c].instance.description().variable(var)?.ty;
+            types.push(ty);
+            if ty == VarType::Real {
+                probes.push((c, vr, k));
+            } else {
+                typed_probes.push((c, api_type(ty), vr, k));
+            }
+        }
         let n = crate::sim::step_count(start, stop, step);
         let point = |k| crate::sim::communication_point(start, stop, step, n, k);
-        let mut rec = Recording::new(record.iter().map(|s| s.to_string()).collect(), n + 1);
+        let names = record.iter().map(|s| s.to_string()).collect();
+        let mut rec = Recording::typed(names, types, n + 1);
         self.plan = Some(self.make_plan(&probes));
         for c in &mut self.components {
             c.instance.setup_experiment(start, Some(stop))?;
@@ -506,8 +591,9 @@ impl System {
         if self.coupling == Coupling::PlainStepFirst {
             self.transfer_at_once(true)?;
         }
-        let mut row = vec![0.0; probes.len()];
+        let mut row = vec![0.0; record.len()];
         self.sample(&mut row)?;
+        self.read_typed(&typed_probes, &mut row, &mut rec)?;
         rec.push(start, &row);
         for k in 0..n {
             let t = point(k);
@@ -553,6 +639,7 @@ impl System {
                 rec.ended = Some(e);
                 break;
             }
+            self.read_typed(&typed_probes, &mut row, &mut rec)?;
             rec.push(t + h, &row);
         }
         for c in &mut self.components {
@@ -588,6 +675,50 @@ impl System {
                 Some(e)
             }
         })
+    }
+
+    /// The recorded variables of types other than Real, into `row` (and Strings into `rec`).
+    fn read_typed(
+        &mut self,
+        probes: &[(usize, VarType, u32, usize)],
+        row: &mut [f64],
+        rec: &mut Recording,
+    ) -> Result<(), Error> {
+        for &(c, ty, vr, k) in probes {
+            let v = self.components[c].instance.get_values(ty, &[vr])?.remove(0);
+            row[k] = v.as_f64();
+            if let Value::String(s) = v {
+                rec.text[k].push(s);
+            }
+        }
+        Ok(())
+    }
+
+    /// Copies the typed connections into `target` (all if None); with `zero`, writes each
+    /// type's zero (0, false, "") instead, as fmpy does before the first step.
+    fn transfer_typed(&mut self, target: Option<usize>, zero: bool) -> Result<(), Error> {
+        for i in 0..self.typed.len() {
+            let c = self.typed[i];
+            if target.is_some_and(|t| t != c.to.0) {
+                continue;
+            }
+            let v = if zero {
+                match c.ty {
+                    VarType::Boolean => Value::Boolean(false),
+                    VarType::String => Value::String(String::new()),
+                    _ => Value::Integer(0),
+                }
+            } else {
+                self.components[c.from.0]
+                    .instance
+                    .get_values(c.ty, &[c.from.1])?
+                    .remove(0)
+            };
+            self.components[c.to.0]
+                .instance
+                .set_values(c.ty, &[c.to.1], &[v])?;
+        }
+        Ok(())
     }
 
     /// The recorded variables and the connected outputs, one get per FMU.

@@ -4,6 +4,7 @@
 //!   FMUs, beside the paper's values, written to `results/table1.{csv,json,md}`;
 //! - `seatsim iso7096`: TFE_z, s_tz, SEAT and VDV of one seat, class and body mass;
 //! - `seatsim run`: one system with parameter overrides, as a CSV time series;
+//! - `seatsim simulate`: any FMI 2.0 co-simulation FMU or SSP system, CSV in and out;
 //! - `seatsim cabin`: each seat on a light and a heavy cab, two-way against one-way coupled;
 //! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
 //! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`;
@@ -17,6 +18,7 @@ mod experiments;
 mod fig8;
 mod plot;
 mod report;
+mod simulate;
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -238,6 +240,10 @@ enum Command {
         #[arg(long, default_value = "calibration")]
         calibration_dir: PathBuf,
     },
+    /// Run any FMI 2.0 co-simulation FMU or SSP system and write its outputs (every type) as
+    /// CSV: start, stop and step from the command line, else from the model's
+    /// DefaultExperiment (stop 1 s and 500 steps where it has none).
+    Simulate(simulate::Options),
     /// The seats on a cab (the cabin-<kind> systems): a light and a heavy cab, 55 and 98 kg,
     /// the seat's force fed back to the cab (two-way) or not (one-way); TFE_z from the frame
     /// and from the cab floor. Writes <out>/cabin.{md,csv}.
@@ -644,6 +650,7 @@ fn main() -> ExitCode {
         } => run(&sim, &case, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
         Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out),
+        Command::Simulate(o) => simulate::simulate(&o).map(|s| print!("{s}")),
         Command::Report {
             sim,
             out,

@@ -28,7 +28,11 @@ fn fmpy(stop: f64, step: f64, outputs: &str, start_values: &[&str]) -> Vec<Vec<f
             .arg(outputs)
             .args(start_values),
     );
-    let text = std::fs::read_to_string(&out).unwrap();
+    rows(&std::fs::read_to_string(&out).unwrap())
+}
+
+/// The rows of fmpy_simulate.py's CSV (Booleans as True / False) as numbers.
+fn rows(text: &str) -> Vec<Vec<f64>> {
     text.lines()
         .skip(1)
         .map(|l| {
@@ -120,9 +124,14 @@ fn a_simulation_the_fmu_terminates_ends_early_and_keeps_its_rows() {
     let theirs = fmpy(2.0, 0.25, "time_out,y", &["stopAfter=3", "u=1.0"]);
     let times: Vec<f64> = theirs.iter().map(|r| r[0]).collect();
     assert_eq!(times, rec.time);
-    // The status functions, wrapped.
+    // The status functions, wrapped: those the probe supports answer, the others are errors
+    // with its message.
     assert!(inst.get_boolean_status(TERMINATED).unwrap());
     assert_eq!(inst.get_real_status(LAST_SUCCESSFUL_TIME).unwrap(), 0.75);
+    assert_eq!(inst.get_status(0).unwrap(), 0);
+    let e = inst.get_integer_status(0).unwrap_err().to_string();
+    assert!(e.contains("fmi2GetIntegerStatus is not supported"), "{e}");
+    assert!(inst.get_string_status(1).is_err());
 }
 
 #[test]
@@ -266,5 +275,522 @@ fn a_binary_that_cannot_load_says_why() {
     assert!(
         err.contains("undefined symbol") && err.contains("harness_symbol_nobody_defines"),
         "{err}"
+    );
+}
+
+/// The probe's inputs of every type over 1 s: `time,u,n_in,mode_in,flag_in[,label_in]`.
+fn typed_inputs(with_string: bool) -> String {
+    let mut csv = String::from("time,u,n_in,mode_in,flag_in");
+    if with_string {
+        csv.push_str(",label_in");
+    }
+    csv.push('\n');
+    for (t, u, n, mode, flag, label) in [
+        (0.0, 0.0, 1, 1, "false", "a"),
+        (0.3, 1.5, 2, 2, "true", "b c"),
+        (0.6, -1.0, 5, 3, "false", "d"),
+        (1.0, 2.0, 7, 1, "true", "e"),
+    ] {
+        csv.push_str(&format!("{t},{u},{n},{mode},{flag}"));
+        if with_string {
+            csv.push_str(&format!(",{label}"));
+        } else {
+            // fmpy reads the CSV as numbers: Booleans as 0 / 1.
+            csv = csv.replace(",false", ",0").replace(",true", ",1");
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
+const TYPED_OUTPUTS: [&str; 6] = ["y", "counter", "n_out", "mode_out", "flag_out", "label_out"];
+
+#[test]
+fn every_variable_type_is_an_input_an_output_and_a_recorded_column() {
+    let fmu = probe();
+    let table = fmi_master::InputTable::from_csv(&typed_inputs(true), &fmu.description).unwrap();
+    assert_eq!(
+        table.types,
+        [
+            fmi_master::VarType::Real,
+            fmi_master::VarType::Integer,
+            fmi_master::VarType::Enumeration,
+            fmi_master::VarType::Boolean,
+            fmi_master::VarType::String
+        ]
+    );
+    let mut inst = fmi_master::Instance::new(&fmu, "probe", false).unwrap();
+    let mut outputs = TYPED_OUTPUTS.to_vec();
+    outputs.push("resourceText");
+    let rec = Experiment::new(1.0, 0.1)
+        .parameter("gain", Value::Real(2.0))
+        .outputs(&outputs)
+        .run_table(&mut inst, &table)
+        .unwrap();
+    assert_eq!(rec.time.len(), 11);
+    // At t = 0.5 the inputs are those of the row at 0.3 (held), u interpolated.
+    let i = 5;
+    assert_eq!(rec.value("n_out", i), Some(Value::Integer(4)));
+    assert_eq!(rec.value("mode_out", i), Some(Value::Integer(2)));
+    assert_eq!(rec.value("flag_out", i), Some(Value::Boolean(false)));
+    assert_eq!(
+        rec.value("label_out", i),
+        Some(Value::String("got b c".into()))
+    );
+    assert_eq!(
+        rec.value("resourceText", 0),
+        Some(Value::String("probe resource line 1".into()))
+    );
+    assert_eq!(rec.value("counter", 10), Some(Value::Integer(10)));
+    // The CSV keeps each type.
+    let out = scratch_dir("harness").join("typed.csv");
+    rec.write_csv(&out).unwrap();
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        text.lines()
+            .nth(6)
+            .unwrap()
+            .ends_with(",4,2,0,got b c,probe resource line 1"),
+        "{text}"
+    );
+
+    // fmpy's simulate_fmu with the same (numeric) inputs: the same values.
+    let input = scratch_dir("harness").join("typed_in.csv");
+    std::fs::write(&input, typed_inputs(false)).unwrap();
+    let fmpy_out = scratch_dir("harness").join("typed_fmpy.csv");
+    run_command(
+        Command::new(python())
+            .arg(python_script("fmpy_simulate.py"))
+            .arg(probe_fmu())
+            .arg(&input)
+            .arg(&fmpy_out)
+            .arg("1.0")
+            .arg("0.1")
+            .arg(TYPED_OUTPUTS[..5].join(","))
+            .arg("gain=2.0"),
+    );
+    let numeric = fmi_master::InputTable::from_csv(&typed_inputs(false), &fmu.description).unwrap();
+    let mut inst = fmi_master::Instance::new(&fmu, "probe", false).unwrap();
+    let ours = Experiment::new(1.0, 0.1)
+        .parameter("gain", Value::Real(2.0))
+        .outputs(&TYPED_OUTPUTS[..5])
+        .run_table(&mut inst, &numeric)
+        .unwrap();
+    let rows = rows(&std::fs::read_to_string(&fmpy_out).unwrap());
+    assert_eq!(rows.len(), ours.time.len());
+    for (k, name) in TYPED_OUTPUTS[..5].iter().enumerate() {
+        let mine = ours.column(name).unwrap();
+        let col: Vec<f64> = rows.iter().map(|r| r[k + 1]).collect();
+        // Bit for bit: the Real input is interpolated with fmpy's weights.
+        assert_eq!(&col[..], mine, "{name}: fmpy {col:?}, ours {mine:?}");
+    }
+}
+
+#[test]
+fn connections_of_every_type_carry_their_values() {
+    let fmu = probe();
+    let mut sys = fmi_master::System::new();
+    for name in ["a", "b"] {
+        sys.add(name, fmi_master::Instance::new(&fmu, name, false).unwrap())
+            .unwrap();
+    }
+    sys.parameter("a", "n_in", Value::Integer(3)).unwrap();
+    sys.parameter("a", "mode_in", Value::Integer(2)).unwrap();
+    sys.parameter("a", "flag_in", Value::Boolean(true)).unwrap();
+    sys.parameter("a", "label_in", Value::String("x".into()))
+        .unwrap();
+    for (from, to) in [
+        ("a.n_out", "b.n_in"),
+        ("a.mode_out", "b.mode_in"),
+        ("a.flag_out", "b.flag_in"),
+        ("a.label_out", "b.label_in"),
+        ("a.y", "b.u"),
+    ] {
+        sys.connect(from, to).unwrap();
+    }
+    let err = sys.connect("a.counter", "b.u").unwrap_err().to_string();
+    assert!(err.contains("different types"), "{err}");
+    for coupling in [
+        fmi_master::Coupling::Propagating,
+        fmi_master::Coupling::Plain,
+        fmi_master::Coupling::PlainStepFirst,
+    ] {
+        sys.coupling = coupling;
+        let rec = sys
+            .run(
+                0.0,
+                0.5,
+                0.1,
+                &["b.n_out", "b.mode_out", "b.flag_out", "b.label_out"],
+            )
+            .unwrap();
+        let last = rec.time.len() - 1;
+        assert_eq!(
+            rec.value("b.n_out", last),
+            Some(Value::Integer(12)),
+            "{coupling:?}"
+        );
+        assert_eq!(rec.value("b.mode_out", last), Some(Value::Integer(2)));
+        assert_eq!(rec.value("b.flag_out", last), Some(Value::Boolean(true)));
+        assert_eq!(
+            rec.value("b.label_out", last),
+            Some(Value::String("got got x".into()))
+        );
+    }
+}
+
+/// The probe with its model description edited by `edit` (old, new).
+fn probe_with(tag: &str, edit: (&str, &str)) -> std::path::PathBuf {
+    let src = probe_fmu();
+    let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).unwrap()).unwrap();
+    let out = scratch_dir("harness").join(format!("probe_{tag}.fmu"));
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).unwrap());
+    for i in 0..zin.len() {
+        let mut f = zin.by_index(i).unwrap();
+        let name = f.name().to_owned();
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut f, &mut bytes).unwrap();
+        if name == "modelDescription.xml" {
+            let xml = String::from_utf8(bytes).unwrap();
+            assert!(
+                xml.contains(edit.0),
+                "{tag}: {} not in the description",
+                edit.0
+            );
+            bytes = xml.replacen(edit.0, edit.1, 1).into_bytes();
+        }
+        zout.start_file(name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        std::io::Write::write_all(&mut zout, &bytes).unwrap();
+    }
+    zout.finish().unwrap();
+    out
+}
+
+#[test]
+fn model_descriptions_are_validated_as_fmpy_does() {
+    // The intact probe and every FMU of this project: no problems, here and in fmpy.
+    assert_eq!(probe().problems, Vec::<String>::new());
+    for f in xtask::FMUS {
+        let fmu = Fmu::open(integration_tests::fmu_path(f.model_identifier)).unwrap();
+        assert_eq!(fmu.problems, Vec::<String>::new(), "{}", f.model_identifier);
+    }
+    // (case, edit, what our check says, whether fmpy's validate flags it too: it does not check
+    // that inputs have no initial attribute, which FMI 2.0's table 2.2.7 requires)
+    let cases: [(&str, (&str, &str), &str, bool); 8] = [
+        (
+            "continuous_integer",
+            (
+                r#"name="counter" valueReference="0" causality="output" variability="discrete""#,
+                r#"name="counter" valueReference="0" causality="output" variability="continuous""#,
+            ),
+            "cannot be continuous",
+            true,
+        ),
+        (
+            "input_initial",
+            (
+                r#"name="u" valueReference="1" causality="input" variability="continuous""#,
+                r#"name="u" valueReference="1" causality="input" variability="continuous" initial="exact""#,
+            ),
+            "must have no initial attribute",
+            false,
+        ),
+        (
+            "parameter_without_start",
+            (
+                r#"initial="exact"><Real start="1"/>"#,
+                r#"initial="exact"><Real/>"#,
+            ),
+            "needs a start value",
+            true,
+        ),
+        (
+            "calculated_with_start",
+            (
+                r#"initial="calculated" description="2 n_in"><Integer/>"#,
+                r#"initial="calculated" description="2 n_in"><Integer start="3"/>"#,
+            ),
+            "start value is not allowed",
+            true,
+        ),
+        (
+            "missing_output",
+            (r#"<Unknown index="3" dependencies=""/>"#, ""),
+            "missing from ModelStructure/Outputs",
+            true,
+        ),
+        (
+            "index_out_of_range",
+            (
+                r#"<Unknown index="16" dependencies=""/>"#,
+                r#"<Unknown index="16" dependencies="99"/>"#,
+            ),
+            "is not a variable index",
+            true,
+        ),
+        (
+            "enumeration_without_type",
+            (
+                r#"<Enumeration declaredType="Mode" start="1"/>"#,
+                r#"<Enumeration start="1"/>"#,
+            ),
+            "needs a declaredType",
+            true,
+        ),
+        (
+            "causality_variability",
+            (
+                r#"name="gain" valueReference="3" causality="parameter" variability="fixed""#,
+                r#"name="gain" valueReference="3" causality="parameter" variability="continuous""#,
+            ),
+            "does not allow variability continuous",
+            true,
+        ),
+    ];
+    for (tag, edit, expected, fmpy_flags) in cases {
+        let path = probe_with(tag, edit);
+        // Warned about, and opened where the master can still drive it.
+        let found = match Fmu::open(&path) {
+            Ok(f) => f.problems.join("; "),
+            Err(e) => e.to_string(),
+        };
+        assert!(found.contains(expected), "{tag}: {found}");
+        let refused = Fmu::open_with(&path, &std::env::temp_dir(), fmi_master::Validation::Refuse)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(refused.contains(expected), "{tag}: {refused}");
+        // fmpy's validate finds a problem in each too.
+        let out = Command::new(python())
+            .args(["-m", "fmpy.cli", "validate"])
+            .arg(&path)
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        println!("{tag}: ours {found}; fmpy: {}", text.trim());
+        let fmpy_found = !out.status.success() && text.contains("problem");
+        assert_eq!(fmpy_found, fmpy_flags, "{tag}: fmpy {text}");
+    }
+}
+
+#[test]
+fn seatsim_simulate_runs_any_fmu_and_any_ssp_system() {
+    let dir = scratch_dir("harness_cli");
+    let input = dir.join("in.csv");
+    std::fs::write(
+        &input,
+        "time,u,n_in,mode_in,flag_in,label_in\n0,0,1,1,false,a\n0.5,1,2,3,true,hello world\n",
+    )
+    .unwrap();
+    let out = dir.join("probe.csv");
+    let text = run_command(
+        Command::new(integration_tests::seatsim())
+            .arg("simulate")
+            .arg(probe_fmu())
+            .args(["--stop", "1", "--step", "0.3", "--set", "gain=2", "--input"])
+            .arg(&input)
+            .arg("--output")
+            .arg(&out),
+    );
+    assert!(
+        text.contains("5 rows") && text.contains("t = 0 .. 1"),
+        "{text}"
+    );
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "time,time_out,y,counter,n_out,mode_out,flag_out,label_out,resourceText"
+    );
+    // t = 0.9: the row at 0.5 held for the discrete inputs, u interpolated for y.
+    assert!(
+        lines[4].ends_with(",3,4,3,0,got hello world,probe resource line 1"),
+        "{csv}"
+    );
+    assert!(lines[5].starts_with("1e0,1e0,"), "{csv}");
+    // The DefaultExperiment (0 .. 2 s by 0.25) and an early end, with its reason.
+    let text = run_command(
+        Command::new(integration_tests::seatsim())
+            .arg("simulate")
+            .arg(probe_fmu())
+            .args(["--set", "stopAfter=3", "--plain", "--output"])
+            .arg(dir.join("stop.csv")),
+    );
+    assert!(
+        text.contains("start 0, stop 2, step 0.25, plain")
+            && text.contains("4 rows")
+            && text.contains("ended early")
+            && text.contains("terminateSimulation after 3 steps"),
+        "{text}"
+    );
+    // A type error in --set names the variable and its type.
+    let bad = Command::new(integration_tests::seatsim())
+        .arg("simulate")
+        .arg(probe_fmu())
+        .args(["--set", "stopAfter=1.5"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success() && err.contains("stopAfter"), "{err}");
+    // An SSP system, every output of every component recorded.
+    integration_tests::fmu_path("Cabin");
+    let ssp = xtask::default_out_dir().join("cabin-passive.ssp");
+    let out = dir.join("cabin.csv");
+    let text = run_command(
+        Command::new(integration_tests::seatsim())
+            .arg("simulate")
+            .arg(&ssp)
+            .args([
+                "--stop",
+                "1",
+                "--step",
+                "0.001",
+                "--set",
+                "seat.bodyMass=98",
+                "--output",
+            ])
+            .arg(&out),
+    );
+    assert!(
+        text.contains("cabin_passive_seat") && text.contains("1001 rows"),
+        "{text}"
+    );
+    let header = std::fs::read_to_string(&out)
+        .unwrap()
+        .lines()
+        .next()
+        .unwrap()
+        .to_owned();
+    for col in [
+        "floor.a_s",
+        "cab.q_s",
+        "cab.delta_m",
+        "seat.F_base",
+        "seat.a_1",
+    ] {
+        assert!(header.split(',').any(|c| c == col), "{col} in {header}");
+    }
+}
+
+#[test]
+fn a_generic_ssp_file_with_inline_bindings_an_ssv_and_typed_connections_runs() {
+    // Two probes: a's Integer, Enumeration, Boolean and String outputs drive b's inputs; a's
+    // inputs come from an inline binding at the component, b's gain from an .ssv file bound
+    // at system level.
+    let ssd = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    version="1.0" name="typed_probes">
+  <ssd:System name="root">
+    <ssd:ParameterBindings>
+      <ssd:ParameterBinding type="application/x-ssp-parameter-set" source="resources/b.ssv"/>
+    </ssd:ParameterBindings>
+    <ssd:Elements>
+      <ssd:Component name="a" type="application/x-fmu-sharedlibrary" source="resources/HarnessProbe.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="n_out" kind="output"><ssc:Integer/></ssd:Connector>
+          <ssd:Connector name="mode_out" kind="output"><ssc:Enumeration name="Mode"/></ssd:Connector>
+          <ssd:Connector name="flag_out" kind="output"><ssc:Boolean/></ssd:Connector>
+          <ssd:Connector name="label_out" kind="output"><ssc:String/></ssd:Connector>
+          <ssd:Connector name="time_out" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="a">
+                <ssv:Parameters>
+                  <ssv:Parameter name="n_in"><ssv:Integer value="5"/></ssv:Parameter>
+                  <ssv:Parameter name="mode_in"><ssv:Integer value="3"/></ssv:Parameter>
+                  <ssv:Parameter name="flag_in"><ssv:Boolean value="false"/></ssv:Parameter>
+                  <ssv:Parameter name="label_in"><ssv:String value="ssp"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="b" type="application/x-fmu-sharedlibrary" source="resources/HarnessProbe.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="n_in" kind="input"><ssc:Integer/></ssd:Connector>
+          <ssd:Connector name="mode_in" kind="input"><ssc:Enumeration name="Mode"/></ssd:Connector>
+          <ssd:Connector name="flag_in" kind="input"><ssc:Boolean/></ssd:Connector>
+          <ssd:Connector name="label_in" kind="input"><ssc:String/></ssd:Connector>
+          <ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="n_out" endElement="b" endConnector="n_in"/>
+      <ssd:Connection startElement="a" startConnector="mode_out" endElement="b" endConnector="mode_in"/>
+      <ssd:Connection startElement="a" startConnector="flag_out" endElement="b" endConnector="flag_in"/>
+      <ssd:Connection startElement="a" startConnector="label_out" endElement="b" endConnector="label_in"/>
+      <ssd:Connection startElement="a" startConnector="time_out" endElement="b" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+</ssd:SystemStructureDescription>
+"#;
+    let ssv = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="b">
+  <ssv:Parameters>
+    <ssv:Parameter name="b.gain"><ssv:Real value="3"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#;
+    let path = scratch_dir("harness").join("typed_probes.ssp");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    for (entry, bytes) in [
+        ("SystemStructure.ssd", ssd.as_bytes().to_vec()),
+        ("resources/b.ssv", ssv.as_bytes().to_vec()),
+        (
+            "resources/HarnessProbe.fmu",
+            std::fs::read(probe_fmu()).unwrap(),
+        ),
+    ] {
+        zip.start_file(entry, opts).unwrap();
+        std::io::Write::write_all(&mut zip, &bytes).unwrap();
+    }
+    zip.finish().unwrap();
+    let mut ssp = fmi_master::SspSystem::open(&path).unwrap();
+    assert_eq!(ssp.experiment.stop_time, Some(1.0));
+    let rec = ssp
+        .system
+        .run(
+            0.0,
+            1.0,
+            0.25,
+            &["b.n_out", "b.mode_out", "b.flag_out", "b.label_out", "b.y"],
+        )
+        .unwrap();
+    let last = rec.time.len() - 1;
+    assert_eq!(rec.value("b.n_out", last), Some(Value::Integer(20)));
+    assert_eq!(rec.value("b.mode_out", last), Some(Value::Integer(3)));
+    assert_eq!(rec.value("b.flag_out", last), Some(Value::Boolean(false)));
+    assert_eq!(
+        rec.value("b.label_out", last),
+        Some(Value::String("got got ssp".into()))
+    );
+    // y' = 3 u with u = a's time, held over each step: 3 * 0.25 * (0 + 0.25 + 0.5 + 0.75).
+    assert_eq!(rec.value("b.y", last), Some(Value::Real(1.125)));
+    // And on the command line, every output of both.
+    let out = scratch_dir("harness").join("typed_probes.csv");
+    let text = run_command(
+        Command::new(integration_tests::seatsim())
+            .arg("simulate")
+            .arg(&path)
+            .args(["--step", "0.25", "--output"])
+            .arg(&out),
+    );
+    assert!(
+        text.contains("system typed_probes") && text.contains("5 rows"),
+        "{text}"
+    );
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        csv.lines().last().unwrap().contains(",got got ssp,"),
+        "{csv}"
     );
 }

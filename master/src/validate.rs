@@ -1,0 +1,323 @@
+//! Checks of a `modelDescription.xml` before the master drives it (issue 14): the rules of the
+//! FMI 2.0 standard that apply to co-simulation, as fmpy's `validate` makes them. Each problem
+//! names the variable or element and the rule; [`Validation`] says whether the master only
+//! warns about them or refuses the FMU.
+
+use std::collections::HashSet;
+
+use crate::description::{RawMd, RawType, RawUnknowns, RawVariable};
+use crate::Error;
+
+/// What [`crate::Fmu::open_with`] does with the problems it finds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Validation {
+    /// Log each problem as a warning and go on (the default: other tools' FMUs often have
+    /// harmless ones).
+    #[default]
+    Warn,
+    /// Refuse the FMU with all problems in the error.
+    Refuse,
+    /// Do not check.
+    Off,
+}
+
+/// The problems of `xml`; an error only if it is not a model description at all.
+pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
+    let md: RawMd = quick_xml::de::from_str(xml).map_err(|e| Error::Description(e.to_string()))?;
+    let mut p = Vec::new();
+    if md.fmi_version != "2.0" {
+        p.push(format!("fmiVersion is {:?}, not \"2.0\"", md.fmi_version));
+    }
+    match &md.co_simulation {
+        None => p.push("no <CoSimulation> element".into()),
+        Some(cs) => {
+            let id = &cs.model_identifier;
+            let valid = id
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            if !valid {
+                p.push(format!(
+                    "modelIdentifier {id:?} is not a valid C identifier"
+                ));
+            }
+        }
+    }
+    if let Some(d) = &md.default_experiment {
+        if let (Some(a), Some(b)) = (d.start_time, d.stop_time) {
+            if b < a {
+                p.push(format!(
+                    "DefaultExperiment: stopTime {b} is before startTime {a}"
+                ));
+            }
+        }
+        if d.step_size.is_some_and(|h| h.is_nan() || h <= 0.0) {
+            p.push("DefaultExperiment: stepSize must be positive".into());
+        }
+    }
+    let units: HashSet<&str> = md
+        .unit_definitions
+        .iter()
+        .flat_map(|u| u.items.iter().map(|u| u.name.as_str()))
+        .collect();
+    let types = md.type_definitions.as_ref();
+    let vars: &[RawVariable] = md.model_variables.as_ref().map_or(&[], |v| &v.variables);
+    let mut names = HashSet::new();
+    for v in vars {
+        if !names.insert(v.name.as_str()) {
+            p.push(format!("variable {:?} is declared twice", v.name));
+        }
+        check_variable(v, &units, types, &mut p);
+    }
+    let structure = md.model_structure.as_ref();
+    let outputs = structure.and_then(|s| s.outputs.as_ref());
+    let initial = structure.and_then(|s| s.initial_unknowns.as_ref());
+    check_unknowns("Outputs", outputs, vars, &mut p);
+    check_unknowns("InitialUnknowns", initial, vars, &mut p);
+    let listed = |u: Option<&RawUnknowns>| -> HashSet<usize> {
+        u.iter()
+            .flat_map(|u| u.unknowns.iter().map(|x| x.index))
+            .collect()
+    };
+    let (in_outputs, in_initial) = (listed(outputs), listed(initial));
+    for (i, v) in vars.iter().enumerate() {
+        let causality = v.causality.as_deref().unwrap_or("local");
+        let initial = v.initial.as_deref().or(default_initial(v));
+        if causality == "output" && !in_outputs.contains(&(i + 1)) {
+            p.push(format!(
+                "output {:?} is missing from ModelStructure/Outputs",
+                v.name
+            ));
+        }
+        let needs_initial = (causality == "output" && initial != Some("exact"))
+            || causality == "calculatedParameter";
+        if needs_initial && !in_initial.contains(&(i + 1)) {
+            p.push(format!(
+                "{causality} {:?} (initial {}) is missing from ModelStructure/InitialUnknowns",
+                v.name,
+                initial.unwrap_or("none")
+            ));
+        }
+    }
+    for u in outputs.iter().flat_map(|u| &u.unknowns) {
+        if let Some(v) = vars.get(u.index.wrapping_sub(1)) {
+            if v.causality.as_deref() != Some("output") {
+                p.push(format!(
+                    "ModelStructure/Outputs lists {:?}, which is not an output",
+                    v.name
+                ));
+            }
+        }
+    }
+    Ok(p)
+}
+
+/// The variable's type element and its name.
+fn type_of(v: &RawVariable) -> Option<(&'static str, &RawType)> {
+    [
+        ("Real", v.real.as_ref()),
+        ("Integer", v.integer.as_ref()),
+        ("Boolean", v.boolean.as_ref()),
+        ("String", v.string.as_ref()),
+        ("Enumeration", v.enumeration.as_ref()),
+    ]
+    .into_iter()
+    .find_map(|(n, t)| t.map(|t| (n, t)))
+}
+
+/// `initial`'s default for the variable's causality and variability (FMI 2.0, 2.2.7).
+fn default_initial(v: &RawVariable) -> Option<&'static str> {
+    let causality = v.causality.as_deref().unwrap_or("local");
+    let variability = v.variability.as_deref().unwrap_or("continuous");
+    match (causality, variability) {
+        ("input" | "independent", _) => None,
+        (_, "constant") => Some("exact"),
+        ("parameter", _) => Some("exact"),
+        ("calculatedParameter", _) => Some("calculated"),
+        ("local", "fixed" | "tunable") => Some("calculated"),
+        _ => Some("calculated"),
+    }
+}
+
+fn check_variable(
+    v: &RawVariable,
+    units: &HashSet<&str>,
+    types: Option<&crate::description::RawTypeDefinitions>,
+    p: &mut Vec<String>,
+) {
+    let name = &v.name;
+    let causality = v.causality.as_deref().unwrap_or("local");
+    let variability = v.variability.as_deref().unwrap_or("continuous");
+    let Some((ty, t)) = type_of(v) else {
+        p.push(format!("variable {name:?} has no type element"));
+        return;
+    };
+    const CAUSALITIES: [&str; 6] = [
+        "parameter",
+        "calculatedParameter",
+        "input",
+        "output",
+        "local",
+        "independent",
+    ];
+    const VARIABILITIES: [&str; 5] = ["constant", "fixed", "tunable", "discrete", "continuous"];
+    if !CAUSALITIES.contains(&causality) {
+        p.push(format!(
+            "{name:?}: causality {causality:?} is not an FMI 2.0 causality"
+        ));
+        return;
+    }
+    if !VARIABILITIES.contains(&variability) {
+        p.push(format!(
+            "{name:?}: variability {variability:?} is not an FMI 2.0 variability"
+        ));
+        return;
+    }
+    // Table of 2.2.7: which variabilities each causality allows.
+    let allowed: &[&str] = match causality {
+        "parameter" | "calculatedParameter" => &["fixed", "tunable"],
+        "input" => &["discrete", "continuous"],
+        "output" => &["constant", "discrete", "continuous"],
+        "independent" => &["continuous"],
+        _ => &VARIABILITIES,
+    };
+    if !allowed.contains(&variability) {
+        p.push(format!(
+            "{name:?}: causality {causality} does not allow variability {variability}"
+        ));
+    }
+    if variability == "continuous" && ty != "Real" {
+        p.push(format!(
+            "{name:?}: an {ty} variable cannot be continuous (only Reals are; use discrete)"
+        ));
+    }
+    if let Some(initial) = v.initial.as_deref() {
+        let allowed: &[&str] = match (causality, variability) {
+            ("input" | "independent", _) => &[],
+            (_, "constant") => &["exact"],
+            ("parameter", _) => &["exact"],
+            ("calculatedParameter", _) | ("local", "fixed" | "tunable") => {
+                &["calculated", "approx"]
+            }
+            _ => &["exact", "approx", "calculated"],
+        };
+        if !allowed.contains(&initial) {
+            p.push(format!(
+                "{name:?}: initial=\"{initial}\" is not allowed for a {variability} {causality}{}",
+                if allowed.is_empty() {
+                    " (it must have no initial attribute)".to_owned()
+                } else {
+                    format!(" (allowed: {})", allowed.join(", "))
+                }
+            ));
+        }
+    }
+    let initial = v.initial.as_deref().or(default_initial(v));
+    let needs_start = matches!(initial, Some("exact" | "approx")) || causality == "input";
+    let forbids_start = initial == Some("calculated") || causality == "independent";
+    match (&t.start, needs_start, forbids_start) {
+        (None, true, _) => p.push(format!(
+            "{name:?}: a {causality} with initial {} needs a start value",
+            initial.unwrap_or("none")
+        )),
+        (Some(_), _, true) => p.push(format!(
+            "{name:?}: a start value is not allowed with initial {} ({causality})",
+            initial.unwrap_or("none")
+        )),
+        _ => {}
+    }
+    if let Some(u) = &t.unit {
+        if !units.contains(u.as_str()) {
+            p.push(format!("{name:?}: unit {u:?} is not in UnitDefinitions"));
+        }
+    }
+    let declared = types.and_then(|d| {
+        t.declared_type
+            .as_ref()
+            .map(|n| d.types.iter().find(|s| &s.name == n))
+    });
+    match (&t.declared_type, declared) {
+        (Some(n), None | Some(None)) => p.push(format!(
+            "{name:?}: declaredType {n:?} is not in TypeDefinitions"
+        )),
+        (None, _) if ty == "Enumeration" => {
+            p.push(format!("{name:?}: an Enumeration needs a declaredType"))
+        }
+        _ => {}
+    }
+    if ty == "Enumeration" {
+        if let (Some(Some(d)), Some(start)) = (declared, &t.start) {
+            let items = d.enumeration.as_ref().map_or(&[][..], |e| &e.items[..]);
+            if let Ok(s) = start.parse::<i64>() {
+                if !items.iter().any(|i| i.value == s) {
+                    p.push(format!("{name:?}: start {s} is not an item of {}", d.name));
+                }
+            }
+        }
+    }
+    if ty == "Real" || ty == "Integer" {
+        let num = |x: &Option<String>| x.as_deref().and_then(|x| x.trim().parse::<f64>().ok());
+        let (min, max, start) = (num(&t.min), num(&t.max), num(&t.start));
+        if let (Some(a), Some(b)) = (min, max) {
+            if a > b {
+                p.push(format!("{name:?}: min {a} is above max {b}"));
+            }
+        }
+        if let Some(s) = start {
+            if min.is_some_and(|m| s < m) || max.is_some_and(|m| s > m) {
+                p.push(format!("{name:?}: start {s} is outside [min, max]"));
+            }
+        }
+        for (what, x) in [("start", &t.start), ("min", &t.min), ("max", &t.max)] {
+            if x.is_some() && num(x).is_none() {
+                p.push(format!("{name:?}: {what} {x:?} is not a number"));
+            }
+        }
+    }
+}
+
+fn check_unknowns(what: &str, u: Option<&RawUnknowns>, vars: &[RawVariable], p: &mut Vec<String>) {
+    let n = vars.len();
+    let mut seen = HashSet::new();
+    for x in u.iter().flat_map(|u| &u.unknowns) {
+        if x.index == 0 || x.index > n {
+            p.push(format!(
+                "ModelStructure/{what}: index {} is not a variable (1..{n})",
+                x.index
+            ));
+            continue;
+        }
+        if !seen.insert(x.index) {
+            p.push(format!(
+                "ModelStructure/{what}: index {} listed twice",
+                x.index
+            ));
+        }
+        for d in x.dependencies.as_deref().unwrap_or("").split_whitespace() {
+            match d.parse::<usize>() {
+                Ok(i) if (1..=n).contains(&i) => {
+                    let dep = &vars[i - 1];
+                    let c = dep.causality.as_deref().unwrap_or("local");
+                    // Outputs depend on inputs (and states, which CS does not expose); initial
+                    // unknowns also on parameters.
+                    let ok = match what {
+                        "Outputs" => matches!(c, "input" | "local" | "independent"),
+                        _ => matches!(c, "input" | "parameter" | "local" | "independent"),
+                    };
+                    if !ok {
+                        p.push(format!(
+                            "ModelStructure/{what}: {:?} depends on {:?}, a {c}",
+                            vars[x.index - 1].name,
+                            dep.name
+                        ));
+                    }
+                }
+                _ => p.push(format!(
+                    "ModelStructure/{what}: dependency {d:?} of index {} is not a variable index",
+                    x.index
+                )),
+            }
+        }
+    }
+}

@@ -1,0 +1,191 @@
+//! `seatsim simulate`: any FMI 2.0 co-simulation FMU or SSP system through the Rust master,
+//! with every variable type, inputs from CSV, parameter overrides and the run's end reason.
+
+use std::path::PathBuf;
+
+use fmi_master::{Coupling, Experiment, Fmu, InputTable, Recording, SspSystem, Validation, Value};
+
+/// What to run and how.
+#[derive(clap::Args)]
+pub struct Options {
+    /// The .fmu or .ssp file.
+    pub path: PathBuf,
+    #[arg(long)]
+    pub start: Option<f64>,
+    #[arg(long)]
+    pub stop: Option<f64>,
+    /// Communication step [s] (the last step is shortened to end at --stop).
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Inputs (FMU only): CSV with a time column and one column per input, each parsed as its
+    /// variable's type; Reals interpolated linearly, other types held.
+    #[arg(long)]
+    pub input: Option<PathBuf>,
+    /// NAME=VALUE (FMU) or COMPONENT.NAME=VALUE (SSP), the value parsed as the variable's
+    /// type; repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Output CSV (default: <name>_out.csv).
+    #[arg(long)]
+    pub output: Option<PathBuf>,
+    /// As most masters do: nothing set in initialization mode, no input derivatives (and, for
+    /// an SSP system, each connection copied once before each step).
+    #[arg(long)]
+    pub plain: bool,
+    /// Refuse an FMU whose modelDescription.xml has problems (default: warn).
+    #[arg(long)]
+    pub strict: bool,
+}
+
+/// Runs `o.path` (an `.fmu` or an `.ssp`) and writes its outputs as CSV; returns a summary.
+pub fn simulate(o: &Options) -> Result<String, String> {
+    let ext = o.path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    let output = o.output.clone().unwrap_or_else(|| {
+        let stem = o.path.file_stem().and_then(|s| s.to_str()).unwrap_or("out");
+        PathBuf::from(format!("{stem}_out.csv"))
+    });
+    let (rec, mut summary) = match ext {
+        "fmu" => simulate_fmu(o)?,
+        "ssp" => simulate_ssp(o)?,
+        _ => {
+            return Err(format!(
+                "{}: expected an .fmu or an .ssp file",
+                o.path.display()
+            ))
+        }
+    };
+    rec.write_csv(&output).map_err(|e| e.to_string())?;
+    summary.push_str(&format!(
+        "wrote {} ({} rows, {} columns, t = {} .. {})\n",
+        output.display(),
+        rec.time.len(),
+        rec.names.len(),
+        rec.time.first().copied().unwrap_or(f64::NAN),
+        rec.time.last().copied().unwrap_or(f64::NAN)
+    ));
+    if let Some(e) = &rec.ended {
+        summary.push_str(&format!("ended early at t = {}: {}\n", e.time, e.reason));
+    }
+    Ok(summary)
+}
+
+/// `NAME=VALUE` split, the value parsed as the variable's type.
+fn assignment(
+    text: &str,
+    ty: impl Fn(&str) -> Result<fmi_master::VarType, String>,
+) -> Result<(String, Value), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("--set {text}: expected NAME=VALUE"))?;
+    let v = Value::parse(ty(name)?, value).map_err(|e| format!("--set {text}: {e}"))?;
+    Ok((name.to_owned(), v))
+}
+
+fn simulate_fmu(o: &Options) -> Result<(Recording, String), String> {
+    let validation = if o.strict {
+        Validation::Refuse
+    } else {
+        Validation::Warn
+    };
+    let fmu =
+        Fmu::open_with(&o.path, &std::env::temp_dir(), validation).map_err(|e| e.to_string())?;
+    let md = &fmu.description;
+    let mut summary = String::new();
+    for p in &fmu.problems {
+        summary.push_str(&format!("warning: modelDescription.xml: {p}\n"));
+    }
+    let mut exp = Experiment::from_description(md);
+    if let Some(t) = o.start {
+        exp.start = t;
+    }
+    if let Some(t) = o.stop {
+        exp.stop = t;
+    }
+    match o.step {
+        Some(h) => exp.step = h,
+        // No DefaultExperiment stepSize: 500 steps over the interval, as fmpy takes it.
+        None if md
+            .default_experiment
+            .as_ref()
+            .and_then(|d| d.step_size)
+            .is_none() =>
+        {
+            exp.step = (exp.stop - exp.start) / 500.0
+        }
+        None => {}
+    }
+    if !(exp.step > 0.0 && exp.stop >= exp.start) {
+        return Err(format!(
+            "bad experiment: start {}, stop {}, step {}",
+            exp.start, exp.stop, exp.step
+        ));
+    }
+    exp.plain = o.plain;
+    for s in &o.set {
+        let (name, v) = assignment(s, |n| {
+            md.variable(n).map(|v| v.ty).map_err(|e| e.to_string())
+        })?;
+        exp.parameters.push((name, v));
+    }
+    let outputs: Vec<String> = md.outputs().map(|v| v.name.clone()).collect();
+    exp.outputs = outputs;
+    let mut inst = fmi_master::Instance::new(&fmu, "instance", false).map_err(|e| e.to_string())?;
+    let table = match &o.input {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+            InputTable::from_csv(&text, md).map_err(|e| format!("{}: {e}", p.display()))?
+        }
+        None => InputTable {
+            names: vec![],
+            types: vec![],
+            time: vec![exp.start],
+            columns: vec![],
+        },
+    };
+    summary.push_str(&format!(
+        "{} ({}): start {}, stop {}, step {}{}\n",
+        md.model_name,
+        o.path.display(),
+        exp.start,
+        exp.stop,
+        exp.step,
+        if o.plain { ", plain" } else { "" }
+    ));
+    let rec = exp
+        .run_table(&mut inst, &table)
+        .map_err(|e| e.to_string())?;
+    Ok((rec, summary))
+}
+
+fn simulate_ssp(o: &Options) -> Result<(Recording, String), String> {
+    if o.input.is_some() {
+        return Err(
+            "--input applies to an FMU; an SSP system takes its inputs from its connections".into(),
+        );
+    }
+    let mut ssp = SspSystem::open(&o.path).map_err(|e| e.to_string())?;
+    let sys = &mut ssp.system;
+    for s in &o.set {
+        let (path, v) = assignment(s, |n| sys.variable_type(n).map_err(|e| e.to_string()))?;
+        let (c, n) = path.split_once('.').expect("checked by variable_type");
+        sys.parameter(c, n, v).map_err(|e| e.to_string())?;
+    }
+    if o.plain {
+        sys.coupling = Coupling::Plain;
+    }
+    let start = o.start.unwrap_or(ssp.experiment.start_time);
+    let stop = o.stop.or(ssp.experiment.stop_time).unwrap_or(start + 1.0);
+    let step = o.step.unwrap_or((stop - start) / 500.0);
+    let record = sys.outputs();
+    let names: Vec<&str> = record.iter().map(String::as_str).collect();
+    let summary = format!(
+        "system {} ({}): start {start}, stop {stop}, step {step}, {} coupling\n",
+        ssp.name,
+        o.path.display(),
+        sys.coupling.name()
+    );
+    let rec = sys
+        .run(start, stop, step, &names)
+        .map_err(|e| e.to_string())?;
+    Ok((rec, summary))
+}
