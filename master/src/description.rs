@@ -42,6 +42,9 @@ pub struct ModelDescription {
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
     pub can_interpolate_inputs: bool,
+    /// canHandleVariableCommunicationStepSize: whether the steps may differ (a shortened last
+    /// step to the stop time is a different step).
+    pub can_handle_variable_step: bool,
     pub max_output_derivative_order: u32,
     pub variables: Vec<ScalarVariable>,
     pub default_experiment: Option<DefaultExperiment>,
@@ -141,6 +144,7 @@ impl ModelDescription {
             can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),
             can_serialize_fmu_state: cs.can_serialize_fmu_state.unwrap_or(false),
             can_interpolate_inputs: cs.can_interpolate_inputs.unwrap_or(false),
+            can_handle_variable_step: cs.can_handle_variable_step.unwrap_or(false),
             max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
             variables,
             default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
@@ -268,6 +272,8 @@ pub(crate) struct RawCs {
     can_serialize_fmu_state: Option<bool>,
     #[serde(rename = "@canInterpolateInputs")]
     can_interpolate_inputs: Option<bool>,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    can_handle_variable_step: Option<bool>,
     #[serde(rename = "@maxOutputDerivativeOrder")]
     max_output_derivative_order: Option<u32>,
 }

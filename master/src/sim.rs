@@ -225,12 +225,27 @@ impl Experiment {
         let point = |k| communication_point(self.start, self.stop, self.step, n, k);
         for k in 0..n {
             let t = point(k);
+            let h = point(k + 1) - t;
+            // An FMU that takes one step size only does not get the shortened last step.
+            if !md.can_handle_variable_step && k > 0 && h < self.step * (1.0 - 1e-9) {
+                rec.ended = Some(Ended {
+                    time: t,
+                    terminated: false,
+                    last_successful_time: Some(t),
+                    reason: format!(
+                        "the last step to the stop time {} would be {h} s, shorter than the \
+                         others, and {} does not declare canHandleVariableCommunicationStepSize",
+                        self.stop, md.model_identifier
+                    ),
+                });
+                break;
+            }
             apply(inst, t)?;
             if let Step::Discarded {
                 terminated,
                 last_successful_time,
                 messages,
-            } = inst.do_step_status(t, point(k + 1) - t)?
+            } = inst.do_step_status(t, h)?
             {
                 rec.ended = Some(Ended::discarded(
                     t,

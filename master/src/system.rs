@@ -595,9 +595,31 @@ impl System {
         self.sample(&mut row)?;
         self.read_typed(&typed_probes, &mut row, &mut rec)?;
         rec.push(start, &row);
+        let fixed_step: Vec<&str> = self
+            .components
+            .iter()
+            .filter(|c| !c.instance.description().can_handle_variable_step)
+            .map(|c| c.name.as_str())
+            .collect();
+        let fixed_step = (!fixed_step.is_empty()).then(|| fixed_step.join(", "));
         for k in 0..n {
             let t = point(k);
             let h = point(k + 1) - t;
+            if let Some(names) = fixed_step
+                .as_ref()
+                .filter(|_| k > 0 && h < step * (1.0 - 1e-9))
+            {
+                rec.ended = Some(Ended {
+                    time: t,
+                    terminated: false,
+                    last_successful_time: Some(t),
+                    reason: format!(
+                        "the last step to the stop time {stop} would be {h} s, shorter than the \
+                         others, and {names} do not declare canHandleVariableCommunicationStepSize"
+                    ),
+                });
+                break;
+            }
             let ended = match self.stepping {
                 Stepping::Jacobi if self.coupling == Coupling::PlainStepFirst => {
                     let ended = self.step_all(t, h)?;

@@ -794,3 +794,34 @@ fn a_generic_ssp_file_with_inline_bindings_an_ssv_and_typed_connections_runs() {
         "{csv}"
     );
 }
+
+#[test]
+fn an_fmu_with_one_step_size_does_not_get_a_shortened_last_step() {
+    let path = probe_with(
+        "fixed_step",
+        (
+            r#"canHandleVariableCommunicationStepSize="true""#,
+            r#"canHandleVariableCommunicationStepSize="false""#,
+        ),
+    );
+    let fmu = Fmu::open(&path).unwrap();
+    let run = |step: f64| {
+        let mut inst = fmi_master::Instance::new(&fmu, "probe", false).unwrap();
+        Experiment::new(1.0, step)
+            .outputs(&["time_out"])
+            .run(&mut inst, |_, _, _| {})
+            .unwrap()
+    };
+    let rec = run(0.3);
+    assert_eq!(rec.time.len(), 4);
+    assert!((rec.time[3] - 0.9).abs() < 1e-12);
+    let reason = rec.ended.expect("said why it stopped at 0.9").reason;
+    assert!(
+        reason.contains("canHandleVariableCommunicationStepSize"),
+        "{reason}"
+    );
+    // A stop time the step divides is reached as usual.
+    let rec = run(0.25);
+    assert_eq!(*rec.time.last().unwrap(), 1.0);
+    assert!(rec.ended.is_none());
+}
