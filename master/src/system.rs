@@ -351,8 +351,8 @@ impl System {
             let v = self.components[c].instance.description().variable(var)?;
             if v.causality != causality {
                 return Err(Error::System(format!(
-                    "{path} is not an {causality} (it is a {})",
-                    v.causality
+                    "{path} is not an {causality}: it is a {:?} {}",
+                    v.ty, v.causality
                 )));
             }
             Ok(v.ty)

@@ -258,7 +258,7 @@ fn seat_excitation_drives_seat_plant_for_60_s_of_em5() {
         .connect("seat.a_1", "floor.q_s")
         .unwrap_err()
         .to_string();
-    assert!(e.contains("not a Real input"), "{e}");
+    assert!(e.contains("is not an input: it is a Real output"), "{e}");
     assert!(sys
         .connect("floor.q_s", "seat.q_s")
         .unwrap_err()
