@@ -13,6 +13,17 @@ pub enum VarType {
     Enumeration,
 }
 
+impl VarType {
+    /// The FMI function family the type is read and written with (an Enumeration's is
+    /// fmi2GetInteger / fmi2SetInteger).
+    pub fn api(self) -> VarType {
+        match self {
+            VarType::Enumeration => VarType::Integer,
+            t => t,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScalarVariable {
     pub name: String,

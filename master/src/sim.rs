@@ -19,6 +19,11 @@ pub fn step_count(start: f64, stop: f64, step: f64) -> usize {
     }
 }
 
+/// Whether step `k`, of `h`, is the last one shortened below the step size `step`.
+pub fn shortened(k: usize, h: f64, step: f64) -> bool {
+    k > 0 && h < step * (1.0 - 1e-9)
+}
+
 /// Communication point `k` of `n` steps: `start + k step`, the last exactly `stop`.
 pub fn communication_point(start: f64, stop: f64, step: f64, n: usize, k: usize) -> f64 {
     if k >= n {
@@ -166,7 +171,7 @@ impl Experiment {
                     got: v.causality.clone(),
                 });
             }
-            if api_type(v.ty) != api_type(table.types[k]) {
+            if v.ty.api() != table.types[k].api() {
                 return Err(Error::Type {
                     name: name.clone(),
                     expected: format!("{:?}", v.ty),
@@ -177,12 +182,12 @@ impl Experiment {
             if v.causality == "parameter" && v.variability != "tunable" {
                 continue;
             }
-            match groups.iter_mut().find(|g| g.0 == api_type(v.ty)) {
+            match groups.iter_mut().find(|g| g.0 == v.ty.api()) {
                 Some(g) => {
                     g.1.push(v.value_reference);
                     g.2.push(k);
                 }
-                None => groups.push((api_type(v.ty), vec![v.value_reference], vec![k])),
+                None => groups.push((v.ty.api(), vec![v.value_reference], vec![k])),
             }
         }
         self.run_with(inst, |inst, t| {
@@ -227,17 +232,8 @@ impl Experiment {
             let t = point(k);
             let h = point(k + 1) - t;
             // An FMU that takes one step size only does not get the shortened last step.
-            if !md.can_handle_variable_step && k > 0 && h < self.step * (1.0 - 1e-9) {
-                rec.ended = Some(Ended {
-                    time: t,
-                    terminated: false,
-                    last_successful_time: Some(t),
-                    reason: format!(
-                        "the last step to the stop time {} would be {h} s, shorter than the \
-                         others, and {} does not declare canHandleVariableCommunicationStepSize",
-                        self.stop, md.model_identifier
-                    ),
-                });
+            if !md.can_handle_variable_step && shortened(k, h, self.step) {
+                rec.ended = Some(Ended::fixed_step(t, self.stop, h, &md.model_identifier));
                 break;
             }
             apply(inst, t)?;
@@ -266,14 +262,6 @@ impl Experiment {
     }
 }
 
-/// The FMI function family a type is read and written with.
-fn api_type(ty: VarType) -> VarType {
-    match ty {
-        VarType::Enumeration => VarType::Integer,
-        t => t,
-    }
-}
-
 /// Reads the recorded variables of every type, one get per type; Reals without allocating.
 struct Reader {
     real: (Vec<u32>, Vec<usize>, Vec<f64>),
@@ -294,12 +282,12 @@ impl Reader {
                 r.real.1.push(k);
                 r.real.2.push(0.0);
             } else {
-                match r.other.iter_mut().find(|g| g.0 == api_type(ty)) {
+                match r.other.iter_mut().find(|g| g.0 == ty.api()) {
                     Some(g) => {
                         g.1.push(vr);
                         g.2.push(k);
                     }
-                    None => r.other.push((api_type(ty), vec![vr], vec![k])),
+                    None => r.other.push((ty.api(), vec![vr], vec![k])),
                 }
             }
         }
@@ -426,6 +414,19 @@ pub struct Ended {
 }
 
 impl Ended {
+    /// The shortened last step at `time` not taken, because `who` (FMUs) take one step size only.
+    pub fn fixed_step(time: f64, stop: f64, h: f64, who: &str) -> Ended {
+        Ended {
+            time,
+            terminated: false,
+            last_successful_time: Some(time),
+            reason: format!(
+                "the last step to the stop time {stop} would be {h} s, shorter than the others, \
+                 and {who}: no canHandleVariableCommunicationStepSize"
+            ),
+        }
+    }
+
     pub fn discarded(
         time: f64,
         terminated: bool,
@@ -524,10 +525,10 @@ impl Recording {
             .map_err(|e| Error::Csv(e.to_string()))?;
         for (i, t) in self.time.iter().enumerate() {
             let mut row = vec![format!("{t:e}")];
-            row.extend((0..self.names.len()).map(|k| match self.types[k] {
-                VarType::Real => format!("{:e}", self.columns[k][i]),
-                VarType::String => self.text[k][i].clone(),
-                _ => format!("{}", self.columns[k][i]),
+            row.extend(self.names.iter().map(|n| {
+                self.value(n, i)
+                    .expect("every column has every row")
+                    .to_text()
             }));
             w.write_record(&row)
                 .map_err(|e| Error::Csv(e.to_string()))?;

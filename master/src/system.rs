@@ -36,7 +36,7 @@
 //! first output derivative (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives), so
 //! the target can follow its inputs within the step.
 
-use crate::description::VarType;
+use crate::description::{ScalarVariable, VarType};
 use crate::fmu::{Instance, Step, Value};
 use crate::sim::{Ended, Recording};
 use crate::Error;
@@ -98,14 +98,6 @@ struct TypedConnection {
     from: (usize, u32),
     to: (usize, u32),
     ty: VarType,
-}
-
-/// The FMI function family of a type.
-fn api_type(ty: VarType) -> VarType {
-    match ty {
-        VarType::Enumeration => VarType::Integer,
-        t => t,
-    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -266,14 +258,18 @@ impl System {
             .ok_or_else(|| Error::System(format!("no component named {name}")))
     }
 
-    /// Resolves `component.variable`.
-    fn resolve(&self, path: &str) -> Result<(usize, u32), Error> {
+    /// The component and the variable `component.variable` names.
+    fn variable(&self, path: &str) -> Result<(usize, &ScalarVariable), Error> {
         let (comp, var) = path
             .split_once('.')
             .ok_or_else(|| Error::System(format!("{path}: expected component.variable")))?;
         let i = self.component(comp)?;
-        let v = self.components[i].instance.description().variable(var)?;
-        Ok((i, v.value_reference))
+        Ok((i, self.components[i].instance.description().variable(var)?))
+    }
+
+    /// Resolves `component.variable` to the component and the value reference.
+    fn resolve(&self, path: &str) -> Result<(usize, u32), Error> {
+        self.variable(path).map(|(i, v)| (i, v.value_reference))
     }
 
     /// Every output of every component, as `component.variable`, in the order added.
@@ -292,11 +288,7 @@ impl System {
 
     /// The type of `component.variable`.
     pub fn variable_type(&self, path: &str) -> Result<VarType, Error> {
-        let (comp, var) = path
-            .split_once('.')
-            .ok_or_else(|| Error::System(format!("{path}: expected component.variable")))?;
-        let i = self.component(comp)?;
-        Ok(self.components[i].instance.description().variable(var)?.ty)
+        self.variable(path).map(|(_, v)| v.ty)
     }
 
     /// Sets a parameter (or start value) of a component, applied in initialization mode.
@@ -321,14 +313,7 @@ impl System {
     /// start value by default): e.g. a one-way coupling of a system read from an SSP file.
     pub fn disconnect(&mut self, to: &str) -> Result<(), Error> {
         let t = self.resolve(to)?;
-        let (_, var) = to.split_once('.').expect("resolved");
-        let ty = api_type(
-            self.components[t.0]
-                .instance
-                .description()
-                .variable(var)?
-                .ty,
-        );
+        let ty = self.variable_type(to)?.api();
         let before = self.connections.len() + self.typed.len();
         if ty == VarType::Real {
             self.connections.retain(|c| c.to != t);
@@ -346,9 +331,8 @@ impl System {
     /// together: both are set with fmi2SetInteger).
     pub fn connect(&mut self, from: &str, to: &str) -> Result<(), Error> {
         let (f, t) = (self.resolve(from)?, self.resolve(to)?);
-        let check = |(c, _): (usize, u32), causality: &str, path: &str| -> Result<VarType, Error> {
-            let (_, var) = path.split_once('.').expect("resolved");
-            let v = self.components[c].instance.description().variable(var)?;
+        let check = |causality: &str, path: &str| -> Result<VarType, Error> {
+            let (_, v) = self.variable(path)?;
             if v.causality != causality {
                 return Err(Error::System(format!(
                     "{path} is not an {causality}: it is a {:?} {}",
@@ -357,8 +341,8 @@ impl System {
             }
             Ok(v.ty)
         };
-        let (from_ty, to_ty) = (check(f, "output", from)?, check(t, "input", to)?);
-        if api_type(from_ty) != api_type(to_ty) {
+        let (from_ty, to_ty) = (check("output", from)?, check("input", to)?);
+        if from_ty.api() != to_ty.api() {
             return Err(Error::System(format!(
                 "{from} ({from_ty:?}) and {to} ({to_ty:?}) have different types"
             )));
@@ -367,9 +351,7 @@ impl System {
         let taken = if to_ty == VarType::Real {
             self.connections.iter().any(|c| c.to == t)
         } else {
-            self.typed
-                .iter()
-                .any(|c| c.to == t && c.ty == api_type(to_ty))
+            self.typed.iter().any(|c| c.to == t && c.ty == to_ty.api())
         };
         if taken {
             return Err(Error::System(format!("{to} is connected twice")));
@@ -378,7 +360,7 @@ impl System {
             self.typed.push(TypedConnection {
                 from: f,
                 to: t,
-                ty: api_type(from_ty),
+                ty: from_ty.api(),
             });
             return Ok(());
         }
@@ -537,7 +519,7 @@ impl System {
         self.transfer_typed(None, zero)
     }
 
-    /// Runs from `start` to `stop` with step `step` and records `component.variable` Reals at
+    /// Runs from `start` to `stop` with step `step` and records `component.variable` (any type) at
     /// every communication point.
     pub fn run(
         &mut self,
@@ -560,14 +542,13 @@ impl System {
         let mut typed_probes = Vec::new();
         let mut types = Vec::new();
         for (k, p) in record.iter().enumerate() {
-            let (c, vr) = self.resolve(p)?;
-            let (_, var) = p.split_once('.').expect("resolved");
-            let ty = self.components[c].instance.description().variable(var)?.ty;
+            let (c, v) = self.variable(p)?;
+            let (vr, ty) = (v.value_reference, v.ty);
             types.push(ty);
             if ty == VarType::Real {
                 probes.push((c, vr, k));
             } else {
-                typed_probes.push((c, api_type(ty), vr, k));
+                typed_probes.push((c, ty.api(), vr, k));
             }
         }
         let n = crate::sim::step_count(start, stop, step);
@@ -607,17 +588,9 @@ impl System {
             let h = point(k + 1) - t;
             if let Some(names) = fixed_step
                 .as_ref()
-                .filter(|_| k > 0 && h < step * (1.0 - 1e-9))
+                .filter(|_| crate::sim::shortened(k, h, step))
             {
-                rec.ended = Some(Ended {
-                    time: t,
-                    terminated: false,
-                    last_successful_time: Some(t),
-                    reason: format!(
-                        "the last step to the stop time {stop} would be {h} s, shorter than the \
-                         others, and {names} do not declare canHandleVariableCommunicationStepSize"
-                    ),
-                });
+                rec.ended = Some(Ended::fixed_step(t, stop, h, names));
                 break;
             }
             let ended = match self.stepping {

@@ -134,8 +134,7 @@ fn default_initial(v: &RawVariable) -> Option<&'static str> {
         ("input" | "independent", _) => None,
         (_, "constant") => Some("exact"),
         ("parameter", _) => Some("exact"),
-        ("calculatedParameter", _) => Some("calculated"),
-        ("local", "fixed" | "tunable") => Some("calculated"),
+        // calculatedParameter, and local or output of any other variability.
         _ => Some("calculated"),
     }
 }
