@@ -156,11 +156,7 @@ impl Cabin {
         store.set_real(v::v_s, self.x[1]);
         store.set_real(v::a_s, a);
         store.set_real(v::delta_m, cab.mount_compression(&self.x, frame));
-        store.set_real(
-            v::F_mount,
-            cab.k_m * (frame.q_s - self.x[0]) + cab.d_m * (frame.v_s - self.x[1])
-                - cab.g * (cab.m_c + cab.m_seat),
-        );
+        store.set_real(v::F_mount, cab.mount_force(&self.x, frame));
     }
 }
 
@@ -330,10 +326,7 @@ impl Model for Cabin {
                         store.input_derivatives(v::F_seat)[0],
                     ),
                 };
-                Ok(
-                    (cab.k_m * (frame.v_s - self.x[1]) + cab.d_m * (a_f - store.real(v::a_s)) + df)
-                        / cab.m_c,
-                )
+                Ok(cab.jerk(&self.x, frame, store.real(v::a_s), a_f, df))
             }
             _ => Err("only q_s, v_s and a_s have derivatives".into()),
         }

@@ -55,7 +55,21 @@ impl Cab {
         }
     }
 
-    /// y'' at state `x`, frame `frame` and seat force `f_seat`.
+    /// The force of the mounts on the cab, positive up: at rest on the frame under the
+    /// nominal load, the weight of cab and seat, g (m_c + m_seat).
+    pub fn mount_force(&self, x: &CabState, frame: Floor) -> f64 {
+        self.k_m * (frame.q_s - x[0])
+            + self.d_m * (frame.v_s - x[1])
+            + self.g * (self.m_c + self.m_seat)
+    }
+
+    /// y''' from the frame's acceleration `a_f`, the seat force's rate `df_seat` and y'' = `a`.
+    pub fn jerk(&self, x: &CabState, frame: Floor, a: f64, a_f: f64, df_seat: f64) -> f64 {
+        (self.k_m * (frame.v_s - x[1]) + self.d_m * (a_f - a) + df_seat) / self.m_c
+    }
+
+    /// y'' at state `x`, frame `frame` and seat force `f_seat` (m_c y'' = mount force + F_seat
+    /// - m_c g, with the weights cancelled).
     #[inline]
     pub fn acceleration(&self, x: &CabState, frame: Floor, f_seat: f64) -> f64 {
         (self.k_m * (frame.q_s - x[0])
@@ -162,6 +176,7 @@ mod tests {
         let x = c.equilibrium(REST, -c.g * c.m_seat);
         assert_eq!(x, [0.0, 0.0]);
         assert!((c.mount_compression(&x, REST) - c.g * 675.0 / c.k_m).abs() < 1e-15);
+        assert!((c.mount_force(&x, REST) - c.g * 675.0).abs() < 1e-9);
         // 20 kg more on the seat: 20 g / k lower, and the integration stays there.
         let f = -c.g * (c.m_seat + 20.0);
         let mut x = c.equilibrium(REST, f);

@@ -95,7 +95,13 @@ impl Run {
             ssp.system.parameter(c, n, v).unwrap();
         }
         let mut record = RECORD.to_vec();
-        record.extend(["seat.E_mech", "cab.v_s", "cab.delta_m", "seat.F_base"]);
+        record.extend([
+            "seat.E_mech",
+            "cab.v_s",
+            "cab.delta_m",
+            "cab.F_mount",
+            "seat.F_base",
+        ]);
         ssp.system
             .run(0.0, self.duration, self.step, &record)
             .unwrap_or_else(|e| panic!("{}: {e}", self.kind))
@@ -368,6 +374,8 @@ fn the_cab_with_the_seated_operator_settles_where_the_weights_say() {
     assert!((last("cab.delta_m") / compression - 1.0).abs() < 1e-6);
     assert!((last("cab.q_s") + g * m / cab.k_m).abs() < 1e-9);
     assert!((last("seat.F_base") + g * m).abs() < 1e-3 * g * m);
+    // The mounts carry cab and seat: F_mount is their whole weight, positive up.
+    assert!((last("cab.F_mount") / (g * (600.0 + m)) - 1.0).abs() < 1e-6);
     // It did move: it started at the frame.
     assert!(rec.column("cab.q_s").unwrap()[0].abs() < 1e-12);
 }
