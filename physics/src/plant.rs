@@ -79,6 +79,15 @@ pub struct BodyCoefficients {
     pub reference_mass: f64,
 }
 
+/// SeatPlant's default suspended seat mass m_1 [kg] (frame, cushion base).
+pub const SEAT_MASS: f64 = 20.0;
+
+/// What the suspension of SeatPlant's default seat carries for an operator of `body_mass`:
+/// [`SEAT_MASS`] and the supported share of the default body.
+pub fn default_carried_mass(body_mass: f64) -> f64 {
+    SEAT_MASS + BodyCoefficients::DEFAULT.scaled(body_mass).supported_mass()
+}
+
 impl BodyCoefficients {
     pub const DEFAULT: BodyCoefficients = BodyCoefficients {
         m: [27.0, 6.0, 17.0, 5.0],

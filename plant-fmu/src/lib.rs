@@ -182,7 +182,7 @@ pub mod vars {
         suspension = Variable::integer_parameter(1, "Seat kind: 1 passive, 2 semi-active (MR damper), 3 active (valves on the air spring)").range(1.0, 3.0);
         bodyMass = Variable::real_parameter(75.0, "Operator body mass; every body coefficient is scaled by bodyMass / bodyMassRef").unit("kg").range(0.0, 250.0);
         bodyMassRef = Variable::real_parameter(75.0, "Body mass that m_2..m_5, c_ij, d_ij describe").unit("kg").range(1.0, 250.0);
-        m_1 = Variable::real_parameter(20.0, "Suspended seat mass (frame, cushion base)").unit("kg").range(0.1, 500.0);
+        m_1 = Variable::real_parameter(seat_physics::plant::SEAT_MASS, "Suspended seat mass (frame, cushion base)").unit("kg").range(0.1, 500.0);
 
         // ---- body (ISO 5982 type), at bodyMassRef
         m_2 = Variable::real_parameter(M[0], "Pelvis and thighs mass").unit("kg").min(0.0);

@@ -6,9 +6,10 @@
 use std::path::Path;
 
 use fmi_master::Value;
-use seat_physics::{BodyCoefficients, Cab};
+use seat_physics::plant::default_carried_mass;
+use seat_physics::Cab;
 
-use crate::experiments::{parallel_map, Case, Settings, KINDS};
+use crate::experiments::{parallel_map, settled_from, Settings, KINDS};
 
 /// The cabs of the study [kg], mounts tuned to [`MOUNT`] with SeatPlant's default load.
 pub const CABS: [f64; 2] = [300.0, 1500.0];
@@ -33,11 +34,6 @@ pub struct Row {
     pub one_way: Coupled,
 }
 
-/// SeatPlant's carried mass for an operator of `body_mass` with the default 20 kg seat frame.
-pub fn carried(body_mass: f64) -> f64 {
-    20.0 + BodyCoefficients::DEFAULT.scaled(body_mass).supported_mass()
-}
-
 /// One run of `kind` on a cab of `cab_mass`, two-way or one-way.
 pub fn run(
     kind: &str,
@@ -48,15 +44,14 @@ pub fn run(
     s: &Settings,
 ) -> Result<Coupled, String> {
     let path = s.fmu_dir.join(format!("cabin-{kind}.ssp"));
-    let mut ssp = s
-        .archives
-        .get(&path)
-        .and_then(|a| a.instantiate())
-        .map_err(|e| format!("{e}\n(build the systems first: cargo xtask fmu)"))?;
+    let mut ssp = s.instantiate(&path)?;
     let sys = &mut ssp.system;
-    sys.coupling = s.coupling;
-    let cab = Cab::tuned(cab_mass, carried(75.0), MOUNT.0, MOUNT.1);
-    let load = if two_way { carried(body_mass) } else { 0.0 };
+    let cab = Cab::tuned(cab_mass, default_carried_mass(75.0), MOUNT.0, MOUNT.1);
+    let load = if two_way {
+        default_carried_mass(body_mass)
+    } else {
+        0.0
+    };
     let e = |e: fmi_master::Error| e.to_string();
     for (c, n, v) in [
         ("floor", "spectralClass", Value::Integer(class)),
@@ -83,11 +78,7 @@ pub fn run(
             &["floor.a_s", "cab.a_s", "seat.a_1", "seat.r"],
         )
         .map_err(|e| format!("cabin-{kind}, {cab_mass} kg cab, {body_mass} kg: {e}"))?;
-    let i0 = rec
-        .time
-        .iter()
-        .position(|&t| t >= s.settle - 1e-9)
-        .unwrap_or(0);
+    let i0 = settled_from(&rec, s.settle);
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
     Ok(Coupled {
         tfe_frame: seat_criteria::tfe(col("seat.a_1"), col("floor.a_s")),
@@ -108,21 +99,10 @@ pub fn study(s: &Settings, class: i32, threads: usize) -> Result<Vec<Row>, Strin
             }
         }
     }
-    // parallel_map runs over Cases; carry the index in the class field.
-    let index: Vec<Case> = (0..cases.len())
-        .map(|i| Case {
-            kind: "cabin",
-            class: i as i32,
-            body_mass: 0.0,
-        })
-        .collect();
     let results = parallel_map(
-        &index,
+        &cases,
         threads,
-        &|c: &Case| {
-            let (kind, cab, mass, two_way) = cases[c.class as usize];
-            run(kind, cab, mass, class, two_way, s)
-        },
+        &|&(kind, cab, mass, two_way)| run(kind, cab, mass, class, two_way, s),
         &|_| {},
     )?;
     Ok(results

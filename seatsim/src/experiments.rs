@@ -45,7 +45,7 @@ impl std::fmt::Debug for Archives {
 }
 
 impl Archives {
-    pub(crate) fn get(&self, path: &Path) -> Result<Arc<SspArchive>, fmi_master::Error> {
+    fn get(&self, path: &Path) -> Result<Arc<SspArchive>, fmi_master::Error> {
         let mut cache = self.0.lock().expect("no thread panics holding the lock");
         if let Some((_, a)) = cache.iter().find(|(p, _)| p == path) {
             return Ok(a.clone());
@@ -57,6 +57,21 @@ impl Archives {
 }
 
 impl Settings {
+    /// A fresh system from the SSP archive at `path` (read once per study), coupled as set.
+    pub fn instantiate(&self, path: &Path) -> Result<fmi_master::SspSystem, String> {
+        let mut ssp = self
+            .archives
+            .get(path)
+            .and_then(|a| a.instantiate())
+            .map_err(|e| {
+                format!(
+                    "{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)"
+                )
+            })?;
+        ssp.system.coupling = self.coupling;
+        Ok(ssp)
+    }
+
     pub fn new(fmu_dir: impl Into<PathBuf>) -> Settings {
         Settings {
             fmu_dir: fmu_dir.into(),
@@ -102,15 +117,8 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), Stri
         .system
         .clone()
         .unwrap_or_else(|| ssp_path(&s.fmu_dir, case.kind));
-    let mut ssp = s
-        .archives
-        .get(&path)
-        .and_then(|a| a.instantiate())
-        .map_err(|e| {
-            format!("{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)")
-        })?;
+    let mut ssp = s.instantiate(&path)?;
     let sys = &mut ssp.system;
-    sys.coupling = s.coupling;
     let set = |sys: &mut fmi_master::System, c: &str, v: &str, x: Value| {
         sys.parameter(c, v, x).map_err(|e| e.to_string())
     };
@@ -136,12 +144,16 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), Stri
     Ok((criteria(&rec, s.settle, s.step), rec))
 }
 
-pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
-    let i0 = rec
-        .time
+/// The first row at or after `settle` (within rounding of the communication points).
+pub fn settled_from(rec: &Recording, settle: f64) -> usize {
+    rec.time
         .iter()
         .position(|&t| t >= settle - 1e-9)
-        .unwrap_or(0);
+        .unwrap_or(0)
+}
+
+pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
+    let i0 = settled_from(rec, settle);
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
     let (a_s, a_1, r) = (col("floor.a_s"), col("seat.a_1"), col("seat.r"));
     let fs = 1.0 / step;
@@ -273,11 +285,11 @@ pub fn run_parallel(
 }
 
 /// `f` of every case, in order, computed on `threads` threads; `progress` after each case.
-pub fn parallel_map<T: Send>(
-    cases: &[Case],
+pub fn parallel_map<C: Sync, T: Send>(
+    cases: &[C],
     threads: usize,
-    f: &(dyn Fn(&Case) -> Result<T, String> + Sync),
-    progress: &(dyn Fn(&Case) + Sync),
+    f: &(dyn Fn(&C) -> Result<T, String> + Sync),
+    progress: &(dyn Fn(&C) + Sync),
 ) -> Result<Vec<T>, String> {
     let next = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<T, String>>>> =

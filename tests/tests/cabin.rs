@@ -8,7 +8,7 @@ use integration_tests::{
     fmu_path, instance, open, open_ssp, python, python_script, run_command, scratch_dir,
     settled_criteria,
 };
-use seat_physics::plant::P_AS;
+use seat_physics::plant::{default_carried_mass, P_AS};
 use seat_physics::{
     BodyCoefficients, Cab, Controls, Floor, Kind, MrDamper, Plant, Pneumatics, State, StepRule,
     Suspension, N_MASS,
@@ -47,11 +47,6 @@ fn cab_overrides(m_c: f64, m_seat: f64) -> Vec<(String, Value)> {
     .collect()
 }
 
-/// SeatPlant's carried mass for `body_mass` with its default seat frame (20 kg).
-fn carried(body_mass: f64) -> f64 {
-    20.0 + BodyCoefficients::DEFAULT.scaled(body_mass).supported_mass()
-}
-
 /// One run's settings.
 #[derive(Clone)]
 struct Run {
@@ -82,7 +77,10 @@ impl Run {
             ("seat.bodyMass".into(), Value::Real(self.body_mass)),
             ("floor.gain".into(), Value::Real(self.gain)),
         ];
-        o.extend(cab_overrides(self.m_c, carried(self.body_mass)));
+        o.extend(cab_overrides(
+            self.m_c,
+            default_carried_mass(self.body_mass),
+        ));
         o.extend(self.extra.iter().cloned());
         o
     }
@@ -359,9 +357,9 @@ fn the_cab_with_the_seated_operator_settles_where_the_weights_say() {
     run.extra = vec![("cab.m_seat".into(), Value::Real(0.0))];
     let rec = run.cosim(Coupling::Propagating);
     let last = |n: &str| *rec.column(n).unwrap().last().unwrap();
-    let cab = Cab::tuned(600.0, carried(75.0), 10.0, 0.15);
+    let cab = Cab::tuned(600.0, default_carried_mass(75.0), 10.0, 0.15);
     let g = 9.81;
-    let m = carried(75.0);
+    let m = default_carried_mass(75.0);
     assert!((m - 75.0).abs() < 1e-12);
     let compression = g * (600.0 + m) / cab.k_m;
     println!(
@@ -393,7 +391,7 @@ fn energy_does_not_grow_with_the_frame_at_rest() {
                 run.step = step;
                 run.extra = vec![("seat.r_0".into(), Value::Real(0.02))];
                 let rec = run.cosim(Coupling::Plain);
-                let cab = Cab::tuned(m_c, carried(75.0), 10.0, 0.15);
+                let cab = Cab::tuned(m_c, default_carried_mass(75.0), 10.0, 0.15);
                 let e: Vec<f64> = (0..rec.time.len())
                     .map(|i| {
                         let col = |n: &str| rec.column(n).unwrap()[i];
