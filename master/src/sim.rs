@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::description::{ModelDescription, VarType};
+use crate::description::{DefaultExperiment, ModelDescription, VarType};
 use crate::fmu::{Instance, Step, Value};
 use crate::Error;
 
@@ -73,7 +73,12 @@ impl Experiment {
     /// The experiment the model description proposes (DefaultExperiment), as fmpy takes it:
     /// start 0, stop 1 and 500 steps where it says nothing.
     pub fn from_description(md: &ModelDescription) -> Experiment {
-        let d = md.default_experiment.clone().unwrap_or_default();
+        Experiment::from_default(&md.default_experiment.clone().unwrap_or_default())
+    }
+
+    /// The experiment `d` gives, with fmpy's rule where it is silent: start 0, stop 1 s after
+    /// the start, 500 steps.
+    pub fn from_default(d: &DefaultExperiment) -> Experiment {
         let start = d.start_time.unwrap_or(0.0);
         let stop = d.stop_time.unwrap_or(start + 1.0);
         let step = d.step_size.unwrap_or((stop - start) / 500.0);

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use fmi_master::description::DefaultExperiment;
 use fmi_master::{Coupling, Experiment, Fmu, InputTable, Recording, SspSystem, Validation, Value};
 
 /// What to run and how.
@@ -69,6 +70,17 @@ pub fn simulate(o: &Options) -> Result<String, String> {
     Ok(summary)
 }
 
+impl Options {
+    /// The model's or system's experiment `d` with what the command line gives over it.
+    fn over(&self, d: DefaultExperiment) -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: self.start.or(d.start_time),
+            stop_time: self.stop.or(d.stop_time),
+            step_size: self.step.or(d.step_size),
+        }
+    }
+}
+
 /// `NAME=VALUE` split, the value parsed as the variable's type.
 fn assignment(
     text: &str,
@@ -94,26 +106,8 @@ fn simulate_fmu(o: &Options) -> Result<(Recording, String), String> {
     for p in &fmu.problems {
         summary.push_str(&format!("warning: modelDescription.xml: {p}\n"));
     }
-    let mut exp = Experiment::from_description(md);
-    if let Some(t) = o.start {
-        exp.start = t;
-    }
-    if let Some(t) = o.stop {
-        exp.stop = t;
-    }
-    match o.step {
-        Some(h) => exp.step = h,
-        // No DefaultExperiment stepSize: 500 steps over the interval, as fmpy takes it.
-        None if md
-            .default_experiment
-            .as_ref()
-            .and_then(|d| d.step_size)
-            .is_none() =>
-        {
-            exp.step = (exp.stop - exp.start) / 500.0
-        }
-        None => {}
-    }
+    let d = md.default_experiment.clone().unwrap_or_default();
+    let mut exp = Experiment::from_default(&o.over(d));
     if !(exp.step > 0.0 && exp.stop >= exp.start) {
         return Err(format!(
             "bad experiment: start {}, stop {}, step {}",
@@ -173,9 +167,12 @@ fn simulate_ssp(o: &Options) -> Result<(Recording, String), String> {
     if o.plain {
         sys.coupling = Coupling::Plain;
     }
-    let start = o.start.unwrap_or(ssp.experiment.start_time);
-    let stop = o.stop.or(ssp.experiment.stop_time).unwrap_or(start + 1.0);
-    let step = o.step.unwrap_or((stop - start) / 500.0);
+    let exp = Experiment::from_default(&o.over(DefaultExperiment {
+        start_time: Some(ssp.experiment.start_time),
+        stop_time: ssp.experiment.stop_time,
+        step_size: None,
+    }));
+    let (start, stop, step) = (exp.start, exp.stop, exp.step);
     let record = sys.outputs();
     let names: Vec<&str> = record.iter().map(String::as_str).collect();
     let summary = format!(
