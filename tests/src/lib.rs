@@ -249,18 +249,30 @@ pub fn probe_fmu() -> PathBuf {
                     .arg(src.join("probe.c")),
             );
             let fmu = dir.join("HarnessProbe.fmu");
-            let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-            let opts = zip::write::SimpleFileOptions::default();
-            for (entry, path) in [
-                ("modelDescription.xml", src.join("modelDescription.xml")),
-                ("resources/probe.txt", src.join("probe.txt")),
-                ("binaries/linux64/HarnessProbe.so", lib),
-            ] {
-                zip.start_file(entry, opts).unwrap();
-                std::io::Write::write_all(&mut zip, &std::fs::read(path).unwrap()).unwrap();
-            }
-            zip.finish().unwrap();
+            let read = |p: PathBuf| std::fs::read(p).unwrap();
+            write_zip(
+                &fmu,
+                [
+                    (
+                        "modelDescription.xml",
+                        read(src.join("modelDescription.xml")),
+                    ),
+                    ("resources/probe.txt", read(src.join("probe.txt"))),
+                    ("binaries/linux64/HarnessProbe.so", read(lib)),
+                ],
+            );
             fmu
         })
         .clone()
+}
+
+/// Writes a zip archive (an FMU or an SSP) of `entries`, name and contents.
+pub fn write_zip<N: AsRef<str>>(path: &Path, entries: impl IntoIterator<Item = (N, Vec<u8>)>) {
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for (name, bytes) in entries {
+        zip.start_file(name.as_ref(), zip::write::SimpleFileOptions::default())
+            .unwrap();
+        std::io::Write::write_all(&mut zip, &bytes).unwrap();
+    }
+    zip.finish().unwrap();
 }

@@ -5,7 +5,7 @@
 use fmi_master::{Coupling, SspSystem, Value};
 use integration_tests::{
     fmu_path, open_ssp, python, python_script, run_command, scratch_dir, settled_criteria,
-    settled_record_criteria,
+    settled_record_criteria, write_zip,
 };
 
 const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
@@ -234,21 +234,18 @@ fn an_ssp_file_that_asks_for_unsupported_features_is_refused() {
         std::fs::read_to_string(xtask::workspace_root().join("ssp").join("passive.ssd")).unwrap();
     let write = |name: &str, ssd: &str, ssv: bool| {
         let path = dir.join(name);
-        let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-        let opts = zip::write::SimpleFileOptions::default();
-        zip.start_file("SystemStructure.ssd", opts).unwrap();
-        std::io::Write::write_all(&mut zip, ssd.as_bytes()).unwrap();
+        let mut entries = vec![("SystemStructure.ssd".to_owned(), ssd.as_bytes().to_vec())];
         if ssv {
-            zip.start_file(xtask::PARAMETER_SET, opts).unwrap();
             let set = xtask::calibrated_parameters("passive").unwrap();
-            std::io::Write::write_all(&mut zip, set.as_bytes()).unwrap();
+            entries.push((xtask::PARAMETER_SET.to_owned(), set.into_bytes()));
         }
         for fmu in ["SeatExcitation", "SeatPlant"] {
-            zip.start_file(format!("resources/{fmu}.fmu"), opts)
-                .unwrap();
-            std::io::Write::write_all(&mut zip, &std::fs::read(fmu_path(fmu)).unwrap()).unwrap();
+            entries.push((
+                format!("resources/{fmu}.fmu"),
+                std::fs::read(fmu_path(fmu)).unwrap(),
+            ));
         }
-        zip.finish().unwrap();
+        write_zip(&path, entries);
         SspSystem::open(&path).err().map(|e| e.to_string())
     };
     assert_eq!(write("plain.ssp", &ssd, true), None);

@@ -7,7 +7,7 @@ use std::process::Command;
 
 use fmi_master::fmu::{Step, LAST_SUCCESSFUL_TIME, TERMINATED};
 use fmi_master::{Experiment, Fmu, Value};
-use integration_tests::{probe_fmu, python, python_script, run_command, scratch_dir};
+use integration_tests::{probe_fmu, python, python_script, run_command, scratch_dir, write_zip};
 
 /// fmpy's simulate_fmu of the probe: rows of time and the named outputs.
 fn fmpy(stop: f64, step: f64, outputs: &str, start_values: &[&str]) -> Vec<Vec<f64>> {
@@ -249,8 +249,6 @@ fn a_binary_that_cannot_load_says_why() {
             .arg(&src),
     );
     let fmu = dir.join("broken.fmu");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let opts = zip::write::SimpleFileOptions::default();
     let md = std::fs::read(
         xtask::workspace_root()
             .join("tests")
@@ -259,17 +257,16 @@ fn a_binary_that_cannot_load_says_why() {
             .join("modelDescription.xml"),
     )
     .unwrap();
-    for (entry, bytes) in [
-        ("modelDescription.xml", md),
-        (
-            "binaries/linux64/HarnessProbe.so",
-            std::fs::read(&lib).unwrap(),
-        ),
-    ] {
-        zip.start_file(entry, opts).unwrap();
-        std::io::Write::write_all(&mut zip, &bytes).unwrap();
-    }
-    zip.finish().unwrap();
+    write_zip(
+        &fmu,
+        [
+            ("modelDescription.xml", md),
+            (
+                "binaries/linux64/HarnessProbe.so",
+                std::fs::read(&lib).unwrap(),
+            ),
+        ],
+    );
     let err = Fmu::open(&fmu).err().expect("the load fails").to_string();
     println!("{err}");
     assert!(
@@ -444,7 +441,7 @@ fn probe_with(tag: &str, edit: (&str, &str)) -> std::path::PathBuf {
     let src = probe_fmu();
     let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).unwrap()).unwrap();
     let out = scratch_dir("harness").join(format!("probe_{tag}.fmu"));
-    let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).unwrap());
+    let mut entries = Vec::new();
     for i in 0..zin.len() {
         let mut f = zin.by_index(i).unwrap();
         let name = f.name().to_owned();
@@ -459,11 +456,9 @@ fn probe_with(tag: &str, edit: (&str, &str)) -> std::path::PathBuf {
             );
             bytes = xml.replacen(edit.0, edit.1, 1).into_bytes();
         }
-        zout.start_file(name, zip::write::SimpleFileOptions::default())
-            .unwrap();
-        std::io::Write::write_all(&mut zout, &bytes).unwrap();
+        entries.push((name, bytes));
     }
-    zout.finish().unwrap();
+    write_zip(&out, entries);
     out
 }
 
@@ -740,20 +735,17 @@ fn a_generic_ssp_file_with_inline_bindings_an_ssv_and_typed_connections_runs() {
 </ssv:ParameterSet>
 "#;
     let path = scratch_dir("harness").join("typed_probes.ssp");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    let opts = zip::write::SimpleFileOptions::default();
-    for (entry, bytes) in [
-        ("SystemStructure.ssd", ssd.as_bytes().to_vec()),
-        ("resources/b.ssv", ssv.as_bytes().to_vec()),
-        (
-            "resources/HarnessProbe.fmu",
-            std::fs::read(probe_fmu()).unwrap(),
-        ),
-    ] {
-        zip.start_file(entry, opts).unwrap();
-        std::io::Write::write_all(&mut zip, &bytes).unwrap();
-    }
-    zip.finish().unwrap();
+    write_zip(
+        &path,
+        [
+            ("SystemStructure.ssd", ssd.as_bytes().to_vec()),
+            ("resources/b.ssv", ssv.as_bytes().to_vec()),
+            (
+                "resources/HarnessProbe.fmu",
+                std::fs::read(probe_fmu()).unwrap(),
+            ),
+        ],
+    );
     let mut ssp = fmi_master::SspSystem::open(&path).unwrap();
     assert_eq!(ssp.experiment.stop_time, Some(1.0));
     let rec = ssp

@@ -1,22 +1,19 @@
 //! The Rust master itself: refusing broken archives, writing CSV.
 
-use std::io::Write;
-
 use fmi_master::{Error, Experiment, Fmu};
-use integration_tests::{fmu_path, instance, open, scratch_dir, SineFloor};
+use integration_tests::{fmu_path, instance, open, scratch_dir, write_zip, SineFloor};
 
 /// An archive with SeatPlant's model description but a binary that is not an FMU.
 fn fake_fmu(binary: &[u8], name: &str) -> std::path::PathBuf {
     let xml = std::fs::read_to_string(xtask::committed_description("SeatPlant")).unwrap();
     let path = scratch_dir("master").join(name);
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    let opts = zip::write::SimpleFileOptions::default();
-    zip.start_file("modelDescription.xml", opts).unwrap();
-    zip.write_all(xml.as_bytes()).unwrap();
-    zip.start_file("binaries/linux64/SeatPlant.so", opts)
-        .unwrap();
-    zip.write_all(binary).unwrap();
-    zip.finish().unwrap();
+    write_zip(
+        &path,
+        [
+            ("modelDescription.xml", xml.into_bytes()),
+            ("binaries/linux64/SeatPlant.so", binary.to_vec()),
+        ],
+    );
     path
 }
 
