@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{a687ea4e-971e-7093-fc61-e5fcafdd8b88}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{2efa9b01-f56f-8544-03d9-4ac18982471b}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -236,100 +236,112 @@
     <ScalarVariable name="c_d_rebound" valueReference="51" description="Hydraulic damper coefficient at the element, rebound" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_d" valueReference="52" description="Damper leverage: the damper moves delta_d r" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_cd" valueReference="52" description="Load exponent of the damper: c_d and c_d_rebound act as c (m_carried / m_cd_ref)^n_cd (0: a fixed damper; 0.5: the same damping ratio for every operator, as a damper valve set by the air-spring pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-2" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_cd_ref" valueReference="53" description="Carried mass at which the damper has c_d and c_d_rebound" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1" max="10000" start="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_d" valueReference="54" description="Damper leverage: the damper moves delta_d r" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="F_c" valueReference="53" description="Linkage Coulomb friction force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_c" valueReference="55" description="Linkage Coulomb friction force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="100000" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="v_eps" valueReference="54" description="Velocity that regularizes sgn as tanh(v / v_eps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_eps" valueReference="56" description="Velocity that regularizes sgn as tanh(v / v_eps)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.000001" max="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="r_free" valueReference="55" description="Free travel either side of ride height before the buffers" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_st" valueReference="57" description="Stribeck excess of the linkage friction: F_fr = -(F_c + F_st exp(-(r_dot / v_st)^2)) tanh(r_dot / v_eps), breakaway F_c + F_st (0: Coulomb)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_st" valueReference="58" description="Stribeck velocity: the friction falls from F_c + F_st at rest to F_c above it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.00001" max="10" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_free" valueReference="59" description="Free travel either side of ride height before the buffers" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="k_es" valueReference="56" description="End-stop buffer stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_es" valueReference="60" description="End-stop buffer stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="d_es" valueReference="57" description="End-stop buffer damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_es" valueReference="61" description="End-stop buffer damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="a1_mr" valueReference="58" description="MR damping per ampere: d_mr = a1_mr i + a0_mr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a1_mr" valueReference="62" description="MR damping per ampere: d_mr = a1_mr i + a0_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/(m.A)" start="1600"/>
     </ScalarVariable>
-    <ScalarVariable name="a0_mr" valueReference="59" description="MR damping at zero current" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a0_mr" valueReference="63" description="MR damping at zero current" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="b2_mr" valueReference="60" description="MR friction, quadratic: f_mr = b2_mr i^2 + b1_mr i + b0_mr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b2_mr" valueReference="64" description="MR friction, quadratic: f_mr = b2_mr i^2 + b1_mr i + b0_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/A2" start="-150"/>
     </ScalarVariable>
-    <ScalarVariable name="b1_mr" valueReference="61" description="MR friction, linear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b1_mr" valueReference="65" description="MR friction, linear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/A" start="700"/>
     </ScalarVariable>
-    <ScalarVariable name="b0_mr" valueReference="62" description="MR friction at zero current" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b0_mr" valueReference="66" description="MR friction at zero current" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="i_max" valueReference="63" description="Largest MR current" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_max" valueReference="67" description="Largest MR current" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A" min="0" max="100" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="k_mr" valueReference="64" description="MR current driver gain: t_mr i' + i = k_mr u_mr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_mr" valueReference="68" description="MR current driver gain: t_mr i' + i = k_mr u_mr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A/V" min="0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="t_mr" valueReference="65" description="MR current driver time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_mr" valueReference="69" description="MR current driver time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="u_mr_max" valueReference="66" description="Largest MR control voltage (u_mr is clamped to [0, u_mr_max])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_mr_max" valueReference="70" description="Largest MR control voltage (u_mr is clamped to [0, u_mr_max])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="R" valueReference="67" description="Gas constant of air" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R" valueReference="71" description="Gas constant of air" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J/(kg.K)" min="1" max="10000" start="287"/>
     </ScalarVariable>
-    <ScalarVariable name="T_0" valueReference="68" description="Air temperature" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_0" valueReference="72" description="Air temperature" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="1" max="10000" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="kappa" valueReference="69" description="Isentropic exponent of the orifice flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kappa" valueReference="73" description="Isentropic exponent of the orifice flow" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.01" max="2" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="p_s" valueReference="70" description="Supply pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_s" valueReference="74" description="Supply pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" max="100000000" start="800000"/>
     </ScalarVariable>
-    <ScalarVariable name="A_max" valueReference="71" description="Largest valve effective area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_max" valueReference="75" description="Largest valve effective area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="1" start="0.00002"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max" valueReference="72" description="Largest valve control voltage (u_I, u_E are clamped to [0, u_max])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_max" valueReference="76" description="Largest valve control voltage (u_I, u_E are clamped to [0, u_max])" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="k_I" valueReference="73" description="Inlet valve gain: t_I A_I' + A_I = k_I u_I" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_I" valueReference="77" description="Inlet valve gain: t_I A_I' + A_I = k_I u_I" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/V" min="0" start="0.0000020000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="k_E" valueReference="74" description="Exhaust valve gain: t_E A_E' + A_E = k_E u_E" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_E" valueReference="78" description="Exhaust valve gain: t_E A_E' + A_E = k_E u_E" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/V" min="0" start="0.0000020000000000000003"/>
     </ScalarVariable>
-    <ScalarVariable name="t_I" valueReference="75" description="Inlet valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_I" valueReference="79" description="Inlet valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="t_E" valueReference="76" description="Exhaust valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_E" valueReference="80" description="Exhaust valve time constant (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="r_0" valueReference="77" description="Initial deflection from ride height (free-decay tests)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_0" valueReference="81" description="Initial deflection from ride height (free-decay tests)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.2" max="0.2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="78" description="Internal RK4 step: 0 (default) chooses the substeps automatically from the stability limit of these parameters and an error estimate; a positive value fixes the longest substep (each communication step is split evenly)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="internalStep" valueReference="82" description="Internal RK4 step: 0 (default) chooses the substeps automatically from the stability limit of these parameters and an error estimate; a positive value fixes the longest substep (each communication step is split evenly)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_as0" valueReference="79" description="Static air spring pressure carrying seat and operator at ride height" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="p_as0" valueReference="83" description="Static air spring pressure carrying seat and operator at ride height" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="m_carried" valueReference="80" description="Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="m_carried" valueReference="84" description="Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_supported" valueReference="81" description="Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="m_supported" valueReference="85" description="Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="stableStep" valueReference="82" description="Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope F_c / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="stableStep" valueReference="86" description="Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope (F_c + F_st) / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n" valueReference="83" description="Linearized natural frequency of the seat with the body as a rigid load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n" valueReference="87" description="Linearized natural frequency of the seat with the body as a rigid load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
@@ -359,33 +371,33 @@
       <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="6" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
+      <Unknown index="6" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
       <Unknown index="7" dependencies="2"/>
-      <Unknown index="8" dependencies="1 78"/>
-      <Unknown index="9" dependencies="78"/>
+      <Unknown index="8" dependencies="1 82"/>
+      <Unknown index="9" dependencies="82"/>
       <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 78"/>
-      <Unknown index="12" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 78"/>
+      <Unknown index="11" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 82"/>
+      <Unknown index="12" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 82"/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
-      <Unknown index="20" dependencies="2 29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
+      <Unknown index="19" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
+      <Unknown index="20" dependencies="2 29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 56 57 78"/>
+      <Unknown index="26" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
       <Unknown index="27" dependencies="28"/>
-      <Unknown index="80" dependencies="29 30 31 32 33 34 35 44 45 46 49"/>
-      <Unknown index="81" dependencies="29 30 31 32 33 34 35"/>
-      <Unknown index="82" dependencies="29 30 32 33 34 35"/>
-      <Unknown index="83" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 66 68 69 70 72 76 77"/>
-      <Unknown index="84" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50"/>
+      <Unknown index="84" dependencies="29 30 31 32 33 34 35 44 45 46 49"/>
+      <Unknown index="85" dependencies="29 30 31 32 33 34 35"/>
+      <Unknown index="86" dependencies="29 30 32 33 34 35"/>
+      <Unknown index="87" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 60 61 62 63 64 65 66 67 68 70 72 73 74 76 80 81"/>
+      <Unknown index="88" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,7 +12,9 @@ W ((1.40 - peak) / 0.05)^2 below 1.40 (and above 1.60). The peak is max |H1| in 
 `seatsim transmissibility` computes it. Needs `cargo xtask fmu` and numpy; about 2 s per
 evaluation. Each evaluation is one line of LOG.
 
-usage: per_operator_search.py [--kind active] MASS EVALUATIONS W LOG [START VALUES...]
+`--stribeck` adds the passive friction's Stribeck term (F_st, v_st) to the passive parameters.
+
+usage: per_operator_search.py [--kind active] [--stribeck] MASS EVALUATIONS W LOG [START VALUES...]
 """
 import re
 import subprocess
@@ -45,6 +47,8 @@ PARAMS = {
                ("t_v", 0.002, 0.08, True, [("seat.t_I", 1), ("seat.t_E", 1),
                                            ("control.t_I", 1), ("control.t_E", 1)])],
 }
+STRIBECK = [("F_st", 1, 200, True, [("seat.F_st", 1)]),
+            ("v_st", 0.002, 0.1, True, [("seat.v_st", 1)])]
 KEPT = {"passive": [2547.5, 2547.5, 39.4, 0.005, 0.1235, 0.04],
         "active": [19982.6, 2600.7, 3.9917e-5, 0.02484]}
 
@@ -75,50 +79,34 @@ def peak(mass, sets, csv):
     return h[band][j], f[band][j]
 
 
-def main():
-    args = sys.argv[1:]
-    kind = "passive"
-    if args[0] == "--kind":
-        kind, args = args[1], args[2:]
-    params = PARAMS[kind]
-    mass, evaluations, weight, log = int(args[0]), int(args[1]), float(args[2]), args[3]
-    start = [float(a) for a in args[4:]] or KEPT[kind]
-    csv = tempfile.mktemp(suffix=".csv")
-    out = open(log, "a")
+def row_cost(t, s, pt, ps):
+    """`--objective targets` for one row: TFE_z t and s_tz s [mm] against the paper's pt, ps."""
+    e_t, e_s = (t / pt - 1) / 0.1, (s - ps) / max(0.15 * ps, 5)
+    return e_t ** 2 + 0.5 * e_s ** 2 + 200 * (max(0, abs(e_t) - 0.9) ** 2 + max(0, abs(e_s) - 0.9) ** 2)
 
-    def decode(u):
-        u = np.clip(u, 0, 1)
-        return [lo * (hi / lo) ** x if log else lo + x * (hi - lo)
-                for x, (_, lo, hi, log, _) in zip(u, params)]
 
-    def encode(v):
-        return np.array([np.log(x / lo) / np.log(hi / lo) if log else (x - lo) / (hi - lo)
-                         for x, (_, lo, hi, log, _) in zip(v, params)])
+def peak_cost(weight, p):
+    """The Fig. 8 peak's penalty: below 1.40 or above 1.60."""
+    return weight * ((max(0, 1.40 - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
 
-    def cost(u):
-        v = decode(u)
-        sets = [a for (*_, targets), x in zip(params, v) for path, factor in targets
-                for a in ("--set", f"{path}={x * factor}")]
-        c, parts = 0.0, []
-        for em in (3, 5, 6):
-            t, s = row(kind, em, mass, sets)
-            pt, ps = PAPER[kind][(em, mass)]
-            e_t, e_s = (t / pt - 1) / 0.1, (s - ps) / max(0.15 * ps, 5)
-            c += e_t ** 2 + 0.5 * e_s ** 2 + 200 * (max(0, abs(e_t) - 0.9) ** 2 + max(0, abs(e_s) - 0.9) ** 2)
-            parts.append(f"EM{em} {t:.3f} ({(t / pt - 1) * 100:+.1f} %) {s:.1f} mm ({s - ps:+.1f})")
-        head = f"{c:9.3f}"
-        if kind == "passive":
-            p, fp = peak(mass, sets, csv)
-            c += weight * ((max(0, 1.40 - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
-            head = f"{c:9.3f} peak {p:.3f} at {fp:.1f} Hz"
-        print(head + " | " + " | ".join(parts) + " | " + " ".join(f"{x:.4g}" for x in v),
-              file=out, flush=True)
-        return c
 
-    # Nelder-Mead on the unit cube.
-    d = len(params)
-    simplex = [encode(start)]
-    simplex += [simplex[0] + 0.12 * np.eye(d)[i] * (1 if simplex[0][i] < 0.8 else -1) for i in range(d)]
+def decode(params, u):
+    """Parameter values from a point of the unit cube (log or linear in each bound)."""
+    u = np.clip(u, 0, 1)
+    return [lo * (hi / lo) ** x if log else lo + x * (hi - lo)
+            for x, (_, lo, hi, log, *_) in zip(u, params)]
+
+
+def encode(params, v):
+    return np.array([np.log(x / lo) / np.log(hi / lo) if log else (x - lo) / (hi - lo)
+                     for x, (_, lo, hi, log, *_) in zip(v, params)])
+
+
+def nelder_mead(cost, u0, evaluations):
+    """Nelder-Mead on the unit cube from u0, about `evaluations` calls of cost."""
+    d = len(u0)
+    simplex = [u0]
+    simplex += [u0 + 0.12 * np.eye(d)[i] * (1 if u0[i] < 0.8 else -1) for i in range(d)]
     values = [cost(s) for s in simplex]
     k = d + 1
     while k < evaluations:
@@ -140,6 +128,41 @@ def main():
                 simplex = [simplex[0]] + [simplex[0] + 0.5 * (s - simplex[0]) for s in simplex[1:]]
                 values = [values[0]] + [cost(s) for s in simplex[1:]]
                 k += d
+
+
+def main():
+    args = sys.argv[1:]
+    kind = "passive"
+    if args[0] == "--kind":
+        kind, args = args[1], args[2:]
+    params = PARAMS[kind]
+    if args[0] == "--stribeck":
+        params, args = params + STRIBECK, args[1:]
+    mass, evaluations, weight, log = int(args[0]), int(args[1]), float(args[2]), args[3]
+    start = [float(a) for a in args[4:]] or KEPT[kind] + [20.0, 0.02][:len(params) - len(KEPT[kind])]
+    csv = tempfile.mktemp(suffix=".csv")
+    out = open(log, "a")
+
+    def cost(u):
+        v = decode(params, u)
+        sets = [a for (*_, targets), x in zip(params, v) for path, factor in targets
+                for a in ("--set", f"{path}={x * factor}")]
+        c, parts = 0.0, []
+        for em in (3, 5, 6):
+            t, s = row(kind, em, mass, sets)
+            pt, ps = PAPER[kind][(em, mass)]
+            c += row_cost(t, s, pt, ps)
+            parts.append(f"EM{em} {t:.3f} ({(t / pt - 1) * 100:+.1f} %) {s:.1f} mm ({s - ps:+.1f})")
+        head = f"{c:9.3f}"
+        if kind == "passive":
+            p, fp = peak(mass, sets, csv)
+            c += peak_cost(weight, p)
+            head = f"{c:9.3f} peak {p:.3f} at {fp:.1f} Hz"
+        print(head + " | " + " | ".join(parts) + " | " + " ".join(f"{x:.4g}" for x in v),
+              file=out, flush=True)
+        return c
+
+    nelder_mead(cost, encode(params, start), evaluations)
 
 
 if __name__ == "__main__":

@@ -88,7 +88,7 @@ impl StepRule {
         let inv = |m: f64| if m > 0.0 { 1.0 / m } else { 0.0 };
         let mr = &plant.mr;
         // The seat's damping at zero relative velocity, where friction and MR are stiffest.
-        let friction = s.f_c / s.v_eps;
+        let friction = s.breakaway_friction() / s.v_eps;
         let damper = match plant.kind {
             Kind::SemiActive => {
                 // d(i) + f(i) / v_eps, a quadratic in i: its largest value on [0, i_max].
@@ -157,8 +157,8 @@ impl StepRule {
             (
                 friction * m1,
                 format!(
-                    "the friction slope F_c / v_eps = {} N / {} m/s on m_1 = {} kg",
-                    s.f_c, s.v_eps, m[0]
+                    "the friction slope (F_c + F_st) / v_eps = ({} + {}) N / {} m/s on m_1 = {} kg",
+                    s.f_c, s.f_st, s.v_eps, m[0]
                 ),
             ),
             (
@@ -182,7 +182,7 @@ impl StepRule {
             _ => (
                 damper * m1,
                 format!(
-                    "the damper c_d = {} / c_d_rebound = {} N.s/m through delta_d = {} on m_1",
+                    "the damper c_d = {} / c_d_rebound = {} N.s/m (at this load) through delta_d = {} on m_1",
                     s.c_d, s.c_d_rebound, s.delta_d
                 ),
             ),

@@ -168,11 +168,20 @@ pub struct Suspension {
     /// Damper coefficient in compression and in rebound, at the element [N s/m]
     pub c_d: f64,
     pub c_d_rebound: f64,
+    /// Load law of the damper: both coefficients scale with (carried mass / m_cd_ref)^n_cd
+    /// [1, kg]. n_cd = 0 (the default) is MODEL.md's fixed damper; 0.5 keeps the damping ratio
+    /// for every operator, like a damper valve set by the air-spring pressure.
+    pub n_cd: f64,
+    pub m_cd_ref: f64,
     /// Damper leverage delta_d [1]
     pub delta_d: f64,
     /// Linkage Coulomb friction F_c [N] and the tanh regularization velocity v_eps [m/s]
     pub f_c: f64,
     pub v_eps: f64,
+    /// Stribeck term: breakaway friction F_c + F_st at rest, falling to F_c above about v_st
+    /// [N, m/s]; F_st = 0 (the default) is the pure Coulomb law of MODEL.md.
+    pub f_st: f64,
+    pub v_st: f64,
     /// End-stop free travel r_free [m], stiffness k_es [N/m], damping d_es [N s/m]
     pub r_free: f64,
     pub k_es: f64,
@@ -189,13 +198,27 @@ impl Suspension {
         n_poly: 1.0,
         c_d: 1_400.0,
         c_d_rebound: 1_400.0,
+        n_cd: 0.0,
+        m_cd_ref: 75.0,
         delta_d: 0.5,
         f_c: 40.0,
         v_eps: 0.005,
+        f_st: 0.0,
+        v_st: 0.02,
         r_free: 0.04,
         k_es: 50_000.0,
         d_es: 500.0,
     };
+
+    /// The suspension as it acts with `carried_mass` on it: the damper's load law applied.
+    pub fn at_load(mut self, carried_mass: f64) -> Suspension {
+        if self.n_cd != 0.0 {
+            let gain = (carried_mass / self.m_cd_ref).powf(self.n_cd);
+            self.c_d *= gain;
+            self.c_d_rebound *= gain;
+        }
+        self
+    }
 
     /// Chamber volume at ride height.
     pub fn v0(&self) -> f64 {
@@ -243,8 +266,22 @@ impl Suspension {
         -c * l_d_dot
     }
 
+    /// F_fr = -(F_c + F_st exp(-(r'/v_st)^2)) tanh(r'/v_eps): always against r', so it only
+    /// dissipates.
+    #[inline]
     pub fn friction_force(&self, r_dot: f64) -> f64 {
-        -self.f_c * crate::math::tanh(r_dot / self.v_eps)
+        let level = if self.f_st == 0.0 {
+            self.f_c
+        } else {
+            let u = r_dot / self.v_st;
+            self.f_c + self.f_st * (-u * u).exp()
+        };
+        -level * crate::math::tanh(r_dot / self.v_eps)
+    }
+
+    /// The friction at rest (breakaway), F_c + F_st [N].
+    pub fn breakaway_friction(&self) -> f64 {
+        self.f_c + self.f_st
     }
 
     /// End-stop buffer force on the seat. A rubber buffer only pushes: its damping never pulls
@@ -325,8 +362,10 @@ pub struct Plant {
 }
 
 impl Plant {
-    /// A plant for `body` already scaled to the operator, on seat mass `m_1`.
+    /// A plant for `body` already scaled to the operator, on seat mass `m_1`. Its `susp` is the
+    /// suspension at that load ([`Suspension::at_load`]).
     pub fn new(susp: Suspension, body: BodyCoefficients, m_1: f64, g: f64) -> Plant {
+        let susp = susp.at_load(m_1 + body.supported_mass());
         let masses = [m_1, body.m[0], body.m[1], body.m[2], body.m[3]];
         // A massless body DOF (body mass 0) carries no link either; it is frozen.
         let inv_mass = masses.map(|m| if m > 0.0 { 1.0 / m } else { 0.0 });
@@ -668,6 +707,58 @@ mod tests {
             (measured / analytic - 1.0).abs() < 0.01,
             "time domain {measured} vs frequency domain {analytic}"
         );
+    }
+
+    #[test]
+    fn stribeck_friction_breaks_away_at_f_c_plus_f_st_slides_at_f_c_and_only_dissipates() {
+        let s = Suspension {
+            f_c: 10.0,
+            f_st: 40.0,
+            v_st: 0.02,
+            v_eps: 0.005,
+            ..Suspension::DEFAULT
+        };
+        // Slope at rest (F_c + F_st) / v_eps, and the level there.
+        let h = 1e-9;
+        let slope = -(s.friction_force(h) - s.friction_force(-h)) / (2.0 * h);
+        assert!((slope / (50.0 / 0.005) - 1.0).abs() < 1e-6, "{slope}");
+        let level = 10.0 + 40.0 * (-(0.003f64 / 0.02).powi(2)).exp();
+        let expected = level * crate::math::tanh(0.003 / 0.005);
+        assert!((s.friction_force(-0.003) - expected).abs() < 1e-12);
+        // Well above v_st the pure Coulomb level.
+        assert!((s.friction_force(0.2) + 10.0).abs() < 1e-6);
+        assert!((s.friction_force(-0.2) - 10.0).abs() < 1e-6);
+        for k in -400..=400 {
+            let v = k as f64 * 2.5e-4;
+            assert!(s.friction_force(v) * v <= 0.0, "friction pushes at {v}");
+        }
+        // F_st = 0 is MODEL.md's law exactly.
+        let plain = Suspension::DEFAULT;
+        for v in [-0.1, -0.004, 0.0, 0.001, 0.03] {
+            assert_eq!(
+                plain.friction_force(v),
+                -40.0 * crate::math::tanh(v / 0.005)
+            );
+        }
+    }
+
+    #[test]
+    fn the_damper_load_law_scales_both_coefficients() {
+        let s = Suspension {
+            c_d: 2000.0,
+            c_d_rebound: 3000.0,
+            n_cd: 0.5,
+            m_cd_ref: 75.0,
+            ..Suspension::DEFAULT
+        };
+        let heavy = s.at_load(4.0 * 75.0);
+        assert!((heavy.c_d - 4000.0).abs() < 1e-9 && (heavy.c_d_rebound - 6000.0).abs() < 1e-9);
+        assert_eq!(s.at_load(75.0).c_d, 2000.0);
+        // n_cd = 0 leaves the damper as given, whatever the load.
+        assert_eq!(Suspension::DEFAULT.at_load(300.0), Suspension::DEFAULT);
+        let p = Plant::new(s, BodyCoefficients::DEFAULT.scaled(98.0), 20.0, G);
+        let gain = (p.carried_mass() / 75.0).sqrt();
+        assert!((p.susp.c_d / (2000.0 * gain) - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -118,9 +118,12 @@ pub mod vars {
         n_poly,
         c_d,
         c_d_rebound,
+        n_cd,
+        m_cd_ref,
         delta_d,
         F_c,
         v_eps,
+        F_st,
         r_free,
         k_es,
         d_es,
@@ -210,9 +213,13 @@ pub mod vars {
         // ---- damper, friction, end-stops
         c_d = Variable::real_parameter(S.c_d, "Hydraulic damper coefficient at the element, compression").unit("N.s/m").range(0.0, 1e6);
         c_d_rebound = Variable::real_parameter(S.c_d_rebound, "Hydraulic damper coefficient at the element, rebound").unit("N.s/m").range(0.0, 1e6);
+        n_cd = Variable::real_parameter(S.n_cd, "Load exponent of the damper: c_d and c_d_rebound act as c (m_carried / m_cd_ref)^n_cd (0: a fixed damper; 0.5: the same damping ratio for every operator, as a damper valve set by the air-spring pressure)").range(-2.0, 2.0);
+        m_cd_ref = Variable::real_parameter(S.m_cd_ref, "Carried mass at which the damper has c_d and c_d_rebound").unit("kg").range(1.0, 1e4);
         delta_d = Variable::real_parameter(S.delta_d, "Damper leverage: the damper moves delta_d r").range(0.01, 10.0);
         F_c = Variable::real_parameter(S.f_c, "Linkage Coulomb friction force").unit("N").range(0.0, 1e5);
         v_eps = Variable::real_parameter(S.v_eps, "Velocity that regularizes sgn as tanh(v / v_eps)").unit("m/s").range(1e-6, 1.0);
+        F_st = Variable::real_parameter(S.f_st, "Stribeck excess of the linkage friction: F_fr = -(F_c + F_st exp(-(r_dot / v_st)^2)) tanh(r_dot / v_eps), breakaway F_c + F_st (0: Coulomb)").unit("N").range(0.0, 1e5);
+        v_st = Variable::real_parameter(S.v_st, "Stribeck velocity: the friction falls from F_c + F_st at rest to F_c above it").unit("m/s").range(1e-5, 10.0);
         r_free = Variable::real_parameter(S.r_free, "Free travel either side of ride height before the buffers").unit("m").range(0.0, 1.0);
         k_es = Variable::real_parameter(S.k_es, "End-stop buffer stiffness").unit("N/m").range(0.0, 1e8);
         d_es = Variable::real_parameter(S.d_es, "End-stop buffer damping").unit("N.s/m").range(0.0, 1e6);
@@ -248,7 +255,7 @@ pub mod vars {
         p_as0 = Variable::real_calculated_parameter("Static air spring pressure carrying seat and operator at ride height").unit("Pa").initially_depends_on(P0_DEPS);
         m_carried = Variable::real_calculated_parameter("Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5]);
         m_supported = Variable::real_calculated_parameter("Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_2, m_3, m_4, m_5]);
-        stableStep = Variable::real_calculated_parameter("Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope F_c / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most").unit("s").initially_depends_on(STEP_DEPS);
+        stableStep = Variable::real_calculated_parameter("Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope (F_c + F_st) / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most").unit("s").initially_depends_on(STEP_DEPS);
         f_n = Variable::real_calculated_parameter("Linearized natural frequency of the seat with the body as a rigid load").unit("Hz").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly]);
     }
 }
@@ -263,8 +270,16 @@ the seat; <code>bodyMass</code> scales every mass, stiffness and damping. The se
 <code>delta_s</code> and <code>delta_d</code>.</p>\n<p>The closed air chamber holds a fixed air \
 mass (p V<sup>n</sup> constant); its static pressure <code>p_as0</code> is computed at \
 initialization so that the seat rests at ride height under the load, as a levelling valve does. \
-Friction is F<sub>c</sub> tanh(r'/v<sub>eps</sub>); rubber buffers act beyond \
-<code>r_free</code> and never pull.</p>\n<p>Displacements are measured from static equilibrium. \
+Friction is (F<sub>c</sub> + F<sub>st</sub> exp(-(r'/v<sub>st</sub>)<sup>2</sup>)) \
+tanh(r'/v<sub>eps</sub>) against r': MODEL.md's F<sub>c</sub> tanh(r'/v<sub>eps</sub>) with \
+<code>F_st</code> = 0 (the default), and with <code>F_st</code> &gt; 0 a Stribeck law whose \
+breakaway force F<sub>c</sub> + F<sub>st</sub> holds the linkage under small, fast floor motion \
+while the sliding seat feels only F<sub>c</sub>. The damper's coefficients may follow the load: \
+they act as c (m<sub>carried</sub>/<code>m_cd_ref</code>)<sup><code>n_cd</code></sup> \
+(<code>n_cd</code> = 0, the default, is MODEL.md's fixed damper; 0.5 gives every operator the \
+same damping ratio, as a damper valve set by the air-spring pressure does). The calibrated \
+passive and active systems use both (calibration/README.md has the evidence). Rubber buffers \
+act beyond <code>r_free</code> and never pull.</p>\n<p>Displacements are measured from static equilibrium. \
 Inputs are the floor displacement and velocity. <b>Within a step</b> the floor follows the time \
 derivatives a master gives (fmi2SetRealInputDerivatives, order 1 and 2). Where it gives none \
 (most masters hold their inputs), the plant reconstructs the floor: the velocity is \
@@ -280,7 +295,7 @@ then starts on the floor as it is at the start of that step.</p>\n<p><b>Internal
 communication step is split into equal RK4 substeps. With <code>internalStep</code> = 0 (the \
 default) the plant chooses them: at least enough that each substep is within 0.9 of \
 <code>stableStep</code>, the longest step for which RK4 is stable on every mode of the plant \
-linearized at its stiffest (the friction slope F<sub>c</sub>/v<sub>eps</sub> and, for the \
+linearized at its stiffest (the friction slope (F<sub>c</sub> + F<sub>st</sub>)/v<sub>eps</sub> and, for the \
 semi-active seat, the MR damper's slope at its largest current, both at zero velocity, added to \
 the seat's damping; the end-stop buffer engaged; the body links; the actuator lags; the valve \
 flow into the spring); and, within that, twice as many while the embedded third-order estimate \
@@ -347,9 +362,13 @@ fn read_plant(store: &Store) -> Plant {
         n_poly: store.real(v::n_poly),
         c_d: store.real(v::c_d),
         c_d_rebound: store.real(v::c_d_rebound),
+        n_cd: store.real(v::n_cd),
+        m_cd_ref: store.real(v::m_cd_ref),
         delta_d: store.real(v::delta_d),
         f_c: store.real(v::F_c),
         v_eps: store.real(v::v_eps),
+        f_st: store.real(v::F_st),
+        v_st: store.real(v::v_st),
         r_free: store.real(v::r_free),
         k_es: store.real(v::k_es),
         d_es: store.real(v::d_es),

@@ -39,6 +39,28 @@ const FRICTION: FreeParameter = FreeParameter {
     targets: &[("seat.F_c", 1.0)],
 };
 
+/// The linkage friction's Stribeck term, free in the passive and the semi-active seat.
+const STRIBECK_EXCESS: FreeParameter = FreeParameter {
+    name: "F_st",
+    unit: "N",
+    lower: 0.0,
+    upper: 200.0,
+    start: 0.0,
+    meaning:
+        "Stribeck excess of the linkage friction: breakaway F_c + F_st at rest, F_c in sliding",
+    targets: &[("seat.F_st", 1.0)],
+};
+
+const STRIBECK_VELOCITY: FreeParameter = FreeParameter {
+    name: "v_st",
+    unit: "m/s",
+    lower: 0.002,
+    upper: 0.1,
+    start: 0.02,
+    meaning: "Stribeck velocity: where the friction falls from breakaway to F_c",
+    targets: &[("seat.v_st", 1.0)],
+};
+
 /// Air spring length, free in the passive and the semi-active seat.
 const SPRING_LENGTH: FreeParameter = FreeParameter {
     name: "l_s0",
@@ -92,6 +114,17 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 meaning: "free travel to the end-stop buffers, each way",
                 targets: &[("seat.r_free", 1.0)],
             },
+            FreeParameter {
+                name: "n_cd",
+                unit: "1",
+                lower: 0.0,
+                upper: 1.0,
+                start: 0.0,
+                meaning: "load exponent of the damper: c_d, c_d_rebound scale with (m_carried / 75 kg)^n_cd",
+                targets: &[("seat.n_cd", 1.0)],
+            },
+            STRIBECK_EXCESS,
+            STRIBECK_VELOCITY,
         ],
         "semi-active" => vec![
             FreeParameter {
@@ -131,6 +164,8 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 targets: &[("seat.b0_mr", 1.0), ("control.b0_mr", 1.0)],
             },
             FRICTION,
+            STRIBECK_EXCESS,
+            STRIBECK_VELOCITY,
             SPRING_LENGTH,
             FreeParameter {
                 name: "v_eps_control",
@@ -192,6 +227,9 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                     ("control.t_E", 1.0),
                 ],
             },
+            FRICTION,
+            STRIBECK_EXCESS,
+            STRIBECK_VELOCITY,
         ],
         _ => Vec::new(),
     }
@@ -722,7 +760,11 @@ pub fn sensitivity(
         eprintln!("  {kind}: {} done", p.name);
     }
     let now = rows_within_targets_linear(&base, &tolerance_mm, &jacobian, &t0, &t0);
-    let levels = if free.len() <= 4 { 21 } else { 11 };
+    // A full grid: as many levels (3-21) as keep it within about 20 million points.
+    let levels = (3..=21usize)
+        .rev()
+        .find(|l| (*l as f64).powi(free.len() as i32) <= 2.0e7)
+        .unwrap_or(3);
     let (best, t) = best_linear_count(&base, &tolerance_mm, &jacobian, &t0, levels);
     let at: Vec<String> = free
         .iter()

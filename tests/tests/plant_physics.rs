@@ -81,6 +81,27 @@ fn rigid_load_natural_frequency_matches_the_linearized_analytic_value() {
     );
 }
 
+/// E_mech of a free decay: never rises, and less than 5 % of it is left at the end.
+fn assert_energy_never_rises_and_mostly_dissipates(rec: &fmi_master::Recording) {
+    let e = rec.column("E_mech").unwrap();
+    assert!(e[0] > 1.0, "initial energy {}", e[0]);
+    for k in 1..e.len() {
+        assert!(
+            e[k] <= e[k - 1] + 1e-9 * e[0],
+            "energy rose at t = {}: {} -> {}",
+            rec.time[k],
+            e[k - 1],
+            e[k]
+        );
+    }
+    assert!(
+        e[e.len() - 1] < 0.05 * e[0],
+        "little was dissipated: {} of {}",
+        e[e.len() - 1],
+        e[0]
+    );
+}
+
 #[test]
 fn free_decay_loses_energy_monotonically() {
     let fmu = open("SeatPlant");
@@ -90,23 +111,7 @@ fn free_decay_loses_energy_monotonically() {
             .real("r_0", r_0)
             .outputs(&["E_mech", "r"]);
         let rec = run_plant_sine(&fmu, exp, STILL);
-        let e = rec.column("E_mech").unwrap();
-        assert!(e[0] > 1.0, "initial energy {}", e[0]);
-        for k in 1..e.len() {
-            assert!(
-                e[k] <= e[k - 1] + 1e-9 * e[0],
-                "energy rose at t = {}: {} -> {}",
-                rec.time[k],
-                e[k - 1],
-                e[k]
-            );
-        }
-        assert!(
-            e[e.len() - 1] < 0.05 * e[0],
-            "little was dissipated: {} of {}",
-            e[e.len() - 1],
-            e[0]
-        );
+        assert_energy_never_rises_and_mostly_dissipates(&rec);
     }
 }
 
@@ -318,4 +323,62 @@ fn active_seat_with_closed_valves_is_the_closed_air_spring_and_inflating_raises_
         r[1000],
         r[2000]
     );
+}
+
+#[test]
+fn stribeck_friction_and_a_load_scaled_damper_only_dissipate() {
+    let fmu = open("SeatPlant");
+    for (body_mass, r_0) in [(55.0, 0.03), (98.0, -0.03), (98.0, 0.048)] {
+        let exp = Experiment::new(5.0, 1e-3)
+            .real("bodyMass", body_mass)
+            .real("F_c", 10.0)
+            .real("F_st", 50.0)
+            .real("v_st", 0.018)
+            .real("n_cd", 0.6)
+            .real("r_0", r_0)
+            .outputs(&["E_mech", "r"]);
+        let rec = run_plant_sine(&fmu, exp, STILL);
+        assert_energy_never_rises_and_mostly_dissipates(&rec);
+    }
+}
+
+/// The damper's load law against the analytic decay of a rigid load on the linearized spring:
+/// c = delta_d^2 c_d (m / m_cd_ref)^n_cd at the seat, zeta = c / (2 sqrt(k m)), within 1 %.
+#[test]
+fn the_load_scaled_damper_decays_as_its_analytic_damping_ratio() {
+    let fmu = open("SeatPlant");
+    for load in [60.0, 92.0] {
+        let (c_d, n_cd) = (1200.0, 0.5);
+        let exp = Experiment::new(8.0, 1e-3)
+            .real("bodyMass", 0.0)
+            .real("m_1", load)
+            .real("c_d", c_d)
+            .real("c_d_rebound", c_d)
+            .real("n_cd", n_cd)
+            .real("F_c", 0.0)
+            .real("r_0", 0.002)
+            .outputs(&["r"]);
+        let rec = run_plant_sine(&fmu, exp, STILL);
+        let r = rec.column("r").unwrap();
+        // Successive positive peaks: their log ratio is the decrement 2 pi zeta / sqrt(1 - zeta^2).
+        let peaks: Vec<f64> = (1..r.len() - 1)
+            .filter(|&i| r[i] > r[i - 1] && r[i] >= r[i + 1] && r[i] > 0.0)
+            .map(|i| r[i])
+            .collect();
+        assert!(peaks.len() >= 3, "too few peaks: {peaks:?}");
+        let measured = (peaks[0] / peaks[2]).ln() / 2.0;
+        let (a, d, l, g) = (0.0065, 0.5, 0.115, 9.81);
+        let p_as0 = 101_325.0 + g * load / (a * d);
+        let k = d * d * a * a * p_as0 / (a * l);
+        let c = 0.25 * c_d * (load / 75.0f64).powf(n_cd);
+        let zeta = c / (2.0 * (k * load).sqrt());
+        let analytic = 2.0 * std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt();
+        println!(
+            "load {load} kg: decrement {measured:.5} vs analytic {analytic:.5} (zeta {zeta:.4})"
+        );
+        assert!(
+            (measured / analytic - 1.0).abs() < 0.01,
+            "load {load} kg: decrement {measured} vs analytic {analytic} (zeta {zeta})"
+        );
+    }
 }

@@ -222,8 +222,11 @@ pub fn set_parameter(ssv: &str, name: &str, value: f64) -> Result<String, String
 
 /// Calibrated hardware one seat system shares with another: the active seat keeps the
 /// passive seat's hydraulic damper (MODEL.md 2.2), so it takes its calibrated coefficients.
-pub const SHARED: &[(&str, &str, &[&str])] =
-    &[("active", "passive", &["seat.c_d", "seat.c_d_rebound"])];
+pub const SHARED: &[(&str, &str, &[&str])] = &[(
+    "active",
+    "passive",
+    &["seat.c_d", "seat.c_d_rebound", "seat.n_cd"],
+)];
 
 /// The parameter set of a seat system, `ssp/<name>.ssv`, with the calibrated parameters of
 /// its seat kind's `calibration/<kind>.json` (if that file exists) written into it, after those
@@ -435,7 +438,11 @@ mod tests {
         };
         let active = calibrated_parameters("active").unwrap();
         let passive_ssv = calibrated_parameters("passive").unwrap();
-        for (path, name) in [("seat.c_d", "c_d"), ("seat.c_d_rebound", "c_d_rebound")] {
+        for (path, name) in [
+            ("seat.c_d", "c_d"),
+            ("seat.c_d_rebound", "c_d_rebound"),
+            ("seat.n_cd", "n_cd"),
+        ] {
             let line = format!(
                 "<ssv:Parameter name=\"{path}\"><ssv:Real value=\"{}\"/></ssv:Parameter>",
                 value(name)
@@ -443,8 +450,18 @@ mod tests {
             assert!(active.contains(&line), "active lacks {line}");
             assert!(passive_ssv.contains(&line), "passive lacks {line}");
         }
-        // Only the damper: the passive spring and friction stay the passive seat's.
-        assert!(!active.contains("\"seat.l_s0\"") && !active.contains("\"seat.F_c\""));
+        // Only the damper: the passive spring stays the passive seat's, and the active seat's
+        // friction is its own calibration's.
+        assert!(!active.contains("\"seat.l_s0\""));
+        for name in ["F_c", "F_st"] {
+            let line = |v: f64| {
+                format!(
+                    "<ssv:Parameter name=\"seat.{name}\"><ssv:Real value=\"{v}\"/></ssv:Parameter>"
+                )
+            };
+            assert!(!active.contains(&line(value(name))), "{name}");
+            assert!(passive_ssv.contains(&line(value(name))), "{name}");
+        }
     }
 
     #[test]
