@@ -89,6 +89,18 @@ pub fn default_carried_mass(body_mass: f64) -> f64 {
 }
 
 impl BodyCoefficients {
+    /// The coefficients from parameters named as SeatPlant's (m_2 .. m_5, c_12 .., d_12 ..,
+    /// bodyMassRef).
+    pub fn from_parameters(p: impl Fn(&str) -> f64) -> BodyCoefficients {
+        let four = |names: [&str; 4]| names.map(&p);
+        BodyCoefficients {
+            m: four(["m_2", "m_3", "m_4", "m_5"]),
+            c: four(["c_12", "c_23", "c_24", "c_45"]),
+            d: four(["d_12", "d_23", "d_24", "d_45"]),
+            reference_mass: p("bodyMassRef"),
+        }
+    }
+
     pub const DEFAULT: BodyCoefficients = BodyCoefficients {
         m: [27.0, 6.0, 17.0, 5.0],
         c: [100_000.0, 60_000.0, 30_000.0, 90_000.0],
@@ -209,6 +221,30 @@ impl Suspension {
         k_es: 50_000.0,
         d_es: 500.0,
     };
+
+    /// The suspension from parameters named as SeatPlant's.
+    pub fn from_parameters(p: impl Fn(&str) -> f64) -> Suspension {
+        Suspension {
+            a_ef: p("A_ef"),
+            delta_s: p("delta_s"),
+            l_s0: p("l_s0"),
+            v_res: p("V_res"),
+            p_0: p("p_0"),
+            n_poly: p("n_poly"),
+            c_d: p("c_d"),
+            c_d_rebound: p("c_d_rebound"),
+            n_cd: p("n_cd"),
+            m_cd_ref: p("m_cd_ref"),
+            delta_d: p("delta_d"),
+            f_c: p("F_c"),
+            v_eps: p("v_eps"),
+            f_st: p("F_st"),
+            v_st: p("v_st"),
+            r_free: p("r_free"),
+            k_es: p("k_es"),
+            d_es: p("d_es"),
+        }
+    }
 
     /// The suspension as it acts with `carried_mass` on it: the damper's load law applied.
     pub fn at_load(mut self, carried_mass: f64) -> Suspension {

@@ -332,48 +332,9 @@ pub struct SeatPlant {
 }
 
 fn read_plant(store: &Store) -> Plant {
-    let body = BodyCoefficients {
-        m: [
-            store.real(v::m_2),
-            store.real(v::m_3),
-            store.real(v::m_4),
-            store.real(v::m_5),
-        ],
-        c: [
-            store.real(v::c_12),
-            store.real(v::c_23),
-            store.real(v::c_24),
-            store.real(v::c_45),
-        ],
-        d: [
-            store.real(v::d_12),
-            store.real(v::d_23),
-            store.real(v::d_24),
-            store.real(v::d_45),
-        ],
-        reference_mass: store.real(v::bodyMassRef),
-    };
-    let susp = Suspension {
-        a_ef: store.real(v::A_ef),
-        delta_s: store.real(v::delta_s),
-        l_s0: store.real(v::l_s0),
-        v_res: store.real(v::V_res),
-        p_0: store.real(v::p_0),
-        n_poly: store.real(v::n_poly),
-        c_d: store.real(v::c_d),
-        c_d_rebound: store.real(v::c_d_rebound),
-        n_cd: store.real(v::n_cd),
-        m_cd_ref: store.real(v::m_cd_ref),
-        delta_d: store.real(v::delta_d),
-        f_c: store.real(v::F_c),
-        v_eps: store.real(v::v_eps),
-        f_st: store.real(v::F_st),
-        v_st: store.real(v::v_st),
-        r_free: store.real(v::r_free),
-        k_es: store.real(v::k_es),
-        d_es: store.real(v::d_es),
-    };
     let named = |name: &str| store.real_by_name(v::VARIABLES, name);
+    let body = BodyCoefficients::from_parameters(named);
+    let susp = Suspension::from_parameters(named);
     let mr = MrDamper::from_parameters(named);
     let pn = Pneumatics::from_parameters(named);
     let kind = Kind::from_code(store.integer(v::suspension)).unwrap_or(Kind::Passive);

@@ -134,33 +134,8 @@ fn monolithic(run: &Run) -> Recording {
             v.start.as_deref().unwrap().parse().unwrap(),
         )
     };
-    let d = |names: [&str; 4]| names.map(start);
-    let body = BodyCoefficients {
-        m: d(["m_2", "m_3", "m_4", "m_5"]),
-        c: d(["c_12", "c_23", "c_24", "c_45"]),
-        d: d(["d_12", "d_23", "d_24", "d_45"]),
-        reference_mass: start("bodyMassRef"),
-    };
-    let susp = Suspension {
-        a_ef: start("A_ef"),
-        delta_s: start("delta_s"),
-        l_s0: start("l_s0"),
-        v_res: start("V_res"),
-        p_0: start("p_0"),
-        n_poly: start("n_poly"),
-        c_d: start("c_d"),
-        c_d_rebound: start("c_d_rebound"),
-        n_cd: start("n_cd"),
-        m_cd_ref: start("m_cd_ref"),
-        delta_d: start("delta_d"),
-        f_c: start("F_c"),
-        v_eps: start("v_eps"),
-        f_st: start("F_st"),
-        v_st: start("v_st"),
-        r_free: start("r_free"),
-        k_es: start("k_es"),
-        d_es: start("d_es"),
-    };
+    let body = BodyCoefficients::from_parameters(start);
+    let susp = Suspension::from_parameters(start);
     let g = start("g");
     let kind = Kind::from_code(start("suspension") as i32).unwrap();
     let plant = Plant::new(susp, body.scaled(start("bodyMass")), start("m_1"), g).with_kind(
