@@ -28,7 +28,7 @@ pub struct FreeParameter {
     pub targets: &'static [(&'static str, f64)],
 }
 
-/// Linkage friction, free in the passive and the semi-active seat.
+/// Linkage friction, free in every seat kind.
 const FRICTION: FreeParameter = FreeParameter {
     name: "F_c",
     unit: "N",
@@ -39,7 +39,7 @@ const FRICTION: FreeParameter = FreeParameter {
     targets: &[("seat.F_c", 1.0)],
 };
 
-/// The linkage friction's Stribeck term, free in the passive and the semi-active seat.
+/// The linkage friction's Stribeck term, free in every seat kind.
 const STRIBECK_EXCESS: FreeParameter = FreeParameter {
     name: "F_st",
     unit: "N",

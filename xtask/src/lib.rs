@@ -438,29 +438,25 @@ mod tests {
         };
         let active = calibrated_parameters("active").unwrap();
         let passive_ssv = calibrated_parameters("passive").unwrap();
+        let line = |path: &str, v: f64| {
+            format!("<ssv:Parameter name=\"{path}\"><ssv:Real value=\"{v}\"/></ssv:Parameter>")
+        };
         for (path, name) in [
             ("seat.c_d", "c_d"),
             ("seat.c_d_rebound", "c_d_rebound"),
             ("seat.n_cd", "n_cd"),
         ] {
-            let line = format!(
-                "<ssv:Parameter name=\"{path}\"><ssv:Real value=\"{}\"/></ssv:Parameter>",
-                value(name)
-            );
+            let line = line(path, value(name));
             assert!(active.contains(&line), "active lacks {line}");
             assert!(passive_ssv.contains(&line), "passive lacks {line}");
         }
         // Only the damper: the passive spring stays the passive seat's, and the active seat's
         // friction is its own calibration's.
         assert!(!active.contains("\"seat.l_s0\""));
-        for name in ["F_c", "F_st"] {
-            let line = |v: f64| {
-                format!(
-                    "<ssv:Parameter name=\"seat.{name}\"><ssv:Real value=\"{v}\"/></ssv:Parameter>"
-                )
-            };
-            assert!(!active.contains(&line(value(name))), "{name}");
-            assert!(passive_ssv.contains(&line(value(name))), "{name}");
+        for (path, name) in [("seat.F_c", "F_c"), ("seat.F_st", "F_st")] {
+            let line = line(path, value(name));
+            assert!(!active.contains(&line), "{name}");
+            assert!(passive_ssv.contains(&line), "{name}");
         }
     }
 
