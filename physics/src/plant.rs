@@ -156,9 +156,9 @@ impl BodyCoefficients {
             .lu()
             .solve(&(-kb1))
             .expect("body dynamic stiffness is regular");
-        // Force on the body through link 1-2 = minus the link force on the seat.
-        let f_on_seat = kd(0, 0) + kd(0, 1) * xb[0];
-        -f_on_seat / Complex::new(-w * w, 0.0)
+        // The force that prescribes the seat DOF is the seat's force on the body (link 1-2).
+        let f_on_body = kd(0, 0) + kd(0, 1) * xb[0];
+        f_on_body / Complex::new(-w * w, 0.0)
     }
 }
 
@@ -634,6 +634,19 @@ impl Plant {
         }
     }
 
+    /// The passive seat as a linear system: q_1'' / q_s'' at `f` Hz for a seat without
+    /// friction that stays off its end-stops, with the air spring linearized at ride height and
+    /// the damper's mean of compression and rebound. The analytic reference for the frictionless
+    /// plant, and the bound of what any friction law can add to it.
+    pub fn linear_transmissibility(&self, f: f64) -> Complex<f64> {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let s = &self.susp;
+        let c = s.delta_d.powi(2) * 0.5 * (s.c_d + s.c_d_rebound);
+        let z = Complex::new(s.linear_stiffness(self.p_as0), w * c);
+        let inertia = (self.body.apparent_mass(f) + self.m_1) * (w * w);
+        z / (z - inertia)
+    }
+
     /// Linearized natural frequency of the seat with the body taken as a rigid load [Hz].
     pub fn rigid_load_natural_frequency(&self) -> f64 {
         let k = self.susp.linear_stiffness(self.p_as0);
@@ -667,6 +680,34 @@ mod tests {
     }
 
     #[test]
+    fn linear_transmissibility_is_one_at_rest_and_the_oscillator_with_a_rigid_body() {
+        let p = plant(55.0);
+        let h0 = p.linear_transmissibility(1e-3);
+        assert!((h0 - 1.0).norm() < 1e-4, "{h0}");
+        // Links a thousand times stiffer: the body is one rigid mass on the seat, so the seat is
+        // the base-excited oscillator (k + i w c) / (k - w^2 m + i w c).
+        let mut rigid = BodyCoefficients::DEFAULT.scaled(55.0);
+        rigid.c = rigid.c.map(|c| c * 1e3);
+        rigid.d = rigid.d.map(|d| d * 1e3);
+        let p = Plant::new(Suspension::DEFAULT, rigid, 20.0, G);
+        let (k, c, m) = (
+            p.susp.linear_stiffness(p.p_as0),
+            0.25 * 1_400.0,
+            p.carried_mass(),
+        );
+        for f in [0.5, 1.3, 2.0, 5.0] {
+            let w = 2.0 * std::f64::consts::PI * f;
+            let z = Complex::new(k, w * c);
+            let sdof = z / (z - m * w * w);
+            let h = p.linear_transmissibility(f);
+            assert!(
+                (h - sdof).norm() < 2e-3 * sdof.norm(),
+                "{f} Hz: {h} vs {sdof}"
+            );
+        }
+    }
+
+    #[test]
     fn equilibrium_is_a_fixed_point() {
         let p = plant(75.0);
         let x = p.equilibrium(Floor::default(), 0.0);
@@ -680,6 +721,8 @@ mod tests {
         let body = BodyCoefficients::DEFAULT;
         let m0 = body.apparent_mass(0.01).norm();
         assert!((m0 - 55.0).abs() < 0.01, "static apparent mass {m0}");
+        // In phase with the acceleration at rest: the force it takes is + m a.
+        assert!(body.apparent_mass(0.01).re > 54.9);
         let (mut f_peak, mut m_peak) = (0.0, 0.0);
         for k in 1..=4000 {
             let f = k as f64 * 0.005;

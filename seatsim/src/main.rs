@@ -9,9 +9,11 @@
 //! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
 //! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`;
 //! - `seatsim calibrate`: the seat parameters identified from the paper's simulated Table 1;
+//! - `seatsim bound`: the frictionless passive seat's highest Fig. 8 peak with EM3 and EM5 within;
 //! - `seatsim report`: `results/report.md` (Table 1, its spread over seeds, convergence,
 //!   calibration, Fig. 8, a reading).
 
+mod bound;
 mod cabin;
 mod calibrate;
 mod experiments;
@@ -226,6 +228,17 @@ enum Command {
         /// its range).
         #[arg(long, default_value_t = 0.2)]
         delta: f64,
+    },
+    /// The frictionless passive seat's bound: the highest Fig. 8 peak a linear seat reaches
+    /// with Table 1's EM3 and EM5 rows within, per operator, then that seat through the FMUs
+    /// without and with the kept friction (calibration/README.md, fifth round).
+    Bound {
+        #[command(flatten)]
+        sim: Sim,
+        /// s_tz of the linear model: this factor times the suspension travel's rms (what the
+        /// frictionless seat's EM5 records at the bound, 362 s, seed 1, give).
+        #[arg(long, default_value_t = 7.6)]
+        range_factor: f64,
     },
     /// Table 1, the transmissibility plots and results/report.md with a reading of them.
     Report {
@@ -649,6 +662,9 @@ fn main() -> ExitCode {
             system,
         } => run(&sim, &case, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
+        Command::Bound { sim, range_factor } => sim
+            .settings()
+            .and_then(|s| bound::run(&s, sim.threads(), range_factor)),
         Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out),
         Command::Simulate(o) => simulate::simulate(&o).map(|s| print!("{s}")),
         Command::Report {

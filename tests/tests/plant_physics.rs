@@ -382,3 +382,51 @@ fn the_load_scaled_damper_decays_as_its_analytic_damping_ratio() {
         );
     }
 }
+
+/// The frictionless seat with the whole body on it against its analytic frequency response
+/// (`Plant::linear_transmissibility`, the body's apparent mass from the same matrices): the
+/// steady sine response of the FMU's a_1 over the floor's, within 1 % from 0.6 to 12 Hz, at
+/// both operator masses and a compression / rebound asymmetry of zero.
+#[test]
+fn the_frictionless_seat_follows_its_analytic_transmissibility() {
+    use seat_physics::{BodyCoefficients, Plant, Suspension};
+    let fmu = open("SeatPlant");
+    for body_mass in [55.0, 98.0] {
+        let reference = Plant::new(
+            Suspension {
+                f_c: 0.0,
+                ..Suspension::DEFAULT
+            },
+            BodyCoefficients::DEFAULT.scaled(body_mass),
+            20.0,
+            9.81,
+        );
+        for f in [0.6, 1.0, 1.3, 2.0, 4.0, 7.6, 12.0] {
+            let floor = SineFloor { amp: 1e-3, f };
+            let duration = 12.0;
+            let exp = Experiment::new(duration, 1e-3)
+                .real("bodyMass", body_mass)
+                .real("F_c", 0.0)
+                .outputs(&["a_1"]);
+            let rec = run_plant_sine(&fmu, exp, floor);
+            // Amplitude over whole periods at the end, after the start transient has decayed.
+            let periods = (6.0 * f).floor();
+            let from = duration - periods / f;
+            let i0 = rec.time.iter().position(|&t| t >= from - 1e-9).unwrap();
+            let (t, a) = (&rec.time[i0..], &rec.column("a_1").unwrap()[i0..]);
+            let amp = |g: &dyn Fn(f64) -> f64| {
+                let n = t.len() as f64;
+                2.0 * t.iter().zip(a).map(|(&t, &a)| a * g(t)).sum::<f64>() / n
+            };
+            let w = floor.w();
+            let (s, c) = (amp(&|t| (w * t).sin()), amp(&|t| (w * t).cos()));
+            let measured = s.hypot(c) / (floor.amp * w * w);
+            let analytic = reference.linear_transmissibility(f).norm();
+            println!("{body_mass} kg, {f} Hz: |H| {measured:.5} vs analytic {analytic:.5}");
+            assert!(
+                (measured / analytic - 1.0).abs() < 0.01,
+                "{body_mass} kg, {f} Hz: |H| {measured} vs analytic {analytic}"
+            );
+        }
+    }
+}

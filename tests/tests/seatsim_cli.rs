@@ -227,3 +227,43 @@ fn report_has_table_spread_convergence_calibration_and_reading() {
         assert!(out.join(png).exists());
     }
 }
+
+/// `seatsim bound`: the frictionless seat's best point per operator, its linear rows, and the
+/// same seat through the FMUs without and with friction; the linear TFE_z and the FMUs' agree,
+/// and no frictionless seat carries EM6 (the friction must).
+#[test]
+fn bound_prints_the_linear_best_point_and_checks_it_through_the_fmus() {
+    let printed = run_command(Command::new(seatsim()).arg("bound").args(sim_args("122")));
+    let tfe = |line: &str| -> f64 {
+        let rest = &line[line.find("TFE_z ").expect("a TFE_z") + 6..];
+        rest.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    for mass in ["55", "98"] {
+        let block: Vec<&str> = printed
+            .split(&format!("\n{mass} kg: f_n "))
+            .nth(1)
+            .unwrap_or_else(|| panic!("no {mass} kg point: {printed}"))
+            .lines()
+            .take(10)
+            .collect();
+        assert!(block[0].contains("peak"), "{printed}");
+        for class in ["EM3", "EM5", "EM6"] {
+            let find = |label: &str| {
+                *block
+                    .iter()
+                    .find(|l| l.contains(&format!("{label} {class}:")))
+                    .unwrap_or_else(|| panic!("{mass} kg {label} {class}: {printed}"))
+            };
+            let (linear, fmu) = (find("linear"), find("FMUs, no friction"));
+            find("with the kept friction");
+            let (a, b) = (tfe(linear), tfe(fmu));
+            // 120 s records: a few per cent of random error.
+            assert!((a / b - 1.0).abs() < 0.05, "{mass} kg {class}: {a} vs {b}");
+            if class == "EM6" {
+                assert!(linear.contains("outside"), "{linear}");
+            } else {
+                assert!(!linear.contains("outside"), "{linear}");
+            }
+        }
+    }
+}
