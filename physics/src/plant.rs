@@ -162,6 +162,14 @@ impl BodyCoefficients {
     }
 }
 
+/// q_1'' / q_s'' at `f` Hz of a seat on a suspension of stiffness `k` and damping `c` (at the
+/// seat), carrying `mass`: the seat's mass plus the body's apparent mass at `f`.
+pub fn base_excited_response(k: f64, c: f64, f: f64, mass: Complex<f64>) -> Complex<f64> {
+    let w = 2.0 * std::f64::consts::PI * f;
+    let z = Complex::new(k, w * c);
+    z / (z - mass * (w * w))
+}
+
 /// The passive suspension: closed air spring, hydraulic damper, friction, end-stops.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Suspension {
@@ -639,12 +647,10 @@ impl Plant {
     /// the damper's mean of compression and rebound. The analytic reference for the frictionless
     /// plant, and the bound of what any friction law can add to it.
     pub fn linear_transmissibility(&self, f: f64) -> Complex<f64> {
-        let w = 2.0 * std::f64::consts::PI * f;
         let s = &self.susp;
         let c = s.delta_d.powi(2) * 0.5 * (s.c_d + s.c_d_rebound);
-        let z = Complex::new(s.linear_stiffness(self.p_as0), w * c);
-        let inertia = (self.body.apparent_mass(f) + self.m_1) * (w * w);
-        z / (z - inertia)
+        let mass = self.body.apparent_mass(f) + self.m_1;
+        base_excited_response(s.linear_stiffness(self.p_as0), c, f, mass)
     }
 
     /// Linearized natural frequency of the seat with the body taken as a rigid load [Hz].

@@ -7,7 +7,8 @@
 
 use floor_excitation::spectral_class;
 use fmi_master::Value;
-use seat_physics::{BodyCoefficients, Complex, Plant, Suspension};
+use seat_physics::plant::base_excited_response;
+use seat_physics::{BodyCoefficients, Plant, Suspension};
 
 use crate::experiments::{self, paper, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE};
 use crate::fig8;
@@ -41,9 +42,9 @@ pub fn sweep(body_mass: f64) -> Vec<Point> {
     let n = (F_MAX / DF) as usize;
     let f: Vec<f64> = (1..=n).map(|i| i as f64 * DF).collect();
     // The body's apparent mass does not depend on the seat: one solve per frequency.
-    let inertia: Vec<_> = f
+    let mass: Vec<_> = f
         .iter()
-        .map(|&f| (body.apparent_mass(f) + 20.0) * (2.0 * std::f64::consts::PI * f).powi(2))
+        .map(|&f| body.apparent_mass(f) + base.m_1)
         .collect();
     let psd: Vec<Vec<f64>> = CLASSES
         .iter()
@@ -64,8 +65,7 @@ pub fn sweep(body_mass: f64) -> Vec<Point> {
             let mut sums = [[0.0; 3]; 3];
             for (l, &fl) in f.iter().enumerate() {
                 let w = 2.0 * std::f64::consts::PI * fl;
-                let z = Complex::new(k, w * c);
-                let h = z / (z - inertia[l]);
+                let h = base_excited_response(k, c, fl, mass[l]);
                 if (fig8::LOW.0..fig8::LOW.1).contains(&fl) && h.norm() > peak {
                     (peak, peak_hz) = (h.norm(), fl);
                 }
