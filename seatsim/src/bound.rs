@@ -10,7 +10,7 @@ use fmi_master::Value;
 use seat_physics::plant::base_excited_response;
 use seat_physics::{BodyCoefficients, Plant, Suspension};
 
-use crate::experiments::{self, paper, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE};
+use crate::experiments::{self, paper, within, Case, Settings};
 use crate::fig8;
 
 /// One grid point: the seat's parameters and what the linear model predicts.
@@ -95,12 +95,8 @@ pub fn sweep(body_mass: f64) -> Vec<Point> {
 /// both are within the targets.
 pub fn deviation(class: i32, mass: f64, tfe: f64, s_tz_mm: f64) -> (f64, f64, bool) {
     let (pt, ps, _, _) = paper("passive", class, mass).expect("a Table 1 row");
-    let (dt, ds) = (tfe / pt - 1.0, s_tz_mm - ps);
-    (
-        dt,
-        ds,
-        dt.abs() <= TFE_TOLERANCE && ds.abs() <= s_tz_tolerance_mm(ps),
-    )
+    let (tfe_ok, s_tz_ok) = within(tfe, s_tz_mm, pt, ps);
+    (tfe / pt - 1.0, s_tz_mm - ps, tfe_ok && s_tz_ok)
 }
 
 /// The point with the highest peak whose EM3 and EM5 rows are within, the stroke taken as
