@@ -16,6 +16,7 @@ pub use cabin::{Cab, CabState};
 pub use floor::{FloorHistory, FloorPath, InputConsistency};
 pub use integrate::{ControlPath, Mode, StepError, StepRule, Stepper, Tolerance};
 pub use mr::MrDamper;
+pub use nalgebra::Complex;
 pub use plant::{
     BodyCoefficients, Controls, Floor, Forces, Kind, Plant, State, Suspension, N_MASS, N_STATE,
 };

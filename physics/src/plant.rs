@@ -162,12 +162,12 @@ impl BodyCoefficients {
     }
 }
 
-/// q_1'' / q_s'' at `f` Hz of a seat on a suspension of stiffness `k` and damping `c` (at the
-/// seat), carrying `mass`: the seat's mass plus the body's apparent mass at `f`.
-pub fn base_excited_response(k: f64, c: f64, f: f64, mass: Complex<f64>) -> Complex<f64> {
-    let w = 2.0 * std::f64::consts::PI * f;
-    let z = Complex::new(k, w * c);
-    z / (z - mass * (w * w))
+/// q_1'' / q_s'' at `f` Hz of a seat on a suspension of dynamic stiffness `z` (its force on the
+/// seat is -z r; k + i w c for a spring and a damper at the seat), carrying `mass`: the seat's
+/// mass plus the body's apparent mass at `f`.
+pub fn base_excited_response(z: Complex<f64>, f: f64, mass: Complex<f64>) -> Complex<f64> {
+    let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+    z / (z - mass * w2)
 }
 
 /// The passive suspension: closed air spring, hydraulic damper, friction, end-stops.
@@ -650,7 +650,8 @@ impl Plant {
         let s = &self.susp;
         let c = s.delta_d.powi(2) * 0.5 * (s.c_d + s.c_d_rebound);
         let mass = self.body.apparent_mass(f) + self.m_1;
-        base_excited_response(s.linear_stiffness(self.p_as0), c, f, mass)
+        let w = 2.0 * std::f64::consts::PI * f;
+        base_excited_response(Complex::new(s.linear_stiffness(self.p_as0), w * c), f, mass)
     }
 
     /// Linearized natural frequency of the seat with the body taken as a rigid load [Hz].

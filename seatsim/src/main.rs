@@ -239,6 +239,11 @@ enum Command {
         /// frictionless seat's EM5 records at the bound, 362 s, seed 1, give).
         #[arg(long, default_value_t = 7.6)]
         range_factor: f64,
+        /// Instead: scan linear forms beside the spring and the damper (a reservoir behind an
+        /// orifice, an inerter) for a frictionless seat that carries EM6 with the peak
+        /// (calibration/README.md, sixth round). Linear model only, no FMU runs.
+        #[arg(long)]
+        forms: bool,
     },
     /// Table 1, the transmissibility plots and results/report.md with a reading of them.
     Report {
@@ -662,7 +667,16 @@ fn main() -> ExitCode {
             system,
         } => run(&sim, &case, &out, system),
         Command::Transmissibility { sim, out } => transmissibility(&sim, &out).map(|_| ()),
-        Command::Bound { sim, range_factor } => sim
+        Command::Bound {
+            sim,
+            range_factor,
+            forms: true,
+        } => bound::forms(sim.threads(), range_factor),
+        Command::Bound {
+            sim,
+            range_factor,
+            forms: false,
+        } => sim
             .settings()
             .and_then(|s| bound::run(&s, sim.threads(), range_factor)),
         Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out),

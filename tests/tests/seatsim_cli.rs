@@ -267,3 +267,43 @@ fn bound_prints_the_linear_best_point_and_checks_it_through_the_fmus() {
         }
     }
 }
+
+/// `seatsim bound --forms`: no linear seat of the scanned forms carries EM6 with EM3 and EM5
+/// within (with or without the peak), and the larger inerter transmits more of EM6.
+#[test]
+fn bound_forms_finds_no_linear_seat_that_carries_em6() {
+    let printed = run_command(Command::new(seatsim()).args(["bound", "--forms", "--threads", "2"]));
+    let em6 = |block: &str, label: &str, which: &str| -> f64 {
+        let line = block
+            .lines()
+            .find(|l| l.trim_start().starts_with(&format!("{label}:")))
+            .unwrap_or_else(|| panic!("no {label}: {block}"));
+        let part = &line[line.find(which).unwrap_or_else(|| panic!("{line}")) + which.len()..];
+        let rest = &part[part.find("EM6 ").unwrap_or_else(|| panic!("{line}")) + 4..];
+        rest.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    for mass in ["55", "98"] {
+        let block = printed
+            .split(&format!("\n{mass} kg\n"))
+            .nth(1)
+            .unwrap_or_else(|| panic!("no {mass} kg block: {printed}"));
+        let block = &block[..block.find(&format!("\n{mass} kg: ")).expect("a summary")];
+        assert_eq!(block.lines().count(), 26, "{block}");
+        assert!(
+            printed.contains(&format!(
+                "{mass} kg: EM3, EM5 and EM6 within with the peak: none of 26 forms"
+            )),
+            "{printed}"
+        );
+        // Without friction the plain seat transmits half of what EM6 needs, peak or not.
+        for which in ["peak >= 1.35: ", "any peak: "] {
+            let d = em6(block, "spring and damper", which);
+            assert!(d < -40.0, "{mass} kg {which}{d}");
+        }
+        let (small, large) = (
+            em6(block, "inerter of 5 kg", "any peak: "),
+            em6(block, "inerter of 20 kg", "any peak: "),
+        );
+        assert!(large > small + 10.0, "{mass} kg: {small} {large}");
+    }
+}
