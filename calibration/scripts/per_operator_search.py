@@ -13,8 +13,12 @@ W ((1.40 - peak) / 0.05)^2 below 1.40 (and above 1.60). The peak is max |H1| in 
 evaluation. Each evaluation is one line of LOG.
 
 `--stribeck` adds the passive friction's Stribeck term (F_st, v_st) to the passive parameters.
+`--starts K SEED SPREAD` runs K searches of EVALUATIONS each, one after the other, each from the
+START values times a random factor in [1 / SPREAD, SPREAD] per parameter (log-uniform, seeded),
+so that one local minimum does not decide.
 
-usage: per_operator_search.py [--kind active] [--stribeck] MASS EVALUATIONS W LOG [START VALUES...]
+usage: per_operator_search.py [--kind active] [--stribeck] [--starts K SEED SPREAD]
+                              MASS EVALUATIONS W LOG [START VALUES...]
 """
 import re
 import subprocess
@@ -130,6 +134,13 @@ def nelder_mead(cost, u0, evaluations):
                 k += d
 
 
+def random_starts(start, k, seed, spread):
+    """K starts: each of START's values times a log-uniform factor in [1 / SPREAD, SPREAD]."""
+    rng = np.random.default_rng(seed)
+    return [np.array(start) * np.exp(rng.uniform(-np.log(spread), np.log(spread), len(start)))
+            for _ in range(k)]
+
+
 def main():
     args = sys.argv[1:]
     kind = "passive"
@@ -138,6 +149,9 @@ def main():
     params = PARAMS[kind]
     if args[0] == "--stribeck":
         params, args = params + STRIBECK, args[1:]
+    starts = None
+    if args[0] == "--starts":
+        starts, args = (int(args[1]), int(args[2]), float(args[3])), args[4:]
     mass, evaluations, weight, log = int(args[0]), int(args[1]), float(args[2]), args[3]
     start = [float(a) for a in args[4:]] or KEPT[kind] + [20.0, 0.02][:len(params) - len(KEPT[kind])]
     csv = tempfile.mktemp(suffix=".csv")
@@ -162,7 +176,14 @@ def main():
               file=out, flush=True)
         return c
 
-    nelder_mead(cost, encode(params, start), evaluations)
+    if starts is None:
+        nelder_mead(cost, encode(params, start), evaluations)
+        return
+    for i, s in enumerate(random_starts(start, *starts)):
+        u = np.clip(encode(params, s), 0, 1)
+        print(f"# start {i + 1} of {starts[0]}: " + " ".join(f"{x:.4g}" for x in decode(params, u)),
+              file=out, flush=True)
+        nelder_mead(cost, u, evaluations)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,10 @@ W ((1.40 - peak) / 0.05)^2 below 1.40 (and above 1.60), the peak as in per_opera
 The two masses run in parallel. Needs `cargo xtask fmu` and numpy. Each evaluation is one line
 of LOG.
 
-usage: shared_passive_search.py LOG W EVALUATIONS C_D C_D_REBOUND F_C L_S0 F_ST N_CD
+`--fixed NAME=VALUE,...` replaces fixed values (e.g. v_eps=0.004,r_free=0.046).
+
+usage: shared_passive_search.py [--fixed NAME=VALUE,...] LOG W EVALUATIONS C_D C_D_REBOUND F_C
+                                L_S0 F_ST N_CD
 """
 
 import os
@@ -37,9 +40,24 @@ def mass_part(mass, sets, weight):
     return c + P.peak_cost(weight, p), f"{mass}: pk {p:.3f} " + " ".join(parts)
 
 
+def parse_fixed(text, fixed):
+    """`--fixed NAME=VALUE,...`: a copy of FIXED with those values; only its own names."""
+    out = dict(fixed)
+    for item in text.split(","):
+        name, value = item.split("=")
+        if name not in fixed:
+            raise ValueError(f"--fixed: {name} is not one of {', '.join(fixed)}")
+        out[name] = float(value)
+    return out
+
+
 def main():
-    log, weight, evaluations = open(sys.argv[1], "a"), float(sys.argv[2]), int(sys.argv[3])
-    start = [float(a) for a in sys.argv[4:]]
+    global FIXED
+    args = sys.argv[1:]
+    if args[0] == "--fixed":
+        FIXED, args = parse_fixed(args[1], FIXED), args[2:]
+    log, weight, evaluations = open(args[0], "a"), float(args[1]), int(args[2])
+    start = [float(a) for a in args[3:]]
     pool = ThreadPoolExecutor(2)
 
     def cost(u):

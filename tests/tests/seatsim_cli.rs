@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-use integration_tests::{fmu_dir, run_command, scratch_dir, seatsim};
+use integration_tests::{fmu_dir, python, run_command, scratch_dir, seatsim};
 
 fn sim_args(duration: &str) -> Vec<String> {
     let dir = fmu_dir().display().to_string();
@@ -306,4 +306,22 @@ fn bound_forms_finds_no_linear_seat_that_carries_em6() {
         );
         assert!(large > small + 10.0, "{mass} kg: {small} {large}");
     }
+}
+
+/// The calibration search scripts' own logic (bounds, costs, random starts, `--fixed`):
+/// calibration/scripts/test_scripts.py.
+#[test]
+fn the_calibration_scripts_pass_their_unit_tests() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../calibration/scripts");
+    let mut cmd = Command::new(python());
+    cmd.args(["-m", "unittest", "-v", "test_scripts"])
+        .current_dir(&dir)
+        .env("PYTHONDONTWRITEBYTECODE", "1");
+    let out = cmd.output().expect("python runs");
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{text}");
+    assert!(
+        text.contains("Ran 4 tests") && text.contains("OK"),
+        "{text}"
+    );
 }

@@ -1,0 +1,45 @@
+"""Unit tests of the search scripts' own logic (no FMU runs): `python3 -m unittest` from this
+directory; `tests/tests/seatsim_cli.rs` runs them in CI."""
+import unittest
+
+import numpy as np
+
+import per_operator_search as P
+import shared_passive_search as S
+
+
+class Scripts(unittest.TestCase):
+    def test_the_unit_cube_maps_onto_the_bounds_and_back(self):
+        params = P.PARAMS["passive"] + P.STRIBECK
+        v = [2834, 2764, 7.48, 0.008, 0.0978, 0.043, 59.7, 0.018]
+        self.assertTrue(np.allclose(P.decode(params, P.encode(params, v)), v, rtol=1e-12))
+        lo = P.decode(params, np.zeros(len(params)))
+        self.assertEqual(lo, [p[1] for p in params])
+
+    def test_a_row_on_the_paper_costs_nothing_and_one_at_its_tolerance(self):
+        self.assertEqual(P.row_cost(0.547, 48, 0.547, 48), 0)
+        # At +10 % TFE_z the row is one tolerance out: 1, plus the steep part beyond 0.9.
+        self.assertAlmostEqual(P.row_cost(0.547 * 1.1, 48, 0.547, 48), 1 + 200 * 0.1 ** 2)
+        self.assertEqual(P.peak_cost(20, 1.45), 0)
+        self.assertAlmostEqual(P.peak_cost(20, 1.35), 20)
+
+    def test_random_starts_stay_within_the_spread_and_follow_the_seed(self):
+        start = [3206, 3206, 5, 0.006, 0.071, 0.045, 42, 0.02]
+        a = P.random_starts(start, 5, 1, 1.5)
+        self.assertEqual(len(a), 5)
+        for s in a:
+            r = np.array(s) / start
+            self.assertTrue(np.all(r >= 1 / 1.5) and np.all(r <= 1.5))
+        self.assertTrue(np.array_equal(a[0], P.random_starts(start, 1, 1, 1.5)[0]))
+        self.assertFalse(np.array_equal(a[0], P.random_starts(start, 1, 2, 1.5)[0]))
+
+    def test_fixed_replaces_only_its_own_names(self):
+        f = S.parse_fixed("v_eps=0.004,r_free=0.046", S.FIXED)
+        self.assertEqual(f, {"v_eps": 0.004, "r_free": 0.046, "v_st": S.FIXED["v_st"]})
+        self.assertEqual(S.FIXED["v_eps"], 0.008)
+        with self.assertRaises(ValueError):
+            S.parse_fixed("c_d=1", S.FIXED)
+
+
+if __name__ == "__main__":
+    unittest.main()
