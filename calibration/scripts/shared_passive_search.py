@@ -52,10 +52,10 @@ def parse_fixed(text, fixed):
 
 
 def main():
-    global FIXED
     args = sys.argv[1:]
     if args[0] == "--fixed":
-        FIXED, args = parse_fixed(args[1], FIXED), args[2:]
+        FIXED.update(parse_fixed(args[1], FIXED))
+        args = args[2:]
     log, weight, evaluations = open(args[0], "a"), float(args[1]), int(args[2])
     start = [float(a) for a in args[3:]]
     pool = ThreadPoolExecutor(2)
