@@ -115,6 +115,8 @@ pub struct Spectra {
     f: Vec<f64>,
     mass: Vec<Complex<f64>>,
     psd: Vec<Vec<f64>>,
+    /// Each class's sum of `psd` over the grid, the denominator of TFE_z.
+    psd_sum: Vec<f64>,
 }
 
 impl Spectra {
@@ -129,18 +131,20 @@ impl Spectra {
             .iter()
             .map(|&f| body.apparent_mass(f) + plant.m_1)
             .collect();
-        let psd = CLASSES
+        let psd: Vec<Vec<f64>> = CLASSES
             .iter()
             .map(|&c| {
                 let class = spectral_class(c).expect("EM3, EM5, EM6 exist");
                 f.iter().map(|&f| class.target_psd(f)).collect()
             })
             .collect();
+        let psd_sum = psd.iter().map(|g| g.iter().sum()).collect();
         Spectra {
             plant,
             f,
             mass,
             psd,
+            psd_sum,
         }
     }
 
@@ -156,7 +160,7 @@ impl Spectra {
                 let zeta = grid.zeta.0 + grid.zeta.1 * j as f64;
                 let c = 2.0 * zeta * (k * m).sqrt();
                 let (mut peak, mut peak_hz) = (0.0, 0.0);
-                let mut sums = [[0.0; 3]; 3];
+                let mut sums = [[0.0; 2]; 3];
                 for (l, &fl) in self.f.iter().enumerate() {
                     let w = 2.0 * std::f64::consts::PI * fl;
                     let h =
@@ -166,8 +170,7 @@ impl Spectra {
                     }
                     for (q, g) in self.psd.iter().enumerate() {
                         sums[q][0] += h.norm_sqr() * g[l];
-                        sums[q][1] += g[l];
-                        sums[q][2] += (h - 1.0).norm_sqr() * g[l] / w.powi(4);
+                        sums[q][1] += (h - 1.0).norm_sqr() * g[l] / w.powi(4);
                     }
                 }
                 out.push(Point {
@@ -178,8 +181,8 @@ impl Spectra {
                     c_d: c / s.delta_d.powi(2),
                     peak,
                     peak_hz,
-                    tfe: sums.map(|s| (s[0] / s[1]).sqrt()),
-                    travel_rms_mm: sums.map(|s| 1e3 * (s[2] * DF).sqrt()),
+                    tfe: std::array::from_fn(|q| (sums[q][0] / self.psd_sum[q]).sqrt()),
+                    travel_rms_mm: sums.map(|s| 1e3 * (s[1] * DF).sqrt()),
                 });
             }
         }
