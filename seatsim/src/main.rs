@@ -670,15 +670,15 @@ fn main() -> ExitCode {
         Command::Bound {
             sim,
             range_factor,
-            forms: true,
-        } => bound::forms(sim.threads(), range_factor),
-        Command::Bound {
-            sim,
-            range_factor,
-            forms: false,
-        } => sim
-            .settings()
-            .and_then(|s| bound::run(&s, sim.threads(), range_factor)),
+            forms,
+        } => {
+            if forms {
+                bound::forms(sim.threads(), range_factor)
+            } else {
+                sim.settings()
+                    .and_then(|s| bound::run(&s, sim.threads(), range_factor))
+            }
+        }
         Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out),
         Command::Simulate(o) => simulate::simulate(&o).map(|s| print!("{s}")),
         Command::Report {
