@@ -89,9 +89,9 @@ def row_cost(t, s, pt, ps):
     return e_t ** 2 + 0.5 * e_s ** 2 + 200 * (max(0, abs(e_t) - 0.9) ** 2 + max(0, abs(e_s) - 0.9) ** 2)
 
 
-def peak_cost(weight, p):
-    """The Fig. 8 peak's penalty: below 1.40 or above 1.60."""
-    return weight * ((max(0, 1.40 - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
+def peak_cost(weight, p, floor=1.40):
+    """The Fig. 8 peak's penalty: below `floor` (1.40: 0.05 inside the target) or above 1.60."""
+    return weight * ((max(0, floor - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
 
 
 def decode(params, u):

@@ -8,10 +8,11 @@ W ((1.40 - peak) / 0.05)^2 below 1.40 (and above 1.60), the peak as in per_opera
 The two masses run in parallel. Needs `cargo xtask fmu` and numpy. Each evaluation is one line
 of LOG.
 
-`--fixed NAME=VALUE,...` replaces fixed values (e.g. v_eps=0.004,r_free=0.046).
+`--fixed NAME=VALUE,...` replaces fixed values (e.g. v_eps=0.004,r_free=0.046). `--floor X`
+moves the peak's penalty from below 1.40 to below X (1.36: the peak just inside its target).
 
-usage: shared_passive_search.py [--fixed NAME=VALUE,...] LOG W EVALUATIONS C_D C_D_REBOUND F_C
-                                L_S0 F_ST N_CD
+usage: shared_passive_search.py [--fixed NAME=VALUE,...] [--floor X] LOG W EVALUATIONS C_D
+                                C_D_REBOUND F_C L_S0 F_ST N_CD
 """
 
 import os
@@ -29,7 +30,7 @@ PARAMS = [("c_d", 800, 6000, True), ("c_d_rebound", 800, 6000, True), ("F_c", 1,
           ("l_s0", 0.06, 0.15, False), ("F_st", 5, 150, True), ("n_cd", 0.0, 1.5, False)]
 
 
-def mass_part(mass, sets, weight):
+def mass_part(mass, sets, weight, floor=1.40):
     c, parts = 0.0, []
     for em in (3, 5, 6):
         t, s = P.row("passive", em, mass, sets)
@@ -37,7 +38,7 @@ def mass_part(mass, sets, weight):
         c += P.row_cost(t, s, pt, ps)
         parts.append(f"EM{em} {(t / pt - 1) * 100:+5.1f}% {s - ps:+5.1f}")
     p, _ = P.peak(mass, sets, tempfile.mktemp(suffix=".csv"))
-    return c + P.peak_cost(weight, p), f"{mass}: pk {p:.3f} " + " ".join(parts)
+    return c + P.peak_cost(weight, p, floor), f"{mass}: pk {p:.3f} " + " ".join(parts)
 
 
 def parse_fixed(text, fixed):
@@ -52,9 +53,12 @@ def parse_fixed(text, fixed):
 
 
 def main():
-    args = sys.argv[1:]
-    if args[0] == "--fixed":
-        FIXED.update(parse_fixed(args[1], FIXED))
+    args, floor = sys.argv[1:], 1.40
+    while args[0] in ("--fixed", "--floor"):
+        if args[0] == "--fixed":
+            FIXED.update(parse_fixed(args[1], FIXED))
+        else:
+            floor = float(args[1])
         args = args[2:]
     log, weight, evaluations = open(args[0], "a"), float(args[1]), int(args[2])
     start = [float(a) for a in args[3:]]
@@ -65,7 +69,7 @@ def main():
         d = dict(FIXED)
         d.update({n: x for (n, *_), x in zip(PARAMS, v)})
         sets = [a for k, x in d.items() for a in ("--set", f"seat.{k}={x}")]
-        r = list(pool.map(lambda m: mass_part(m, sets, weight), (55, 98)))
+        r = list(pool.map(lambda m: mass_part(m, sets, weight, floor), (55, 98)))
         c = sum(x for x, _ in r)
         print(f"{c:9.2f} | " + " | ".join(t for _, t in r) + " | "
               + " ".join(f"{x:.4g}" for x in v), file=log, flush=True)

@@ -22,6 +22,9 @@ class Scripts(unittest.TestCase):
         self.assertAlmostEqual(P.row_cost(0.547 * 1.1, 48, 0.547, 48), 1 + 200 * 0.1 ** 2)
         self.assertEqual(P.peak_cost(20, 1.45), 0)
         self.assertAlmostEqual(P.peak_cost(20, 1.35), 20)
+        # `--floor`: the penalty starts below the floor instead of 1.40.
+        self.assertEqual(P.peak_cost(200, 1.37, floor=1.36), 0)
+        self.assertAlmostEqual(P.peak_cost(200, 1.31, floor=1.36), 200)
 
     def test_random_starts_stay_within_the_spread_and_follow_the_seed(self):
         start = [3206, 3206, 5, 0.006, 0.071, 0.045, 42, 0.02]

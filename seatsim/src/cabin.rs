@@ -64,7 +64,7 @@ pub fn run(
     ] {
         sys.parameter(c, n, v).map_err(e)?;
     }
-    for (c, n, v) in &s.overrides {
+    for (c, n, v) in s.overrides_for(kind) {
         sys.parameter(c, n, v.clone()).map_err(e)?;
     }
     if !two_way {

@@ -24,6 +24,9 @@ pub struct Settings {
     pub seed: i32,
     /// Extra parameter values, `(component, variable, value)`, after the SSP bindings.
     pub overrides: Vec<(String, String, Value)>,
+    /// Extra parameter values for one seat kind only, `(kind, component, variable, value)`,
+    /// after `overrides`: what-if studies that compare the kinds (Fig. 8).
+    pub kind_overrides: Vec<(String, String, String, Value)>,
     /// An SSP file to run instead of `<fmu_dir>/<kind>.ssp` (components `floor` and `seat`).
     pub system: Option<PathBuf>,
     /// How the master couples the FMUs.
@@ -72,6 +75,23 @@ impl Settings {
         Ok(ssp)
     }
 
+    /// The overrides a run of `kind` takes, in order: those for every kind, then its own.
+    pub fn overrides_for<'a>(
+        &'a self,
+        kind: &'a str,
+    ) -> impl Iterator<Item = (&'a str, &'a str, &'a Value)> + 'a {
+        let all = self
+            .overrides
+            .iter()
+            .map(|(c, v, x)| (c.as_str(), v.as_str(), x));
+        let own = self
+            .kind_overrides
+            .iter()
+            .filter(move |(k, ..)| k == kind)
+            .map(|(_, c, v, x)| (c.as_str(), v.as_str(), x));
+        all.chain(own)
+    }
+
     pub fn new(fmu_dir: impl Into<PathBuf>) -> Settings {
         Settings {
             fmu_dir: fmu_dir.into(),
@@ -80,6 +100,7 @@ impl Settings {
             step: 1e-3,
             seed: 1,
             overrides: Vec::new(),
+            kind_overrides: Vec::new(),
             system: None,
             coupling: Coupling::Propagating,
             archives: Archives::default(),
@@ -125,7 +146,7 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), Stri
     set(sys, "floor", "spectralClass", Value::Integer(case.class))?;
     set(sys, "floor", "seed", Value::Integer(s.seed))?;
     set(sys, "seat", "bodyMass", Value::Real(case.body_mass))?;
-    for (c, v, x) in &s.overrides {
+    for (c, v, x) in s.overrides_for(case.kind) {
         set(sys, c, v, x.clone())?;
     }
     let rec = sys

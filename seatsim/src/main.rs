@@ -61,7 +61,8 @@ struct Sim {
     #[arg(long, default_value_t = 1)]
     seed: i32,
     /// Parameter override COMPONENT.NAME=VALUE (components: floor, seat, control); repeatable.
-    #[arg(long = "set", value_name = "COMPONENT.NAME=VALUE")]
+    /// KIND:COMPONENT.NAME=VALUE sets it for one seat kind only (e.g. active:seat.F_c=10).
+    #[arg(long = "set", value_name = "[KIND:]COMPONENT.NAME=VALUE")]
     overrides: Vec<String>,
     /// Parallel runs (default: all cores).
     #[arg(long)]
@@ -86,12 +87,19 @@ impl Sim {
         s.seed = self.seed;
         s.coupling = self.master;
         for o in &self.overrides {
-            let (path, value) = o
-                .split_once('=')
-                .ok_or_else(|| format!("--set {o}: expected COMPONENT.NAME=VALUE"))?;
-            let (comp, name) = path
-                .split_once('.')
-                .ok_or_else(|| format!("--set {o}: expected COMPONENT.NAME=VALUE"))?;
+            let bad = || format!("--set {o}: expected [KIND:]COMPONENT.NAME=VALUE");
+            let (path, value) = o.split_once('=').ok_or_else(bad)?;
+            let (kind, path) = match path.split_once(':') {
+                Some((k, p)) if KINDS.contains(&k) => (Some(k), p),
+                Some((k, _)) => {
+                    return Err(format!(
+                        "--set {o}: {k} is not a seat kind ({})",
+                        KINDS.join(", ")
+                    ))
+                }
+                None => (None, path),
+            };
+            let (comp, name) = path.split_once('.').ok_or_else(bad)?;
             let value = if let Ok(i) = value.parse::<i32>() {
                 Value::Integer(i)
             } else if let Ok(x) = value.parse::<f64>() {
@@ -101,7 +109,11 @@ impl Sim {
             } else {
                 Value::String(value.to_owned())
             };
-            s.overrides.push((comp.to_owned(), name.to_owned(), value));
+            let (comp, name) = (comp.to_owned(), name.to_owned());
+            match kind {
+                Some(k) => s.kind_overrides.push((k.to_owned(), comp, name, value)),
+                None => s.overrides.push((comp, name, value)),
+            }
         }
         Ok(s)
     }

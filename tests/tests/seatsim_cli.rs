@@ -325,3 +325,65 @@ fn the_calibration_scripts_pass_their_unit_tests() {
         "{text}"
     );
 }
+
+#[test]
+fn a_set_with_a_kind_changes_that_kind_only() {
+    let curves = |name: &str, sets: &[&str]| {
+        let out = scratch_dir(name);
+        let mut cmd = Command::new(seatsim());
+        cmd.arg("transmissibility").arg("--out").arg(&out);
+        for s in sets {
+            cmd.args(["--set", s]);
+        }
+        run_command(cmd.args(sim_args("20")));
+        let text = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<String> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let rows: Vec<Vec<String>> = lines
+            .map(|l| l.split(',').map(str::to_owned).collect())
+            .collect();
+        (header, rows)
+    };
+    let (header, plain) = curves("kind-set-plain", &[]);
+    let (_, changed) = curves(
+        "kind-set-active",
+        &["active:seat.F_c=0", "active:seat.F_st=0"],
+    );
+    let column = |rows: &[Vec<String>], name: &str| -> Vec<String> {
+        let j = header.iter().position(|h| h == name).unwrap();
+        rows.iter().map(|r| r[j].clone()).collect()
+    };
+    for curve in ["passive 55 kg", "semi-active 98 kg"] {
+        assert_eq!(column(&plain, curve), column(&changed, curve), "{curve}");
+    }
+    // The active seat without linkage friction transmits less above 4 Hz.
+    let high = |rows: &[Vec<String>]| -> f64 {
+        let f = column(rows, "f_hz");
+        let h = column(rows, "active 98 kg");
+        f.iter()
+            .zip(&h)
+            .filter(|(f, _)| f.parse::<f64>().unwrap() >= 4.0)
+            .map(|(_, h)| h.parse::<f64>().unwrap())
+            .sum()
+    };
+    assert!(
+        high(&changed) < 0.95 * high(&plain),
+        "{} {}",
+        high(&changed),
+        high(&plain)
+    );
+    // An unknown kind is refused, naming it.
+    let bad = Command::new(seatsim())
+        .args(["transmissibility", "--set", "hydraulic:seat.F_c=0"])
+        .args(sim_args("5"))
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("hydraulic is not a seat kind"), "{err}");
+}
