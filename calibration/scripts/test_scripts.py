@@ -5,6 +5,7 @@ import unittest
 import numpy as np
 
 import per_operator_search as P
+import semi_active_search as A
 import shared_passive_search as S
 
 
@@ -42,6 +43,19 @@ class Scripts(unittest.TestCase):
         self.assertEqual(S.FIXED["v_eps"], 0.008)
         with self.assertRaises(ValueError):
             S.parse_fixed("c_d=1", S.FIXED)
+
+    def test_a_row_set_aside_weighs_little_and_only_table1_rows_can_be(self):
+        self.assertEqual(A.parse_aside("EM5:98,EM3:55"), {(5, 98), (3, 55)})
+        with self.assertRaises(ValueError):
+            A.parse_aside("EM4:98")
+        # Each row one tolerance out in TFE_z (cost 1 + 200 * 0.1^2 = 3 each).
+        res = [(k, 1.1 * t, s) for k, (t, s) in A.PAPER.items()]
+        self.assertAlmostEqual(A.total(res, set()), 6 * 3)
+        self.assertAlmostEqual(A.total(res, {(5, 98)}), 5 * 3 + A.ASIDE_WEIGHT * 3)
+        # The gains are magnitudes here and negative in the FMUs.
+        sets = A.sets_of([3000, 1556, 282, 23.2, 0.0637])
+        self.assertIn("control.K_a1=-3000", sets)
+        self.assertIn("control.a0_mr=282", sets)
 
 
 if __name__ == "__main__":

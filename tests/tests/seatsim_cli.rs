@@ -308,8 +308,8 @@ fn bound_forms_finds_no_linear_seat_that_carries_em6() {
     }
 }
 
-/// The calibration search scripts' own logic (bounds, costs, random starts, `--fixed`):
-/// calibration/scripts/test_scripts.py.
+/// The calibration search scripts' own logic (bounds, costs, random starts, `--fixed`, rows set
+/// aside): calibration/scripts/test_scripts.py.
 #[test]
 fn the_calibration_scripts_pass_their_unit_tests() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../calibration/scripts");
@@ -321,7 +321,7 @@ fn the_calibration_scripts_pass_their_unit_tests() {
     let text = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{text}");
     assert!(
-        text.contains("Ran 4 tests") && text.contains("OK"),
+        text.contains("Ran 5 tests") && text.contains("OK"),
         "{text}"
     );
 }
