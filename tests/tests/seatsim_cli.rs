@@ -12,6 +12,18 @@ fn sim_args(duration: &str) -> Vec<String> {
         .collect()
 }
 
+/// `seatsim ARGS` (on a short run) fails and its message contains `needle`.
+fn refused(args: &[&str], needle: &str) {
+    let out = Command::new(seatsim())
+        .args(args)
+        .args(sim_args("5"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success(), "{args:?} succeeded");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(needle), "{args:?}: {err}");
+}
+
 #[test]
 fn table1_writes_csv_json_and_markdown_for_all_18_rows() {
     let out = scratch_dir("table1");
@@ -157,13 +169,10 @@ fn iso7096_run_and_transmissibility_commands() {
         assert_eq!(&png[1..4], b"PNG");
     }
     // Errors say what to do.
-    let bad = Command::new(seatsim())
-        .args(["iso7096", "--kind", "rocket"])
-        .args(sim_args("5"))
-        .output()
-        .unwrap();
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("one of passive, semi-active, active"));
+    refused(
+        &["iso7096", "--kind", "rocket"],
+        "one of passive, semi-active, active",
+    );
     let missing = Command::new(seatsim())
         .args(["iso7096", "--fmu-dir", "/nonexistent"])
         .output()
@@ -378,12 +387,8 @@ fn a_set_with_a_kind_changes_that_kind_only() {
         high(&plain)
     );
     // An unknown kind is refused, naming it.
-    let bad = Command::new(seatsim())
-        .args(["transmissibility", "--set", "hydraulic:seat.F_c=0"])
-        .args(sim_args("5"))
-        .output()
-        .unwrap();
-    assert!(!bad.status.success());
-    let err = String::from_utf8_lossy(&bad.stderr);
-    assert!(err.contains("hydraulic is not a seat kind"), "{err}");
+    refused(
+        &["transmissibility", "--set", "hydraulic:seat.F_c=0"],
+        "hydraulic is not a seat kind",
+    );
 }
