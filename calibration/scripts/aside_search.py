@@ -24,12 +24,6 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import per_operator_search as P  # noqa: E402
 
-PAPER = {"semi-active": {(3, 55): (0.787, 80), (3, 98): (0.659, 81), (5, 55): (0.498, 46),
-                         (5, 98): (0.406, 44), (6, 55): (0.505, 14), (6, 98): (0.399, 12)},
-         "active": P.PAPER["active"]}
-VALVE = [("seat.A_max", 1), ("control.A_max", 1), ("seat.k_I", 0.1), ("seat.k_E", 0.1),
-         ("control.k_I", 0.1), ("control.k_E", 0.1)]
-LAG = [("seat.t_I", 1), ("seat.t_E", 1), ("control.t_I", 1), ("control.t_E", 1)]
 # name, lower, upper, logarithmic, the FMU variables it sets (as calibration/<kind>.json; zero
 # lower bounds there are small positive ones here, for the logarithmic scale)
 PARAMS = {"semi-active": [("K_a1", 1, 5000, True, [("control.K_a1", -1)]),
@@ -39,8 +33,8 @@ PARAMS = {"semi-active": [("K_a1", 1, 5000, True, [("control.K_a1", -1)]),
                           ("l_s0", 0.06, 0.3, False, [("seat.l_s0", 1)])],
           "active": [("K_a1", 2000, 20000, True, [("control.K_a1", -1)]),
                      ("K_a2", 10, 20000, True, [("control.K_a2", -1)]),
-                     ("A_max", 2e-6, 4e-5, True, VALVE),
-                     ("t_v", 0.002, 0.08, True, LAG),
+                     ("A_max", 2e-6, 4e-5, True, P.VALVE),
+                     ("t_v", 0.002, 0.08, True, P.LAG),
                      ("F_c", 0.5, 200, True, [("seat.F_c", 1)]),
                      ("F_st", 0.5, 200, True, [("seat.F_st", 1)]),
                      ("v_st", 0.002, 0.1, True, [("seat.v_st", 1)])]}
@@ -53,7 +47,7 @@ def parse_aside(text):
     for item in filter(None, text.split(",")):
         em, mass = item.split(":")
         key = (int(em.removeprefix("EM")), int(mass))
-        if key not in PAPER["active"]:
+        if key not in P.PAPER["active"]:
             raise ValueError(f"--aside: {item} is not a Table 1 row")
         rows.add(key)
     return rows
@@ -61,13 +55,8 @@ def parse_aside(text):
 
 def total(kind, results, aside):
     """The cost of six (row, TFE_z, s_tz) results, the rows in `aside` at ASIDE_WEIGHT."""
-    return sum((ASIDE_WEIGHT if key in aside else 1) * P.row_cost(t, s, *PAPER[kind][key])
+    return sum((ASIDE_WEIGHT if key in aside else 1) * P.row_cost(t, s, *P.PAPER[kind][key])
                for key, t, s in results)
-
-
-def sets_of(kind, values):
-    return [a for (_, _, _, _, targets), x in zip(PARAMS[kind], values)
-            for target, factor in targets for a in ("--set", f"{target}={factor * x}")]
 
 
 def main():
@@ -78,7 +67,7 @@ def main():
         else:
             kind = args[1]
         args = args[2:]
-    params, paper = PARAMS[kind], PAPER[kind]
+    params, paper = PARAMS[kind], P.PAPER[kind]
     log, evaluations = open(args[0], "a"), int(args[1])
     # Magnitudes: the gains are negative in the FMUs (restoring), positive here.
     start = [abs(float(a)) for a in args[2:]]
@@ -86,7 +75,7 @@ def main():
 
     def cost(u):
         v = P.decode(params, u)
-        sets = sets_of(kind, v)
+        sets = P.set_args(params, v)
         res = list(pool.map(lambda k: (k, *P.row(kind, k[0], k[1], sets)), sorted(paper)))
         c = total(kind, res, aside)
         cells = [f"EM{k[0]} {k[1]} {(t / paper[k][0] - 1) * 100:+5.1f}% {s - paper[k][1]:+5.1f}"

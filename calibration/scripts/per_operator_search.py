@@ -31,9 +31,15 @@ SEATSIM = "target/release/seatsim"
 PAPER = {
     "passive": {(3, 55): (0.891, 83), (3, 98): (0.783, 102), (5, 55): (0.547, 48),
                 (5, 98): (0.472, 54), (6, 55): (0.576, 8), (6, 98): (0.432, 10)},
+    "semi-active": {(3, 55): (0.787, 80), (3, 98): (0.659, 81), (5, 55): (0.498, 46),
+                    (5, 98): (0.406, 44), (6, 55): (0.505, 14), (6, 98): (0.399, 12)},
     "active": {(3, 55): (0.444, 77), (3, 98): (0.465, 80), (5, 55): (0.332, 40),
                (5, 98): (0.381, 47), (6, 55): (0.384, 12), (6, 98): (0.322, 15)},
 }
+# What the active seat's valve size and time constant set.
+VALVE = [("seat.A_max", 1), ("control.A_max", 1), ("seat.k_I", 0.1), ("seat.k_E", 0.1),
+         ("control.k_I", 0.1), ("control.k_E", 0.1)]
+LAG = [("seat.t_I", 1), ("seat.t_E", 1), ("control.t_I", 1), ("control.t_E", 1)]
 # name, lower, upper, logarithmic, what it sets (path, factor)
 PARAMS = {
     "passive": [("c_d", 300, 5000, True, [("seat.c_d", 1)]),
@@ -45,11 +51,8 @@ PARAMS = {
     # K_a1 and A_max twice as far as `seatsim calibrate` goes (its search ended at both bounds).
     "active": [("K_a1", 1000, 40000, True, [("control.K_a1", -1)]),
                ("K_a2", 100, 20000, True, [("control.K_a2", -1)]),
-               ("A_max", 2e-6, 8e-5, True, [("seat.A_max", 1), ("control.A_max", 1),
-                                            ("seat.k_I", 0.1), ("seat.k_E", 0.1),
-                                            ("control.k_I", 0.1), ("control.k_E", 0.1)]),
-               ("t_v", 0.002, 0.08, True, [("seat.t_I", 1), ("seat.t_E", 1),
-                                           ("control.t_I", 1), ("control.t_E", 1)])],
+               ("A_max", 2e-6, 8e-5, True, VALVE),
+               ("t_v", 0.002, 0.08, True, LAG)],
 }
 STRIBECK = [("F_st", 1, 200, True, [("seat.F_st", 1)]),
             ("v_st", 0.002, 0.1, True, [("seat.v_st", 1)])]
@@ -92,6 +95,12 @@ def row_cost(t, s, pt, ps):
 def peak_cost(weight, p, floor=1.40):
     """The Fig. 8 peak's penalty: below `floor` (1.40: 0.05 inside the target) or above 1.60."""
     return weight * ((max(0, floor - p) / 0.05) ** 2 + (max(0, p - 1.60) / 0.05) ** 2)
+
+
+def set_args(params, values):
+    """`--set PATH=VALUE` arguments: each of `params` sets its paths to its value times a factor."""
+    return [a for (*_, targets), x in zip(params, values) for path, factor in targets
+            for a in ("--set", f"{path}={x * factor}")]
 
 
 def decode(params, u):
@@ -159,8 +168,7 @@ def main():
 
     def cost(u):
         v = decode(params, u)
-        sets = [a for (*_, targets), x in zip(params, v) for path, factor in targets
-                for a in ("--set", f"{path}={x * factor}")]
+        sets = set_args(params, v)
         c, parts = 0.0, []
         for em in (3, 5, 6):
             t, s = row(kind, em, mass, sets)

@@ -50,14 +50,14 @@ class Scripts(unittest.TestCase):
             A.parse_aside("EM4:98")
         # Each row one tolerance out in TFE_z (cost 1 + 200 * 0.1^2 = 3 each).
         for kind in ("semi-active", "active"):
-            res = [(k, 1.1 * t, s) for k, (t, s) in A.PAPER[kind].items()]
+            res = [(k, 1.1 * t, s) for k, (t, s) in P.PAPER[kind].items()]
             self.assertAlmostEqual(A.total(kind, res, set()), 6 * 3)
             self.assertAlmostEqual(A.total(kind, res, {(5, 98)}), 5 * 3 + A.ASIDE_WEIGHT * 3)
         # The gains are magnitudes here and negative in the FMUs.
-        sets = A.sets_of("semi-active", [3000, 1556, 282, 23.2, 0.0637])
+        sets = P.set_args(A.PARAMS["semi-active"], [3000, 1556, 282, 23.2, 0.0637])
         self.assertIn("control.K_a1=-3000", sets)
         self.assertIn("control.a0_mr=282", sets)
-        sets = A.sets_of("active", [19961, 2745, 4e-5, 0.0187, 18.9, 25.6, 0.063])
+        sets = P.set_args(A.PARAMS["active"], [19961, 2745, 4e-5, 0.0187, 18.9, 25.6, 0.063])
         k_i = [a for a in sets if a.startswith("seat.k_I=")]
         self.assertEqual(len(k_i), 1)
         self.assertAlmostEqual(float(k_i[0].split("=")[1]), 4e-6)
