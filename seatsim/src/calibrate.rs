@@ -72,6 +72,17 @@ const SPRING_LENGTH: FreeParameter = FreeParameter {
     targets: &[("seat.l_s0", 1.0)],
 };
 
+/// The hydraulic damper's load law, free in the passive and the active seat.
+const DAMPER_LOAD_LAW: FreeParameter = FreeParameter {
+    name: "n_cd",
+    unit: "1",
+    lower: 0.0,
+    upper: 1.0,
+    start: 0.0,
+    meaning: "load exponent of the damper: c_d, c_d_rebound scale with (m_carried / 75 kg)^n_cd",
+    targets: &[("seat.n_cd", 1.0)],
+};
+
 /// The free parameters of each seat kind.
 pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
     match kind {
@@ -114,15 +125,7 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
                 meaning: "free travel to the end-stop buffers, each way",
                 targets: &[("seat.r_free", 1.0)],
             },
-            FreeParameter {
-                name: "n_cd",
-                unit: "1",
-                lower: 0.0,
-                upper: 1.0,
-                start: 0.0,
-                meaning: "load exponent of the damper: c_d, c_d_rebound scale with (m_carried / 75 kg)^n_cd",
-                targets: &[("seat.n_cd", 1.0)],
-            },
+            DAMPER_LOAD_LAW,
             STRIBECK_EXCESS,
             STRIBECK_VELOCITY,
         ],
@@ -230,6 +233,16 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
             FRICTION,
             STRIBECK_EXCESS,
             STRIBECK_VELOCITY,
+            FreeParameter {
+                name: "c_d",
+                unit: "N.s/m",
+                lower: 300.0,
+                upper: 5000.0,
+                start: 1400.0,
+                meaning: "the active seat's own hydraulic damper at the element, both directions",
+                targets: &[("seat.c_d", 1.0), ("seat.c_d_rebound", 1.0)],
+            },
+            DAMPER_LOAD_LAW,
         ],
         _ => Vec::new(),
     }
@@ -366,11 +379,45 @@ impl Fig8Term {
     }
 }
 
+/// The weight of a row set aside (`--aside`): small, so that a row no set reaches together with
+/// the rest does not spread its miss over the others, but not 0, so that it does not run off.
+pub const ASIDE_WEIGHT: f64 = 0.02;
+
+/// Table 1 rows `(class, mass)` from `EM5:98,EM3:55`; each must be a row of `kind`.
+pub fn parse_aside(text: &str, kind: &str) -> Result<Vec<(i32, f64)>, String> {
+    text.split(',')
+        .filter(|t| !t.is_empty())
+        .map(|item| {
+            let bad = || {
+                format!("--aside {item}: not a Table 1 row of the {kind} seat (EM3:55 .. EM6:98)")
+            };
+            let (em, mass) = item.split_once(':').ok_or_else(bad)?;
+            let class: i32 = em
+                .strip_prefix("EM")
+                .and_then(|c| c.parse().ok())
+                .ok_or_else(bad)?;
+            let mass: f64 = mass.parse().map_err(|_| bad())?;
+            paper(kind, class, mass).ok_or_else(bad)?;
+            Ok((class, mass))
+        })
+        .collect()
+}
+
+/// The weight of one row in the cost: [`ASIDE_WEIGHT`] for the rows in `aside`, else 1.
+pub fn row_weight(c: &Case, aside: &[(i32, f64)]) -> f64 {
+    if aside.iter().any(|&(k, m)| k == c.class && m == c.body_mass) {
+        ASIDE_WEIGHT
+    } else {
+        1.0
+    }
+}
+
 pub fn cost(
     kind: &'static str,
     s: &Settings,
     threads: usize,
     objective: Objective,
+    aside: &[(i32, f64)],
     fig8: &Fig8Term,
 ) -> Result<f64, String> {
     let cases = kind_cases(kind);
@@ -390,7 +437,7 @@ pub fn cost(
         .zip(&results)
         .map(|(c, (r, _))| {
             let (tfe, s_tz, _, _) = paper(c.kind, c.class, c.body_mass).expect("Table 1 row");
-            objective.row_cost(r.tfe, r.s_tz_mm, tfe, s_tz)
+            row_weight(c, aside) * objective.row_cost(r.tfe, r.s_tz_mm, tfe, s_tz)
         })
         .sum();
     let own: Vec<fig8::Curve> = results.into_iter().filter_map(|(_, c)| c).collect();
@@ -528,6 +575,7 @@ pub fn calibrate(
     dir: &Path,
     restart: bool,
     objective: Objective,
+    aside: &[(i32, f64)],
     fig8: &Fig8Term,
 ) -> Result<CalibrationFile, String> {
     let free = free_parameters(kind);
@@ -549,7 +597,7 @@ pub fn calibrate(
         let values: Vec<f64> = free.iter().zip(u).map(|(p, &x)| to_value(p, x)).collect();
         let mut settings = s.clone();
         settings.overrides.extend(assignments(&free, &values));
-        let c = cost(kind, &settings, threads, objective, fig8)?;
+        let c = cost(kind, &settings, threads, objective, aside, fig8)?;
         eprintln!(
             "  {kind}: {} -> cost {c:.5}",
             free.iter()
@@ -562,6 +610,19 @@ pub fn calibrate(
     };
     let simplex = if restart { 0.15 } else { 0.4 };
     let (u, best, evaluations) = nelder_mead(&mut f, &x0, simplex, max_evaluations)?;
+    let rows = if aside.is_empty() {
+        objective.text().to_owned()
+    } else {
+        format!(
+            "{}, the rows {} at {ASIDE_WEIGHT} of their weight",
+            objective.text(),
+            aside
+                .iter()
+                .map(|(k, m)| format!("EM{k} {m} kg"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
     let file = CalibrationFile {
         format: 1,
         kind: kind.to_owned(),
@@ -569,13 +630,13 @@ pub fn calibrate(
             format!(
                 "{} + {} x the Fig. 8 penalty (sum over the four statements and both masses of \
                  (max(0, {} - margin) / {})^2)",
-                objective.text(),
+                rows,
                 fig8.weight,
                 fig8::MARGIN,
                 fig8::MARGIN
             )
         } else {
-            objective.text().to_owned()
+            rows
         },
         simulated_seconds: s.duration - s.settle,
         seed: s.seed,
@@ -821,6 +882,25 @@ mod tests {
         assert!((t.row_cost(0.5, 20.0, 0.5, 12.0) - want).abs() < 1e-9);
         // Inside 0.9 of both tolerances, only the squares count.
         assert!((t.row_cost(0.54, 40.0, 0.5, 40.0) - 0.64).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rows_set_aside_are_table_1_rows_and_weigh_little() {
+        let aside = parse_aside("EM5:98,EM3:55", "active").unwrap();
+        assert_eq!(aside, vec![(5, 98.0), (3, 55.0)]);
+        assert!(parse_aside("", "active").unwrap().is_empty());
+        for bad in ["EM4:55", "EM5:70", "5:98", "EM5", "EM5:x"] {
+            let e = parse_aside(bad, "active").unwrap_err();
+            assert!(e.contains(bad) && e.contains("not a Table 1 row"), "{e}");
+        }
+        let case = |class, body_mass| Case {
+            kind: "active",
+            class,
+            body_mass,
+        };
+        assert_eq!(row_weight(&case(5, 98.0), &aside), ASIDE_WEIGHT);
+        assert_eq!(row_weight(&case(5, 55.0), &aside), 1.0);
+        assert_eq!(row_weight(&case(5, 98.0), &[]), 1.0);
     }
 
     #[test]

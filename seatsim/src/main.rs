@@ -224,6 +224,10 @@ enum Command {
         /// other seats' curves are those of the current systems.
         #[arg(long, default_value_t = 0.0)]
         fig8_weight: f64,
+        /// Table 1 rows set aside, e.g. EM5:98: they count at 0.02 of their weight, so that a
+        /// row no set reaches together with the rest does not spread its miss over the others.
+        #[arg(long, default_value = "")]
+        aside: String,
     },
     /// How each Table 1 row of a seat kind answers each free parameter, around its calibrated
     /// values: writes <calibration-dir>/<kind>-sensitivity.md.
@@ -729,10 +733,12 @@ fn main() -> ExitCode {
             restart,
             objective,
             fig8_weight,
+            aside,
         } => (|| {
             let settings = sim.settings()?;
             let fig8_term = calibrate::Fig8Term::new(fig8_weight, &settings, sim.threads())?;
             for k in kinds(&kind)? {
+                let aside = calibrate::parse_aside(&aside, k)?;
                 eprintln!("calibrating the {k} seat ({} free parameters, at most {evaluations} evaluations)", calibrate::free_parameters(k).len());
                 let f = calibrate::calibrate(
                     k,
@@ -742,6 +748,7 @@ fn main() -> ExitCode {
                     &out,
                     restart,
                     objective,
+                    &aside,
                     &fig8_term,
                 )?;
                 println!(

@@ -392,3 +392,46 @@ fn a_set_with_a_kind_changes_that_kind_only() {
         "hydraulic is not a seat kind",
     );
 }
+
+#[test]
+fn calibrate_sets_rows_aside_and_frees_the_active_seat_s_own_damper() {
+    // The initial simplex only (10 points for the active seat's 9 parameters), on 4 s records:
+    // both searches evaluate the same points, and a row set aside can only lower each cost.
+    let run = |name: &str, extra: &[&str]| -> serde_json::Value {
+        let out = scratch_dir(name);
+        run_command(
+            Command::new(seatsim())
+                .args(["calibrate", "--kind", "active", "--evaluations", "1"])
+                .args(["--objective", "targets"])
+                .args(sim_args("4"))
+                .arg("--out")
+                .arg(&out)
+                .args(extra),
+        );
+        serde_json::from_str(&std::fs::read_to_string(out.join("active.json")).unwrap()).unwrap()
+    };
+    let all = run("calibrate_all", &[]);
+    let aside = run("calibrate_aside", &["--aside", "EM5:98"]);
+    let cost = |f: &serde_json::Value| f["cost"].as_f64().unwrap();
+    assert!(cost(&aside) < cost(&all), "{} {}", cost(&aside), cost(&all));
+    let objective = |f: &serde_json::Value| f["objective"].as_str().unwrap().to_owned();
+    assert!(objective(&aside).ends_with("the rows EM5 98 kg at 0.02 of their weight"));
+    assert!(!objective(&all).contains("at 0.02"));
+    let damper = aside["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "c_d")
+        .expect("the active seat's own damper is a free parameter");
+    let sets: Vec<&str> = damper["sets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t[0].as_str().unwrap())
+        .collect();
+    assert_eq!(sets, ["seat.c_d", "seat.c_d_rebound"]);
+    refused(
+        &["calibrate", "--kind", "active", "--aside", "EM4:55"],
+        "--aside EM4:55: not a Table 1 row of the active seat",
+    );
+}

@@ -220,33 +220,18 @@ pub fn set_parameter(ssv: &str, name: &str, value: f64) -> Result<String, String
     }
 }
 
-/// Calibrated hardware one seat system shares with another: the active seat keeps the
-/// passive seat's hydraulic damper (MODEL.md 2.2), so it takes its calibrated coefficients.
-pub const SHARED: &[(&str, &str, &[&str])] = &[(
-    "active",
-    "passive",
-    &["seat.c_d", "seat.c_d_rebound", "seat.n_cd"],
-)];
-
 /// The parameter set of a seat system, `ssp/<name>.ssv`, with the calibrated parameters of
-/// its seat kind's `calibration/<kind>.json` (if that file exists) written into it, after those
-/// it shares ([`SHARED`]) from another kind's calibration.
+/// its seat kind's `calibration/<kind>.json` (if that file exists) written into it. Each kind
+/// has one set of its own (MODEL.md 6); the active seat's hydraulic damper is its own too.
 pub fn calibrated_parameters(name: &str) -> Result<String, String> {
     let ssv_path = workspace_root().join("ssp").join(format!("{name}.ssv"));
-    let mut ssv =
+    let ssv =
         std::fs::read_to_string(&ssv_path).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
-    let kind = seat_kind(name);
-    for (to, from, paths) in SHARED {
-        if *to == kind {
-            ssv = write_calibration(ssv, from, Some(paths))?;
-        }
-    }
-    write_calibration(ssv, kind, None)
+    write_calibration(ssv, seat_kind(name))
 }
 
-/// `ssv` with the values of `calibration/<name>.json` written into it (only those of `only`
-/// if given).
-fn write_calibration(mut ssv: String, name: &str, only: Option<&[&str]>) -> Result<String, String> {
+/// `ssv` with the values of `calibration/<name>.json` written into it.
+fn write_calibration(mut ssv: String, name: &str) -> Result<String, String> {
     let cal_path = workspace_root()
         .join("calibration")
         .join(format!("{name}.json"));
@@ -271,9 +256,6 @@ fn write_calibration(mut ssv: String, name: &str, only: Option<&[&str]>) -> Resu
             let factor = target[1].as_f64().ok_or_else(|| bad("bad factor"))?;
             if !path.contains('.') {
                 return Err(bad("target is not component.variable"));
-            }
-            if only.is_some_and(|o| !o.contains(&path)) {
-                continue;
             }
             ssv = set_parameter(&ssv, path, value * factor).map_err(|e| bad(&e))?;
         }
@@ -420,43 +402,50 @@ mod tests {
     }
 
     #[test]
-    fn the_active_system_takes_the_passive_calibration_s_damper() {
-        let passive: serde_json::Value = serde_json::from_str(
-            &std::fs::read_to_string(workspace_root().join("calibration").join("passive.json"))
-                .unwrap(),
-        )
-        .unwrap();
-        let value = |name: &str| {
-            passive["parameters"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .find(|p| p["name"] == name)
-                .unwrap()["value"]
-                .as_f64()
-                .unwrap()
+    fn each_seat_system_takes_its_own_kind_s_calibration_only() {
+        let values = |kind: &str| -> Vec<(String, f64)> {
+            let path = workspace_root()
+                .join("calibration")
+                .join(format!("{kind}.json"));
+            let file: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+            let mut out = Vec::new();
+            for p in file["parameters"].as_array().unwrap() {
+                for t in p["sets"].as_array().unwrap() {
+                    let v = p["value"].as_f64().unwrap() * t[1].as_f64().unwrap();
+                    out.push((t[0].as_str().unwrap().to_owned(), v));
+                }
+            }
+            out
         };
-        let active = calibrated_parameters("active").unwrap();
-        let passive_ssv = calibrated_parameters("passive").unwrap();
         let line = |path: &str, v: f64| {
             format!("<ssv:Parameter name=\"{path}\"><ssv:Real value=\"{v}\"/></ssv:Parameter>")
         };
-        for (path, name) in [
-            ("seat.c_d", "c_d"),
-            ("seat.c_d_rebound", "c_d_rebound"),
-            ("seat.n_cd", "n_cd"),
-        ] {
-            let line = line(path, value(name));
-            assert!(active.contains(&line), "active lacks {line}");
-            assert!(passive_ssv.contains(&line), "passive lacks {line}");
+        let active = calibrated_parameters("active").unwrap();
+        let passive = calibrated_parameters("passive").unwrap();
+        for (path, v) in values("active") {
+            assert!(active.contains(&line(&path, v)), "active lacks {path}");
         }
-        // Only the damper: the passive spring stays the passive seat's, and the active seat's
-        // friction is its own calibration's.
-        assert!(!active.contains("\"seat.l_s0\""));
-        for (path, name) in [("seat.F_c", "F_c"), ("seat.F_st", "F_st")] {
-            let line = line(path, value(name));
-            assert!(!active.contains(&line), "{name}");
-            assert!(passive_ssv.contains(&line), "{name}");
+        for (path, v) in values("passive") {
+            assert!(passive.contains(&line(&path, v)), "passive lacks {path}");
+        }
+        // The active seat's damper is its own calibration's, not the passive seat's.
+        let own: Vec<String> = values("active").into_iter().map(|(p, _)| p).collect();
+        for path in ["seat.c_d", "seat.c_d_rebound", "seat.n_cd"] {
+            assert!(own.iter().any(|p| p == path), "active.json sets no {path}");
+        }
+        for (path, v) in values("passive") {
+            if !own.contains(&path) {
+                assert!(
+                    !active.contains(&format!("\"{path}\"")),
+                    "active has {path}"
+                );
+            } else {
+                assert!(
+                    !active.contains(&line(&path, v)),
+                    "active has passive {path}"
+                );
+            }
         }
     }
 
