@@ -38,7 +38,7 @@ PARAMS = {"semi-active": [("K_a1", 1, 5000, True, [("control.K_a1", -1)]),
                      ("F_c", 0.5, 200, True, [("seat.F_c", 1)]),
                      ("F_st", 0.5, 200, True, [("seat.F_st", 1)]),
                      ("v_st", 0.002, 0.1, True, [("seat.v_st", 1)])]}
-ASIDE_WEIGHT = 0.02
+ASIDE_WEIGHT = 0.02  # as `seatsim calibrate --aside` (calibrate::ASIDE_WEIGHT)
 
 
 def parse_aside(text):

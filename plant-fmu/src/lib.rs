@@ -278,9 +278,10 @@ while the sliding seat feels only F<sub>c</sub>. The damper's coefficients may f
 they act as c (m<sub>carried</sub>/<code>m_cd_ref</code>)<sup><code>n_cd</code></sup> \
 (<code>n_cd</code> = 0, the default, is MODEL.md's fixed damper; 0.5 gives every operator the \
 same damping ratio, as a damper valve set by the air-spring pressure does). The calibrated \
-passive and active systems use both, each with damper coefficients of its own: the active seat \
-keeps a hydraulic damper (MODEL.md 2.2) and, as every kind, one parameter set of its own \
-(MODEL.md 6); calibration/README.md has the evidence. Rubber buffers \
+passive system uses both. The calibrated active system uses the Stribeck friction and a \
+hydraulic damper of its own, whose load exponent its calibration drove to zero: MODEL.md 2.2 \
+keeps a hydraulic damper in the active seat, and MODEL.md 6 gives each seat kind one parameter \
+set of its own. calibration/README.md has the evidence. Rubber buffers \
 act beyond <code>r_free</code> and never pull.</p>\n<p>Displacements are measured from static equilibrium. \
 Inputs are the floor displacement and velocity. <b>Within a step</b> the floor follows the time \
 derivatives a master gives (fmi2SetRealInputDerivatives, order 1 and 2). Where it gives none \
