@@ -72,6 +72,18 @@ const SPRING_LENGTH: FreeParameter = FreeParameter {
     targets: &[("seat.l_s0", 1.0)],
 };
 
+/// The hydraulic damper's coefficient (MODEL.md's 1400 N s/m to start), free in the passive
+/// seat (compression; rebound beside it) and the active seat (both ways).
+const DAMPER: FreeParameter = FreeParameter {
+    name: "c_d",
+    unit: "N.s/m",
+    lower: 300.0,
+    upper: 5000.0,
+    start: 1400.0,
+    meaning: "hydraulic damper coefficient at the element, compression",
+    targets: &[("seat.c_d", 1.0)],
+};
+
 /// The hydraulic damper's load law, free in the passive and the active seat.
 const DAMPER_LOAD_LAW: FreeParameter = FreeParameter {
     name: "n_cd",
@@ -87,23 +99,12 @@ const DAMPER_LOAD_LAW: FreeParameter = FreeParameter {
 pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
     match kind {
         "passive" => vec![
-            FreeParameter {
-                name: "c_d",
-                unit: "N.s/m",
-                lower: 300.0,
-                upper: 5000.0,
-                start: 1400.0,
-                meaning: "hydraulic damper coefficient at the element, compression",
-                targets: &[("seat.c_d", 1.0)],
-            },
+            DAMPER,
             FreeParameter {
                 name: "c_d_rebound",
-                unit: "N.s/m",
-                lower: 300.0,
-                upper: 5000.0,
-                start: 1400.0,
                 meaning: "hydraulic damper coefficient at the element, rebound",
                 targets: &[("seat.c_d_rebound", 1.0)],
+                ..DAMPER
             },
             FRICTION,
             FreeParameter {
@@ -234,13 +235,9 @@ pub fn free_parameters(kind: &str) -> Vec<FreeParameter> {
             STRIBECK_EXCESS,
             STRIBECK_VELOCITY,
             FreeParameter {
-                name: "c_d",
-                unit: "N.s/m",
-                lower: 300.0,
-                upper: 5000.0,
-                start: 1400.0,
                 meaning: "the active seat's own hydraulic damper at the element, both directions",
                 targets: &[("seat.c_d", 1.0), ("seat.c_d_rebound", 1.0)],
+                ..DAMPER
             },
             DAMPER_LOAD_LAW,
         ],
