@@ -5,7 +5,9 @@ round).
 `--objective targets` pulls hardest on the row furthest out, so it spreads one hopeless row's
 miss over the others. This search instead weighs the rows in ASIDE (e.g. EM5:98) by ASIDE_WEIGHT
 only, so that it looks for the most rows within given that those stay out. Nelder-Mead over the
-parameters of `calibration/<kind>.json` (bounds as there; the gains as magnitudes), cost as
+seventh round's parameters of `calibration/<kind>.json` (bounds as there; the gains as
+magnitudes; the active seat without the damper of its own that the eighth round added, which
+`seatsim calibrate --aside` searches together with the Fig. 8 statements), cost as
 `--objective targets` per row. The six rows run two at a time. Needs `cargo xtask fmu` and numpy.
 Each evaluation is one line of LOG: cost, the six rows (TFE_z % / s_tz mm against the paper's
 simulation), the parameters.

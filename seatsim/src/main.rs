@@ -736,9 +736,13 @@ fn main() -> ExitCode {
             aside,
         } => (|| {
             let settings = sim.settings()?;
+            // Every argument is checked before the Fig. 8 term's reference runs.
+            let plan = kinds(&kind)?
+                .into_iter()
+                .map(|k| Ok((k, calibrate::parse_aside(&aside, k)?)))
+                .collect::<Result<Vec<_>, String>>()?;
             let fig8_term = calibrate::Fig8Term::new(fig8_weight, &settings, sim.threads())?;
-            for k in kinds(&kind)? {
-                let aside = calibrate::parse_aside(&aside, k)?;
+            for (k, aside) in plan {
                 eprintln!("calibrating the {k} seat ({} free parameters, at most {evaluations} evaluations)", calibrate::free_parameters(k).len());
                 let f = calibrate::calibrate(
                     k,
