@@ -9,7 +9,7 @@ the same Jacobi scheme as the Rust master's System (and the ssp/*.ssd wiring). P
 and s_tz from --settle on (2 s, as seatsim) and which parameter set it used; --out writes CSV
 from t = 0. By default the calibrated seat of the kind: the parameter set of
 <fmu-dir>/<kind>.ssp (resources/parameters.ssv); --ssp names another system, --fmu-defaults
-runs the FMUs' own defaults (the specification's uncalibrated seat). The floor class, seed,
+runs the FMUs' own defaults (the calibrated passive plant, the specification's controllers). The floor class, seed,
 seat kind and body mass come from the command line.
 """
 import argparse
@@ -49,7 +49,7 @@ def main():
     p.add_argument("--kind", default="passive", choices=["passive", "semi-active", "active"])
     p.add_argument("--ssp", help="apply the parameter bindings of this .ssp (default: <fmu-dir>/<kind>.ssp)")
     p.add_argument("--fmu-defaults", action="store_true",
-                   help="no parameter set: the FMUs' own defaults (the specification's uncalibrated seat)")
+                   help="no parameter set: the FMUs' own defaults (the calibrated passive plant, the specification's controllers)")
     p.add_argument("--settle", type=float, default=2.0,
                    help="start of the evaluated period [s] (seatsim's default)")
     p.add_argument("--set", action="append", default=[], metavar="FMU.NAME=VALUE",
@@ -124,7 +124,7 @@ def main():
     rms = lambda x: float(np.sqrt(np.mean(x ** 2)))
     kept = rows[rows[:, 0] >= a.settle - 1e-9]
     print("parameters: " + (f"{ssp} (resources/parameters.ssv)" if ssp
-                            else "the FMUs' defaults (the specification's uncalibrated seat)"))
+                            else "the FMUs' defaults (the calibrated passive plant, the specification's controllers)"))
     print(f"TFE_z {rms(kept[:, 2]) / rms(kept[:, 1]):.4f}  s_tz {1e3 * np.ptp(kept[:, 3]):.1f} mm"
           f"  (from t = {a.settle:g} s)")
     if a.out:

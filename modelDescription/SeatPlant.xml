@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{3ee0eafa-2a0a-e925-c9c2-400968bda036}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{0f6b98e1-5f32-1a6e-7c77-cf2231214685}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -219,7 +219,7 @@
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="l_s0" valueReference="46" description="Air spring length at ride height" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.115"/>
+      <Real unit="m" min="0.001" max="10" start="0.09728"/>
     </ScalarVariable>
     <ScalarVariable name="V_res" valueReference="47" description="Additional fixed reservoir volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="0" max="1" start="0"/>
@@ -231,13 +231,13 @@
       <Real min="1" max="1.67" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="c_d" valueReference="50" description="Hydraulic damper coefficient at the element, compression" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="2676"/>
     </ScalarVariable>
     <ScalarVariable name="c_d_rebound" valueReference="51" description="Hydraulic damper coefficient at the element, rebound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" max="1000000" start="1400"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="2958"/>
     </ScalarVariable>
     <ScalarVariable name="n_cd" valueReference="52" description="Load exponent of the damper: c_d and c_d_rebound act as c (m_carried / m_cd_ref)^n_cd (0: a fixed damper; 0.5: the same damping ratio for every operator, as a damper valve set by the air-spring pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="-2" max="2" start="0"/>
+      <Real min="-2" max="2" start="0.9058"/>
     </ScalarVariable>
     <ScalarVariable name="m_cd_ref" valueReference="53" description="Carried mass at which the damper has c_d and c_d_rebound" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1" max="10000" start="75"/>
@@ -246,19 +246,19 @@
       <Real min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="F_c" valueReference="55" description="Linkage Coulomb friction force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" max="100000" start="40"/>
+      <Real unit="N" min="0" max="100000" start="1.033"/>
     </ScalarVariable>
     <ScalarVariable name="v_eps" valueReference="56" description="Velocity that regularizes sgn as tanh(v / v_eps)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.000001" max="1" start="0.005"/>
+      <Real unit="m/s" min="0.000001" max="1" start="0.004"/>
     </ScalarVariable>
     <ScalarVariable name="F_st" valueReference="57" description="Stribeck excess of the linkage friction: F_fr = -(F_c + F_st exp(-(r_dot / v_st)^2)) tanh(r_dot / v_eps), breakaway F_c + F_st (0: Coulomb)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" max="100000" start="0"/>
+      <Real unit="N" min="0" max="100000" start="52.11"/>
     </ScalarVariable>
     <ScalarVariable name="v_st" valueReference="58" description="Stribeck velocity: the friction falls from F_c + F_st at rest to F_c above it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.00001" max="10" start="0.02"/>
+      <Real unit="m/s" min="0.00001" max="10" start="0.019"/>
     </ScalarVariable>
     <ScalarVariable name="r_free" valueReference="59" description="Free travel either side of ride height before the buffers" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1" start="0.04"/>
+      <Real unit="m" min="0" max="1" start="0.046"/>
     </ScalarVariable>
     <ScalarVariable name="k_es" valueReference="60" description="End-stop buffer stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="50000"/>

@@ -588,7 +588,7 @@ mod tests {
         for m in [5e-324, 1e-310, f64::MIN_POSITIVE, 1e-300] {
             let mut body = BodyCoefficients::DEFAULT;
             body.m[0] = m;
-            let rule = StepRule::of(&Plant::new(Suspension::DEFAULT, body, 20.0, 9.81));
+            let rule = StepRule::of(&Plant::new(Suspension::SPECIFICATION, body, 20.0, 9.81));
             assert!(rule.max_substep() < 1e-7, "m_2 = {m}: {rule:?}");
             assert!(rule.cause.contains("m_2"), "m_2 = {m}: {}", rule.cause);
         }
@@ -611,7 +611,7 @@ mod tests {
         let susp = Suspension {
             f_c: 120.0,
             v_eps: 2e-3,
-            ..Suspension::DEFAULT
+            ..Suspension::SPECIFICATION
         };
         let body = BodyCoefficients::DEFAULT.scaled(0.0);
         let plant = Plant::new(susp, body, 20.0, 9.81);
@@ -649,7 +649,7 @@ mod tests {
     #[test]
     fn the_mr_damper_and_the_valves_enter_the_rule() {
         let body = BodyCoefficients::DEFAULT;
-        let passive = Plant::new(Suspension::DEFAULT, body, 20.0, 9.81);
+        let passive = Plant::new(Suspension::SPECIFICATION, body, 20.0, 9.81);
         let semi =
             passive
                 .clone()
@@ -684,7 +684,7 @@ mod tests {
         let susp = Suspension {
             f_c: 150.0,
             v_eps: 5e-4,
-            ..Suspension::DEFAULT
+            ..Suspension::SPECIFICATION
         };
         let plant = Plant::new(susp, BodyCoefficients::DEFAULT, 20.0, 9.81);
         let run = |mode: Mode, tolerance: Tolerance| {

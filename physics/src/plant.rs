@@ -209,7 +209,9 @@ pub struct Suspension {
 }
 
 impl Suspension {
-    pub const DEFAULT: Suspension = Suspension {
+    /// The specification's seat (docs/model.md 2, 9): the physics tests' baseline, and what the
+    /// semi-active and active seats keep where their calibration does not move it.
+    pub const SPECIFICATION: Suspension = Suspension {
         a_ef: 0.0065,
         delta_s: 0.5,
         l_s0: 0.115,
@@ -229,6 +231,68 @@ impl Suspension {
         k_es: 50_000.0,
         d_es: 500.0,
     };
+
+    /// The calibrated passive seat, `calibration/passive.json` (a test keeps the two equal):
+    /// SeatPlant's defaults, so that an FMU run with no parameter set is the paper's seat.
+    pub const CALIBRATED_PASSIVE: Suspension = Suspension {
+        c_d: 2676.0,
+        c_d_rebound: 2958.0,
+        f_c: 1.033,
+        v_eps: 0.004,
+        l_s0: 0.09728,
+        r_free: 0.046,
+        n_cd: 0.9058,
+        f_st: 52.11,
+        v_st: 0.019,
+        ..Suspension::SPECIFICATION
+    };
+
+    /// The parameter named as SeatPlant's (the inverse of [`Suspension::from_parameters`]).
+    pub fn parameter(&self, name: &str) -> Option<f64> {
+        Some(match name {
+            "A_ef" => self.a_ef,
+            "delta_s" => self.delta_s,
+            "l_s0" => self.l_s0,
+            "V_res" => self.v_res,
+            "p_0" => self.p_0,
+            "n_poly" => self.n_poly,
+            "c_d" => self.c_d,
+            "c_d_rebound" => self.c_d_rebound,
+            "n_cd" => self.n_cd,
+            "m_cd_ref" => self.m_cd_ref,
+            "delta_d" => self.delta_d,
+            "F_c" => self.f_c,
+            "v_eps" => self.v_eps,
+            "F_st" => self.f_st,
+            "v_st" => self.v_st,
+            "r_free" => self.r_free,
+            "k_es" => self.k_es,
+            "d_es" => self.d_es,
+            _ => return None,
+        })
+    }
+
+    /// The names [`Suspension::parameter`] knows.
+    pub const PARAMETERS: [&'static str; 18] = [
+        "A_ef",
+        "delta_s",
+        "l_s0",
+        "V_res",
+        "p_0",
+        "n_poly",
+        "c_d",
+        "c_d_rebound",
+        "n_cd",
+        "m_cd_ref",
+        "delta_d",
+        "F_c",
+        "v_eps",
+        "F_st",
+        "v_st",
+        "r_free",
+        "k_es",
+        "d_es",
+    ];
 
     /// The suspension from parameters named as SeatPlant's.
     pub fn from_parameters(p: impl Fn(&str) -> f64) -> Suspension {
@@ -669,7 +733,7 @@ mod tests {
 
     fn plant(body_mass: f64) -> Plant {
         Plant::new(
-            Suspension::DEFAULT,
+            Suspension::SPECIFICATION,
             BodyCoefficients::DEFAULT.scaled(body_mass),
             20.0,
             G,
@@ -696,7 +760,7 @@ mod tests {
         let mut rigid = BodyCoefficients::DEFAULT.scaled(55.0);
         rigid.c = rigid.c.map(|c| c * 1e3);
         rigid.d = rigid.d.map(|d| d * 1e3);
-        let p = Plant::new(Suspension::DEFAULT, rigid, 20.0, G);
+        let p = Plant::new(Suspension::SPECIFICATION, rigid, 20.0, G);
         let (k, c, m) = (
             p.susp.linear_stiffness(p.p_as0),
             0.25 * 1_400.0,
@@ -753,7 +817,7 @@ mod tests {
     fn apparent_mass_agrees_with_time_domain_rhs() {
         // Drive the seat DOF of the plant's own rhs harmonically and measure the body's force;
         // a near-infinite seat mass keeps the seat on its prescribed path within each step.
-        let p = Plant::new(Suspension::DEFAULT, BodyCoefficients::DEFAULT, 1e9, G);
+        let p = Plant::new(Suspension::SPECIFICATION, BodyCoefficients::DEFAULT, 1e9, G);
         let f = 4.0;
         let w = 2.0 * std::f64::consts::PI * f;
         let amp = 1e-3;
@@ -802,7 +866,7 @@ mod tests {
             f_st: 40.0,
             v_st: 0.02,
             v_eps: 0.005,
-            ..Suspension::DEFAULT
+            ..Suspension::SPECIFICATION
         };
         // Slope at rest (F_c + F_st) / v_eps, and the level there.
         let h = 1e-9;
@@ -819,7 +883,7 @@ mod tests {
             assert!(s.friction_force(v) * v <= 0.0, "friction pushes at {v}");
         }
         // F_st = 0 is docs/model.md's law exactly.
-        let plain = Suspension::DEFAULT;
+        let plain = Suspension::SPECIFICATION;
         for v in [-0.1, -0.004, 0.0, 0.001, 0.03] {
             assert_eq!(
                 plain.friction_force(v),
@@ -835,16 +899,33 @@ mod tests {
             c_d_rebound: 3000.0,
             n_cd: 0.5,
             m_cd_ref: 75.0,
-            ..Suspension::DEFAULT
+            ..Suspension::SPECIFICATION
         };
         let heavy = s.at_load(4.0 * 75.0);
         assert!((heavy.c_d - 4000.0).abs() < 1e-9 && (heavy.c_d_rebound - 6000.0).abs() < 1e-9);
         assert_eq!(s.at_load(75.0).c_d, 2000.0);
         // n_cd = 0 leaves the damper as given, whatever the load.
-        assert_eq!(Suspension::DEFAULT.at_load(300.0), Suspension::DEFAULT);
+        assert_eq!(
+            Suspension::SPECIFICATION.at_load(300.0),
+            Suspension::SPECIFICATION
+        );
         let p = Plant::new(s, BodyCoefficients::DEFAULT.scaled(98.0), 20.0, G);
         let gain = (p.carried_mass() / 75.0).sqrt();
         assert!((p.susp.c_d / (2000.0 * gain) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn parameters_by_name_round_trip() {
+        let s = Suspension::CALIBRATED_PASSIVE;
+        let back = Suspension::from_parameters(|n| s.parameter(n).expect(n));
+        assert_eq!(back, s);
+        assert_eq!(s.parameter("nonsense"), None);
+        // Every field is named once: a field missed would keep its default above.
+        let distinct: std::collections::BTreeSet<_> = Suspension::PARAMETERS.iter().collect();
+        assert_eq!(distinct.len(), Suspension::PARAMETERS.len());
+        for n in Suspension::PARAMETERS {
+            assert!(s.parameter(n).is_some(), "{n}");
+        }
     }
 
     #[test]

@@ -145,7 +145,7 @@ pub mod vars {
     const D: [f64; 4] = super::BodyCoefficients::DEFAULT.d;
     const C: [f64; 4] = super::BodyCoefficients::DEFAULT.c;
     const M: [f64; 4] = super::BodyCoefficients::DEFAULT.m;
-    const S: super::Suspension = super::Suspension::DEFAULT;
+    const S: super::Suspension = super::Suspension::CALIBRATED_PASSIVE;
     const MR: super::MrDamper = super::MrDamper::DEFAULT;
     const PN: super::Pneumatics = super::Pneumatics::DEFAULT;
 

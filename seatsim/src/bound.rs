@@ -123,7 +123,7 @@ impl Spectra {
     /// docs/model.md's defaults otherwise, m_1 = 20 kg.
     pub fn new(body_mass: f64) -> Self {
         let body = BodyCoefficients::DEFAULT.scaled(body_mass);
-        let plant = Plant::new(Suspension::DEFAULT, body, 20.0, 9.81);
+        let plant = Plant::new(Suspension::SPECIFICATION, body, 20.0, 9.81);
         let n = (F_MAX / DF) as usize;
         let f: Vec<f64> = (1..=n).map(|i| i as f64 * DF).collect();
         // The body's apparent mass does not depend on the seat: one solve per frequency.
@@ -427,7 +427,7 @@ mod tests {
             l_s0: p.l_s0,
             c_d: p.c_d,
             c_d_rebound: p.c_d,
-            ..Suspension::DEFAULT
+            ..Suspension::SPECIFICATION
         };
         let plant = Plant::new(susp, BodyCoefficients::DEFAULT.scaled(55.0), 20.0, 9.81);
         assert!((plant.rigid_load_natural_frequency() - 1.5).abs() < 1e-9);

@@ -93,9 +93,29 @@ impl SineFloor {
 /// Runs SeatPlant on a sine floor and records the named outputs.
 pub fn run_plant_sine(fmu: &std::sync::Arc<Fmu>, exp: Experiment, floor: SineFloor) -> Recording {
     let mut inst = instance(fmu, "sine");
+    let mut exp = exp;
+    // The specification's seat first, so that the test's own values win.
+    let given = std::mem::take(&mut exp.parameters);
+    exp.parameters = specification_seat()
+        .into_iter()
+        .map(|(n, v)| (n.to_owned(), fmi_master::Value::Real(v)))
+        .chain(given)
+        .collect();
     exp.inputs(&["q_s", "v_s"])
         .run(&mut inst, floor.input())
         .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The SeatPlant parameters that make its defaults (the calibrated passive seat) the
+/// specification's seat, on which the physics tests' analytic references are written.
+pub fn specification_seat() -> Vec<(&'static str, f64)> {
+    use seat_physics::plant::Suspension;
+    let (spec, default) = (Suspension::SPECIFICATION, Suspension::CALIBRATED_PASSIVE);
+    Suspension::PARAMETERS
+        .into_iter()
+        .filter(|n| spec.parameter(n) != default.parameter(n))
+        .map(|n| (n, spec.parameter(n).unwrap()))
+        .collect()
 }
 
 /// The messages an instance logged with fmi2Warning.
@@ -217,7 +237,9 @@ pub fn scratch_dir(name: &str) -> PathBuf {
 }
 
 /// A seat system wired like the SSP files: floor -> seat, and for the controllable kinds
-/// seat -> controller -> seat. `kind` is "passive", "semi-active" or "active".
+/// seat -> controller -> seat. `kind` is "passive", "semi-active" or "active". The seat is
+/// the specification's (the FMUs' defaults apart from SeatPlant's calibrated passive values),
+/// not a calibrated one: these systems test the stepping, not the calibration.
 pub fn seat_system(kind: &str, body_mass: f64, class: i32, seed: i32) -> fmi_master::System {
     use fmi_master::{System, Value};
     let mut sys = System::new();
@@ -231,6 +253,9 @@ pub fn seat_system(kind: &str, body_mass: f64, class: i32, seed: i32) -> fmi_mas
         .unwrap();
     sys.parameter("seat", "bodyMass", Value::Real(body_mass))
         .unwrap();
+    for (name, value) in specification_seat() {
+        sys.parameter("seat", name, Value::Real(value)).unwrap();
+    }
     sys.connect("floor.q_s", "seat.q_s").unwrap();
     sys.connect("floor.v_s", "seat.v_s").unwrap();
     let (code, controller, signals): (i32, &str, &[&str]) = match kind {

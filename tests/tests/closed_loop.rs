@@ -303,7 +303,7 @@ fn gauss_seidel_stepping_converges_to_the_jacobi_result() {
     fmu_path("SeatPlant");
     // Under Gauss-Seidel the plant holds the floor at t + h over [t, t + h] and the
     // controller samples the plant at t + h; both converge together.
-    // The FMUs' default parameters: this is about the stepping, not the calibration.
+    // The specification's seat (seat_system): this is about the stepping, not the calibration.
     let run = |stepping: fmi_master::Stepping, h: f64| {
         let mut sys = integration_tests::seat_system("semi-active", 75.0, 5, 1);
         sys.stepping = stepping;
@@ -337,7 +337,7 @@ fn halving_the_communication_step_changes_tfe_by_under_half_a_percent() {
 #[test]
 fn the_fmpy_example_runs_the_calibrated_seat_by_default_and_says_so() {
     // No --ssp: the kind's calibrated system, evaluated from the settle time as seatsim does,
-    // so that it prints the README's row; --fmu-defaults says it runs the uncalibrated seat.
+    // so that it prints the README's row; --fmu-defaults says it runs the FMUs' defaults.
     let readme = std::fs::read_to_string(xtask::workspace_root().join("README.md")).unwrap();
     let row = readme
         .lines()
@@ -381,7 +381,9 @@ fn the_fmpy_example_runs_the_calibrated_seat_by_default_and_says_so() {
     let printed =
         run_command(integration_tests::fmpy_seat_example().args(["--fmu-defaults", "--stop", "3"]));
     assert!(
-        printed.contains("parameters: the FMUs' defaults (the specification's uncalibrated seat)"),
+        printed.contains(
+            "parameters: the FMUs' defaults (the calibrated passive plant, the specification's controllers)"
+        ),
         "{printed}"
     );
 }

@@ -221,35 +221,14 @@ fn seat_plant_ships_the_calibrated_seat_of_every_kind() {
         );
         assert!(shipped.len() >= 5, "{kind}: {shipped:?}");
     }
-    // SeatPlant alone in simulate_fmu with resources/passive.ssv, driven by the CSV of
-    // `seatsim excitation`, is the passive system as a plain master runs it (inputs held,
-    // set once before each step).
+    // SeatPlant alone in simulate_fmu, driven by the CSV of `seatsim excitation`, with
+    // resources/passive.ssv and with no start values at all (its defaults are the calibrated
+    // passive seat), is the passive system as a plain master runs it (inputs held, set once
+    // before each step).
     let dir = scratch_dir("fmpy_plant_ssv");
     let floor = em5_floor(&dir);
-    let out = dir.join("plant.csv");
-    let printed = run_command(
-        Command::new(python())
-            .arg(python_script("fmpy_plant_ssv.py"))
-            .arg(&plant)
-            .args(["passive"])
-            .arg(&floor)
-            .arg("20")
-            .arg(&out),
-    );
-    assert!(
-        printed.contains("start values from resources/passive.ssv"),
-        "{printed}"
-    );
-    let (names, cols) = read_csv(&out);
-    let col = |n: &str| cols[names.iter().position(|x| x == n).unwrap()].clone();
     let (_, floor_cols) = read_csv(&floor);
     let a_s = &floor_cols[3];
-    let theirs = integration_tests::settled_criteria(
-        &col("time"),
-        &a_s[..col("time").len()],
-        &col("a_1"),
-        &col("r"),
-    );
     let mut ssp = integration_tests::open_ssp("passive");
     ssp.system.coupling = fmi_master::Coupling::Plain;
     let rec = ssp
@@ -257,14 +236,48 @@ fn seat_plant_ships_the_calibrated_seat_of_every_kind() {
         .run(0.0, 20.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
         .unwrap();
     let ours = integration_tests::settled_record_criteria(&rec);
-    println!(
-        "passive, EM5, 75 kg, 20 s: TFE_z simulate_fmu + resources/passive.ssv {:.6}, system (plain) {:.6} (relative difference {:.1e}); s_tz {:.3} / {:.3} mm",
-        theirs.0, ours.0, theirs.0 / ours.0 - 1.0, 1e3 * theirs.1, 1e3 * ours.1
-    );
-    // Measured: the same bits (the CSV carries every digit, and both hold the inputs).
+    let mut records = Vec::new();
+    for (set, says) in [
+        ("passive", "start values from resources/passive.ssv"),
+        ("defaults", "the FMU's defaults"),
+    ] {
+        let out = dir.join(format!("plant-{set}.csv"));
+        let printed = run_command(
+            Command::new(python())
+                .arg(python_script("fmpy_plant_ssv.py"))
+                .arg(&plant)
+                .arg(set)
+                .arg(&floor)
+                .arg("20")
+                .arg(&out),
+        );
+        assert!(printed.contains(says), "{printed}");
+        let (names, cols) = read_csv(&out);
+        let col = |n: &str| cols[names.iter().position(|x| x == n).unwrap()].clone();
+        assert_eq!(col("time").len(), 20_001, "{set}: a whole run");
+        let theirs = integration_tests::settled_criteria(
+            &col("time"),
+            &a_s[..col("time").len()],
+            &col("a_1"),
+            &col("r"),
+        );
+        println!(
+            "passive, EM5, 75 kg, 20 s: TFE_z simulate_fmu ({set}) {:.6}, system (plain) {:.6} (relative difference {:.1e}); s_tz {:.3} / {:.3} mm",
+            theirs.0, ours.0, theirs.0 / ours.0 - 1.0, 1e3 * theirs.1, 1e3 * ours.1
+        );
+        // Measured: the same bits (the CSV carries every digit, and both hold the inputs).
+        assert!(
+            (theirs.0 / ours.0 - 1.0).abs() < 1e-12,
+            "{set}: {theirs:?} vs {ours:?}"
+        );
+        assert!(
+            (theirs.1 - ours.1).abs() < 1e-12,
+            "{set}: {theirs:?} vs {ours:?}"
+        );
+        records.push((col("a_1"), col("r")));
+    }
     assert!(
-        (theirs.0 / ours.0 - 1.0).abs() < 1e-12,
-        "{theirs:?} vs {ours:?}"
+        records[0] == records[1],
+        "the defaults are not resources/passive.ssv"
     );
-    assert!((theirs.1 - ours.1).abs() < 1e-12, "{theirs:?} vs {ours:?}");
 }

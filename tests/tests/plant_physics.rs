@@ -395,7 +395,7 @@ fn the_frictionless_seat_follows_its_analytic_transmissibility() {
         let reference = Plant::new(
             Suspension {
                 f_c: 0.0,
-                ..Suspension::DEFAULT
+                ..Suspension::SPECIFICATION
             },
             BodyCoefficients::DEFAULT.scaled(body_mass),
             20.0,

@@ -98,7 +98,11 @@ fn started(parameters: &[(&str, f64)]) -> (Instance, Result<(), String>) {
     let mut inst = instance(&fmu, "stiff");
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    for (name, value) in parameters {
+    // The specification's seat, then the test's own values.
+    for (name, value) in integration_tests::specification_seat()
+        .iter()
+        .chain(parameters)
+    {
         inst.set_by_name(name, &Value::Real(*value)).unwrap();
     }
     let r = inst.exit_initialization_mode().map_err(|e| e.to_string());

@@ -6,6 +6,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use seat_physics::plant::Suspension;
+
 /// An FMU of the workspace: its cargo package, library name and modelIdentifier.
 #[derive(Debug, Clone, Copy)]
 pub struct FmuCrate {
@@ -292,7 +294,25 @@ pub fn calibrated_parameters(name: &str) -> Result<String, String> {
     let ssv_path = workspace_root().join("ssp").join(format!("{name}.ssv"));
     let ssv =
         std::fs::read_to_string(&ssv_path).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
-    write_calibration(ssv, seat_kind(name))
+    bind_specification(write_calibration(ssv, seat_kind(name))?)
+}
+
+/// `ssv` with every seat parameter that it leaves unbound and whose SeatPlant default (the
+/// calibrated passive seat) differs from the specification bound to the specification's
+/// value: the semi-active and active seats were calibrated on those, so no kind's system
+/// depends on which seat the FMU's defaults are. (The passive set binds them all itself.)
+fn bind_specification(mut ssv: String) -> Result<String, String> {
+    let (spec, default) = (Suspension::SPECIFICATION, Suspension::CALIBRATED_PASSIVE);
+    for name in Suspension::PARAMETERS {
+        let path = format!("seat.{name}");
+        let value = spec.parameter(name).ok_or("unknown suspension parameter")?;
+        if Some(value) != default.parameter(name)
+            && !ssv.contains(&format!("<ssv:Parameter name=\"{path}\">"))
+        {
+            ssv = set_parameter(&ssv, &path, value)?;
+        }
+    }
+    Ok(ssv)
 }
 
 /// `ssv` with the values of `calibration/<name>.json` written into it.
@@ -501,15 +521,69 @@ mod tests {
         }
         for (path, v) in values("passive") {
             if !own.contains(&path) {
-                assert!(
-                    !active.contains(&format!("\"{path}\"")),
-                    "active has {path}"
-                );
+                // The specification's value, which the active seat was calibrated on.
+                let name = path.strip_prefix("seat.").unwrap();
+                let spec = Suspension::SPECIFICATION.parameter(name).unwrap();
+                assert!(active.contains(&line(&path, spec)), "active lacks {path}");
             } else {
                 assert!(
                     !active.contains(&line(&path, v)),
                     "active has passive {path}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn seat_plant_s_defaults_are_the_calibrated_passive_seat() {
+        let path = workspace_root().join("calibration/passive.json");
+        let file: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let xml = std::fs::read_to_string(workspace_root().join("modelDescription/SeatPlant.xml"))
+            .unwrap();
+        let mut names = 0;
+        for p in file["parameters"].as_array().unwrap() {
+            let value = p["value"].as_f64().unwrap();
+            for t in p["sets"].as_array().unwrap() {
+                let name = t[0].as_str().unwrap().strip_prefix("seat.").unwrap();
+                let v = value * t[1].as_f64().unwrap();
+                assert_eq!(
+                    Suspension::CALIBRATED_PASSIVE.parameter(name),
+                    Some(v),
+                    "{name}"
+                );
+                // And the shipped description says so.
+                let at = xml.find(&format!("name=\"{name}\"")).unwrap();
+                let start = &xml[at..][xml[at..].find("start=\"").unwrap() + 7..];
+                let shipped: f64 = start[..start.find('"').unwrap()].parse().unwrap();
+                assert_eq!(shipped, v, "{name} in SeatPlant.xml");
+                names += 1;
+            }
+        }
+        assert_eq!(names, 9);
+        // Nothing else differs from the specification.
+        let differ = Suspension::PARAMETERS
+            .iter()
+            .filter(|n| {
+                Suspension::CALIBRATED_PASSIVE.parameter(n)
+                    != Suspension::SPECIFICATION.parameter(n)
+            })
+            .count();
+        assert_eq!(differ, names);
+    }
+
+    #[test]
+    fn every_kind_binds_the_seat_parameters_it_does_not_share_with_the_fmu_defaults() {
+        for system in SYSTEMS {
+            let set = calibrated_parameters(system).unwrap();
+            for name in Suspension::PARAMETERS {
+                let default = Suspension::CALIBRATED_PASSIVE.parameter(name);
+                if default != Suspension::SPECIFICATION.parameter(name) {
+                    assert!(
+                        set.contains(&format!("<ssv:Parameter name=\"seat.{name}\">")),
+                        "{system} leaves seat.{name} to the FMU default"
+                    );
+                }
             }
         }
     }
