@@ -11,7 +11,7 @@ use seat_physics::plant::base_excited_response;
 use seat_physics::{BodyCoefficients, Complex, Plant, Suspension};
 
 use crate::experiments::{self, paper, within, Case, Settings};
-use crate::fig8;
+use crate::{fig8, Kind, Result};
 
 /// One grid point: the seat's parameters and what the linear model predicts.
 #[derive(Debug, Clone)]
@@ -198,7 +198,7 @@ pub fn sweep(body_mass: f64) -> Vec<Point> {
 /// A row against the paper's simulation: TFE_z deviation and s_tz deviation [mm], and whether
 /// both are within the targets.
 pub fn deviation(class: i32, mass: f64, tfe: f64, s_tz_mm: f64) -> (f64, f64, bool) {
-    let (pt, ps, _, _) = paper("passive", class, mass).expect("a Table 1 row");
+    let (pt, ps, _, _) = paper(Kind::Passive, class, mass).expect("a Table 1 row");
     let (tfe_ok, s_tz_ok) = within(tfe, s_tz_mm, pt, ps);
     (tfe / pt - 1.0, s_tz_mm - ps, tfe_ok && s_tz_ok)
 }
@@ -268,7 +268,7 @@ pub fn scan_form(spectra: &Spectra, form: Form, mass: f64, range_factor: f64) ->
 }
 
 /// `seatsim bound --forms`: every scanned form, both operators.
-pub fn forms(threads: usize, range_factor: f64) -> Result<(), String> {
+pub fn forms(threads: usize, range_factor: f64) -> Result<()> {
     println!(
         "Linear seats without friction (target spectra; f_n 0.7-2.2 Hz x zeta 0.05-1.0; s_tz = \
          {range_factor} x the travel's rms). Of the seats with EM3 and EM5 within, the EM6 \
@@ -327,7 +327,7 @@ pub fn forms(threads: usize, range_factor: f64) -> Result<(), String> {
 
 /// The best point of each operator, then its three rows and peak through the FMUs without
 /// friction and with the passive system's kept friction.
-pub fn run(settings: &Settings, threads: usize, range_factor: f64) -> Result<(), String> {
+pub fn run(settings: &Settings, threads: usize, range_factor: f64) -> Result<()> {
     println!(
         "The frictionless passive seat (linear model, target spectra; s_tz = {range_factor} x the \
          travel's rms): the highest Fig. 8 peak with the EM3 and EM5 rows within"
@@ -370,7 +370,7 @@ pub fn run(settings: &Settings, threads: usize, range_factor: f64) -> Result<(),
             let cases: Vec<Case> = CLASSES
                 .iter()
                 .map(|&class| Case {
-                    kind: "passive",
+                    kind: Kind::Passive,
                     class,
                     body_mass: mass,
                 })
@@ -389,7 +389,7 @@ pub fn run(settings: &Settings, threads: usize, range_factor: f64) -> Result<(),
             for (case, (crit, rec)) in cases.iter().zip(&runs) {
                 let (dt, ds, ok) = deviation(case.class, mass, crit.tfe, crit.s_tz_mm);
                 let peak = if case.class == 5 {
-                    let curve = fig8::curve("passive", mass, rec, s.settle, s.step);
+                    let curve = fig8::curve(Kind::Passive, mass, rec, s.settle, s.step);
                     curve
                         .peak(fig8::LOW)
                         .map(|(f, h)| format!(", peak {h:.3} at {f:.1} Hz"))

@@ -9,7 +9,8 @@ use fmi_master::Value;
 use seat_physics::plant::default_carried_mass;
 use seat_physics::Cab;
 
-use crate::experiments::{parallel_map, settled_from, Settings, KINDS};
+use crate::experiments::{parallel_map, settled_from, Settings};
+use crate::{Error, Kind, Result};
 
 /// The cabs of the study [kg], mounts tuned to [`MOUNT`] with SeatPlant's default load.
 pub const CABS: [f64; 2] = [300.0, 1500.0];
@@ -27,7 +28,7 @@ pub struct Coupled {
 
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Row {
-    pub kind: &'static str,
+    pub kind: Kind,
     pub cab_mass: f64,
     pub body_mass: f64,
     pub two_way: Coupled,
@@ -36,13 +37,13 @@ pub struct Row {
 
 /// One run of `kind` on a cab of `cab_mass`, two-way or one-way.
 pub fn run(
-    kind: &str,
+    kind: Kind,
     cab_mass: f64,
     body_mass: f64,
     class: i32,
     two_way: bool,
     s: &Settings,
-) -> Result<Coupled, String> {
+) -> Result<Coupled> {
     let path = s.fmu_dir.join(format!("cabin-{kind}.ssp"));
     let mut ssp = s.instantiate(&path)?;
     let sys = &mut ssp.system;
@@ -52,7 +53,6 @@ pub fn run(
     } else {
         0.0
     };
-    let e = |e: fmi_master::Error| e.to_string();
     for (c, n, v) in [
         ("floor", "spectralClass", Value::Integer(class)),
         ("floor", "seed", Value::Integer(s.seed)),
@@ -62,13 +62,13 @@ pub fn run(
         ("cab", "d_m", Value::Real(cab.d_m)),
         ("cab", "m_seat", Value::Real(load)),
     ] {
-        sys.parameter(c, n, v).map_err(e)?;
+        sys.parameter(c, n, v)?;
     }
     for (c, n, v) in s.overrides_for(kind) {
         crate::experiments::apply_override(sys, c, n, v)?;
     }
     if !two_way {
-        sys.disconnect("cab.F_seat").map_err(e)?;
+        sys.disconnect("cab.F_seat")?;
     }
     let rec = sys
         .run(
@@ -77,7 +77,10 @@ pub fn run(
             s.step,
             &["floor.a_s", "cab.a_s", "seat.a_1", "seat.r"],
         )
-        .map_err(|e| format!("cabin-{kind}, {cab_mass} kg cab, {body_mass} kg: {e}"))?;
+        .map_err(|error| Error::Run {
+            what: format!("cabin-{kind}, {cab_mass} kg cab, {body_mass} kg"),
+            error,
+        })?;
     let i0 = settled_from(&rec, s.settle);
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
     Ok(Coupled {
@@ -88,9 +91,9 @@ pub fn run(
 }
 
 /// Every kind x cab x operator, both couplings, EM `class`.
-pub fn study(s: &Settings, class: i32, threads: usize) -> Result<Vec<Row>, String> {
+pub fn study(s: &Settings, class: i32, threads: usize) -> Result<Vec<Row>> {
     let mut cases = vec![];
-    for kind in KINDS {
+    for kind in Kind::ALL {
         for cab in CABS {
             for mass in MASSES {
                 for two_way in [true, false] {
@@ -152,12 +155,12 @@ pub fn markdown(rows: &[Row], class: i32) -> String {
     md
 }
 
-pub fn write(dir: &Path, rows: &[Row], class: i32) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+pub fn write(dir: &Path, rows: &[Row], class: i32) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let md = dir.join("cabin.md");
-    std::fs::write(&md, markdown(rows, class)).map_err(|e| format!("{}: {e}", md.display()))?;
+    std::fs::write(&md, markdown(rows, class)).map_err(|e| Error::io(&md, e))?;
     let path = dir.join("cabin.csv");
-    let mut w = csv::Writer::from_path(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut w = csv::Writer::from_path(&path).map_err(|e| Error::csv(&path, e))?;
     w.write_record([
         "seat",
         "cab_kg",
@@ -169,7 +172,7 @@ pub fn write(dir: &Path, rows: &[Row], class: i32) -> Result<(), String> {
         "s_tz_two_way_mm",
         "s_tz_one_way_mm",
     ])
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| Error::csv(&path, e))?;
     for r in rows {
         w.write_record([
             r.kind.to_string(),
@@ -182,7 +185,7 @@ pub fn write(dir: &Path, rows: &[Row], class: i32) -> Result<(), String> {
             format!("{:.2}", r.two_way.s_tz_mm),
             format!("{:.2}", r.one_way.s_tz_mm),
         ])
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| Error::csv(&path, e))?;
     }
-    w.flush().map_err(|e| e.to_string())
+    w.flush().map_err(|e| Error::io(&path, e))
 }

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::experiments::{
     kind_cases, paper, run_case, run_parallel, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE,
 };
-use crate::fig8;
+use crate::{fig8, Error, Kind, Result};
 
 /// One free parameter: its bounds, and the FMU variables it sets (with a factor, so that one
 /// physical quantity can set the plant's and the controller's copy, or a valve's gain with its
@@ -96,9 +96,9 @@ const DAMPER_LOAD_LAW: FreeParameter = FreeParameter {
 };
 
 /// The free parameters of each seat kind.
-pub fn free_parameters(kind: &str) -> Result<Vec<FreeParameter>, String> {
-    Ok(match kind {
-        "passive" => vec![
+pub fn free_parameters(kind: Kind) -> Vec<FreeParameter> {
+    match kind {
+        Kind::Passive => vec![
             DAMPER,
             FreeParameter {
                 name: "c_d_rebound",
@@ -130,7 +130,7 @@ pub fn free_parameters(kind: &str) -> Result<Vec<FreeParameter>, String> {
             STRIBECK_EXCESS,
             STRIBECK_VELOCITY,
         ],
-        "semi-active" => vec![
+        Kind::SemiActive => vec![
             FreeParameter {
                 name: "K_a1",
                 unit: "N/m",
@@ -181,7 +181,7 @@ pub fn free_parameters(kind: &str) -> Result<Vec<FreeParameter>, String> {
                 targets: &[("control.v_eps", 1.0)],
             },
         ],
-        "active" => vec![
+        Kind::Active => vec![
             FreeParameter {
                 name: "K_a1",
                 unit: "N/m",
@@ -241,13 +241,7 @@ pub fn free_parameters(kind: &str) -> Result<Vec<FreeParameter>, String> {
             },
             DAMPER_LOAD_LAW,
         ],
-        _ => {
-            return Err(format!(
-                "{kind:?} is not a seat kind ({})",
-                crate::experiments::KINDS.join(", ")
-            ))
-        }
-    })
+    }
 }
 
 /// The FMU variables `(component, name, value)` that parameter values set.
@@ -334,11 +328,11 @@ pub struct Fig8Term {
 
 impl Fig8Term {
     /// The EM5 curves, 55 and 98 kg, of the three seats as `s` runs them.
-    pub fn new(weight: f64, s: &Settings, threads: usize) -> Result<Fig8Term, String> {
+    pub fn new(weight: f64, s: &Settings, threads: usize) -> Result<Fig8Term> {
         if weight <= 0.0 {
             return Ok(Fig8Term::default());
         }
-        let cases: Vec<Case> = crate::experiments::KINDS
+        let cases: Vec<Case> = Kind::ALL
             .iter()
             .flat_map(|&kind| {
                 [55.0, 98.0].map(|body_mass| Case {
@@ -368,13 +362,13 @@ impl Fig8Term {
         let checks: Vec<Vec<fig8::Statement>> = [55.0, 98.0]
             .iter()
             .map(|&mass| {
-                let get = |k: &str| {
+                let get = |k: Kind| {
                     own.iter()
                         .chain(&self.reference)
                         .find(|c| c.kind == k && c.mass == mass)
                         .expect("a curve of every kind and mass")
                 };
-                fig8::check(get("passive"), get("semi-active"), get("active"))
+                fig8::check(get(Kind::Passive), get(Kind::SemiActive), get(Kind::Active))
             })
             .collect();
         self.weight * fig8::penalty(&checks)
@@ -386,12 +380,15 @@ impl Fig8Term {
 pub const ASIDE_WEIGHT: f64 = 0.02;
 
 /// Table 1 rows `(class, mass)` from `EM5:98,EM3:55`; each must be a row of `kind`.
-pub fn parse_aside(text: &str, kind: &str) -> Result<Vec<(i32, f64)>, String> {
+pub fn parse_aside(text: &str, kind: Kind) -> Result<Vec<(i32, f64)>> {
     text.split(',')
         .filter(|t| !t.is_empty())
         .map(|item| {
             let bad = || {
-                format!("--aside {item}: not a Table 1 row of the {kind} seat (EM3:55 .. EM6:98)")
+                Error::argument(
+                    format!("--aside {item}"),
+                    format!("not a Table 1 row of the {kind} seat (EM3:55 .. EM6:98)"),
+                )
             };
             let (em, mass) = item.split_once(':').ok_or_else(bad)?;
             let class: i32 = em
@@ -415,13 +412,13 @@ pub fn row_weight(c: &Case, aside: &[(i32, f64)]) -> f64 {
 }
 
 pub fn cost(
-    kind: &'static str,
+    kind: Kind,
     s: &Settings,
     threads: usize,
     objective: Objective,
     aside: &[(i32, f64)],
     fig8: &Fig8Term,
-) -> Result<f64, String> {
+) -> Result<f64> {
     let cases = kind_cases(kind);
     let results = crate::experiments::parallel_map(
         &cases,
@@ -451,20 +448,23 @@ pub fn cost(
 /// budget below its n + 1 points evaluates the first ones only). The cube is reached through
 /// u = (1 + sin z) / 2 with z free, so that the simplex never collapses on a face.
 pub fn nelder_mead(
-    f: &mut dyn FnMut(&[f64]) -> Result<f64, String>,
+    f: &mut dyn FnMut(&[f64]) -> Result<f64>,
     x0: &[f64],
     step: f64,
     max_evaluations: usize,
-) -> Result<(Vec<f64>, f64, usize), String> {
+) -> Result<(Vec<f64>, f64, usize)> {
     if max_evaluations == 0 {
-        return Err("--evaluations 0: the search needs at least one evaluation".into());
+        return Err(Error::argument(
+            "--evaluations 0",
+            "the search needs at least one evaluation",
+        ));
     }
     let n = x0.len();
     let to_unit = |z: &[f64]| z.iter().map(|v| 0.5 * (1.0 + v.sin())).collect::<Vec<_>>();
     let mut evals = 0;
     let mut best: Option<(Vec<f64>, f64)> = None;
     // None once the budget is spent; every evaluation may become the answer.
-    let mut eval = |z: &[f64], evals: &mut usize| -> Result<Option<f64>, String> {
+    let mut eval = |z: &[f64], evals: &mut usize| -> Result<Option<f64>> {
         if *evals >= max_evaluations {
             return Ok(None);
         }
@@ -552,36 +552,33 @@ pub fn nelder_mead(
 }
 
 /// `dir/<kind>.json`.
-pub fn file_path(kind: &str, dir: &Path) -> PathBuf {
+pub fn file_path(kind: Kind, dir: &Path) -> PathBuf {
     dir.join(format!("{kind}.json"))
 }
 
 /// `dir/<kind>-sensitivity.md`, written by `seatsim sensitivity`.
-pub fn sensitivity_path(kind: &str, dir: &Path) -> PathBuf {
+pub fn sensitivity_path(kind: Kind, dir: &Path) -> PathBuf {
     dir.join(format!("{kind}-sensitivity.md"))
 }
 
 /// The calibration file of `kind` in `dir`, or `None` if there is none.
-pub fn read_file(kind: &str, dir: &Path) -> Result<Option<CalibrationFile>, String> {
+pub fn read_file(kind: Kind, dir: &Path) -> Result<Option<CalibrationFile>> {
     let path = file_path(kind, dir);
     let text = match std::fs::read_to_string(&path) {
         Ok(text) => text,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(format!("{}: {e}", path.display())),
+        Err(e) => return Err(Error::io(path, e)),
     };
     serde_json::from_str(&text)
         .map(Some)
-        .map_err(|e| format!("{}: {e}", path.display()))
+        .map_err(|e| Error::json(path, e))
 }
 
 /// The values of `free` in an earlier `dir/<kind>.json`, by name; a parameter it lacks takes
 /// its default.
-pub fn earlier_values(kind: &str, free: &[FreeParameter], dir: &Path) -> Result<Vec<f64>, String> {
-    let file = read_file(kind, dir)?.ok_or_else(|| {
-        format!(
-            "{}: not found (calibrate without --restart first)",
-            file_path(kind, dir).display()
-        )
+pub fn earlier_values(kind: Kind, free: &[FreeParameter], dir: &Path) -> Result<Vec<f64>> {
+    let file = read_file(kind, dir)?.ok_or_else(|| Error::NoCalibration {
+        path: file_path(kind, dir),
     })?;
     Ok(free
         .iter()
@@ -600,7 +597,7 @@ pub fn earlier_values(kind: &str, free: &[FreeParameter], dir: &Path) -> Result<
 /// defaults.
 #[allow(clippy::too_many_arguments)]
 pub fn calibrate(
-    kind: &'static str,
+    kind: Kind,
     s: &Settings,
     threads: usize,
     max_evaluations: usize,
@@ -610,8 +607,8 @@ pub fn calibrate(
     aside: &[(i32, f64)],
     fig8: &Fig8Term,
     overwrite: bool,
-) -> Result<(CalibrationFile, PathBuf), String> {
-    let free = free_parameters(kind)?;
+) -> Result<(CalibrationFile, PathBuf)> {
+    let free = free_parameters(kind);
     let to_value = |p: &FreeParameter, u: f64| p.lower + u * (p.upper - p.lower);
     let start: Vec<f64> = if restart {
         earlier_values(kind, &free, dir)?
@@ -655,7 +652,7 @@ pub fn calibrate(
     };
     let file = CalibrationFile {
         format: 1,
-        kind: kind.to_owned(),
+        kind: kind.to_string(),
         objective: if fig8.weight > 0.0 {
             format!(
                 "{} + {} x the Fig. 8 penalty (sum over the four statements and both masses of \
@@ -687,15 +684,15 @@ pub fn calibrate(
             })
             .collect(),
     };
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     // A committed set is replaced only when asked: a short or differently weighted search
     // would otherwise overwrite it with something worse.
     let path = match file_path(kind, dir) {
         p if p.exists() && !overwrite => dir.join(format!("{kind}.new.json")),
         p => p,
     };
-    let json = serde_json::to_string_pretty(&file).map_err(|e| e.to_string())?;
-    std::fs::write(&path, json + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
+    let json = serde_json::to_string_pretty(&file).map_err(|e| Error::json(&path, e))?;
+    std::fs::write(&path, json + "\n").map_err(|e| Error::io(&path, e))?;
     Ok((file, path))
 }
 
@@ -775,13 +772,13 @@ pub fn best_linear_count(
 /// s_tz [mm] is tabulated, as Markdown, with what a linear model of the table can reach. This
 /// is the evidence for what one parameter set can and cannot reach.
 pub fn sensitivity(
-    kind: &'static str,
+    kind: Kind,
     s: &Settings,
     threads: usize,
     dir: &Path,
     delta: f64,
-) -> Result<String, String> {
-    let free = free_parameters(kind)?;
+) -> Result<String> {
+    let free = free_parameters(kind);
     let values = earlier_values(kind, &free, dir)?;
     let cases = kind_cases(kind);
     let run = |values: &[f64]| {
@@ -938,15 +935,15 @@ mod tests {
 
     #[test]
     fn rows_set_aside_are_table_1_rows_and_weigh_little() {
-        let aside = parse_aside("EM5:98,EM3:55", "active").unwrap();
+        let aside = parse_aside("EM5:98,EM3:55", Kind::Active).unwrap();
         assert_eq!(aside, vec![(5, 98.0), (3, 55.0)]);
-        assert!(parse_aside("", "active").unwrap().is_empty());
+        assert!(parse_aside("", Kind::Active).unwrap().is_empty());
         for bad in ["EM4:55", "EM5:70", "5:98", "EM5", "EM5:x"] {
-            let e = parse_aside(bad, "active").unwrap_err();
+            let e = parse_aside(bad, Kind::Active).unwrap_err().to_string();
             assert!(e.contains(bad) && e.contains("not a Table 1 row"), "{e}");
         }
         let case = |class, body_mass| Case {
-            kind: "active",
+            kind: Kind::Active,
             class,
             body_mass,
         };
@@ -999,18 +996,9 @@ mod tests {
     }
 
     #[test]
-    fn a_name_that_is_no_seat_kind_is_an_error() {
-        let e = free_parameters("typo").err().unwrap();
-        assert_eq!(
-            e,
-            "\"typo\" is not a seat kind (passive, semi-active, active)"
-        );
-    }
-
-    #[test]
     fn every_free_parameter_starts_inside_its_bounds() {
-        for kind in crate::experiments::KINDS {
-            for p in free_parameters(kind).unwrap() {
+        for kind in Kind::ALL {
+            for p in free_parameters(kind) {
                 assert!(
                     p.lower < p.upper && (p.lower..=p.upper).contains(&p.start),
                     "{kind} {}",

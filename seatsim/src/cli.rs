@@ -6,7 +6,8 @@ use std::path::PathBuf;
 use clap::Args;
 use fmi_master::Value;
 
-use crate::experiments::{Case, Settings, KINDS};
+use crate::experiments::{Case, Settings};
+use crate::{Error, Kind, Result};
 
 /// The fewest communication steps in the observation period of a run.
 pub const MIN_OBSERVED: usize = 64;
@@ -48,26 +49,28 @@ pub struct Sim {
 }
 
 impl Sim {
-    pub fn settings(&self) -> Result<Settings, String> {
+    pub fn settings(&self) -> Result<Settings> {
         let finite = [self.step, self.duration, self.settle]
             .iter()
             .all(|x| x.is_finite());
         let ordered = self.step > 0.0 && self.duration > self.settle && self.settle >= 0.0;
         if !(finite && ordered) {
-            return Err("need finite --step > 0 and --duration > --settle >= 0".into());
+            return Err(Error::Inconsistent(
+                "need finite --step > 0 and --duration > --settle >= 0".into(),
+            ));
         }
         // The criteria need samples of the observation period: W_k filtering and spectra of
         // a handful of samples are meaningless (TFE_z 0, SEAT NaN).
         let observed = (self.duration - self.settle) / self.step;
         if observed < MIN_OBSERVED as f64 {
-            return Err(format!(
+            return Err(Error::Inconsistent(format!(
                 "--step {} leaves {} samples in the observation period (--duration {} minus \
                  --settle {}); the criteria need at least {MIN_OBSERVED}",
                 fmi_master::short(self.step),
                 observed.floor(),
                 fmi_master::short(self.duration),
                 fmi_master::short(self.settle)
-            ));
+            )));
         }
         let mut s = Settings::new(&self.fmu_dir);
         s.duration = self.duration;
@@ -76,16 +79,16 @@ impl Sim {
         s.seed = self.seed;
         s.coupling = self.master;
         for o in &self.overrides {
-            let bad = || format!("--set {o}: expected [KIND:]COMPONENT.NAME=VALUE");
+            let bad = || Error::set(o, "expected [KIND:]COMPONENT.NAME=VALUE");
             let (path, value) = o.split_once('=').ok_or_else(bad)?;
             let (kind, path) = match path.split_once(':') {
-                Some((k, p)) if KINDS.contains(&k) => (Some(k), p),
-                Some((k, _)) => {
-                    return Err(format!(
-                        "--set {o}: {k} is not a seat kind ({})",
-                        KINDS.join(", ")
-                    ))
-                }
+                Some((k, p)) => match k.parse::<Kind>() {
+                    Ok(k) => (Some(k), p),
+                    Err(_) => {
+                        let kinds = Kind::NAMES.join(", ");
+                        return Err(Error::set(o, format!("{k} is not a seat kind ({kinds})")));
+                    }
+                },
                 None => (None, path),
             };
             let (comp, name) = path.split_once('.').ok_or_else(bad)?;
@@ -98,14 +101,14 @@ impl Sim {
                 ("floor", "seed", "--seed"),
             ] {
                 if comp == c && name == n {
-                    return Err(format!("--set {o}: give {option} instead"));
+                    return Err(Error::set(o, format!("give {option} instead")));
                 }
             }
             // Text until it is set: then parsed as the variable's declared type.
             let value = Value::String(value.to_owned());
             let (comp, name) = (comp.to_owned(), name.to_owned());
             match kind {
-                Some(k) => s.kind_overrides.push((k.to_owned(), comp, name, value)),
+                Some(k) => s.kind_overrides.push((k, comp, name, value)),
                 None => s.overrides.push((comp, name, value)),
             }
         }
@@ -121,26 +124,8 @@ impl Sim {
     }
 }
 
-/// A seat kind on the command line.
-#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum KindArg {
-    Passive,
-    SemiActive,
-    Active,
-}
-
-impl KindArg {
-    pub fn name(self) -> &'static str {
-        match self {
-            KindArg::Passive => "passive",
-            KindArg::SemiActive => "semi-active",
-            KindArg::Active => "active",
-        }
-    }
-}
-
 /// An ISO 7096 input spectral class, as the tool prints it (EM5) or as its number (5).
-pub fn parse_class(text: &str) -> Result<i32, String> {
+pub fn parse_class(text: &str) -> Result<i32> {
     let t = text.trim();
     let digits = t
         .strip_prefix("EM")
@@ -148,21 +133,17 @@ pub fn parse_class(text: &str) -> Result<i32, String> {
         .unwrap_or(t);
     match digits.parse::<i32>() {
         Ok(k) if (1..=9).contains(&k) => Ok(k),
-        _ => Err(format!("{text:?} is not EM1..EM9 (give EM5 or 5)")),
+        _ => Err(Error::UnknownClass(text.to_owned())),
     }
 }
 
 /// The operator masses the body model is meant for.
 pub const MASSES: std::ops::RangeInclusive<f64> = 30.0..=200.0;
 
-pub fn parse_mass(text: &str) -> Result<f64, String> {
+pub fn parse_mass(text: &str) -> Result<f64> {
     match text.trim().parse::<f64>() {
         Ok(m) if MASSES.contains(&m) => Ok(m),
-        _ => Err(format!(
-            "{text:?}: give an operator body mass of {} to {} kg",
-            MASSES.start(),
-            MASSES.end()
-        )),
+        _ => Err(Error::BadMass(text.to_owned())),
     }
 }
 
@@ -171,7 +152,7 @@ pub fn parse_mass(text: &str) -> Result<f64, String> {
 pub struct CaseArgs {
     /// Seat kind [default: passive; with --system the system's own].
     #[arg(long, value_enum)]
-    pub kind: Option<KindArg>,
+    pub kind: Option<Kind>,
     /// Input spectral class EM1..EM9 (EM5 or 5).
     #[arg(long, default_value = "EM5", value_parser = parse_class)]
     pub class: i32,
@@ -181,36 +162,38 @@ pub struct CaseArgs {
 }
 
 impl CaseArgs {
-    pub fn case(&self) -> Result<Case, String> {
-        Ok(Case {
-            kind: self.kind.unwrap_or(KindArg::Passive).name(),
+    pub fn case(&self) -> Case {
+        Case {
+            kind: self.kind.unwrap_or(Kind::Passive),
             class: self.class,
             body_mass: self.mass,
-        })
+        }
     }
 }
 
 /// What a run of one case may not be given: --threads (one run), a --set for another seat
 /// kind, or a --set of what --kind, --class, --mass and --seed say.
-pub fn check_single_run(sim: &Sim, s: &Settings, case: &Case) -> Result<(), String> {
+pub fn check_single_run(sim: &Sim, s: &Settings, case: &Case) -> Result<()> {
     if sim.threads.is_some() {
-        return Err("--threads does not apply to a single run".into());
+        return Err(Error::NotApplicable(
+            "--threads does not apply to a single run".into(),
+        ));
     }
     if let Some((k, c, n, _)) = s.kind_overrides.iter().find(|o| o.0 != case.kind) {
-        return Err(format!(
+        return Err(Error::NotApplicable(format!(
             "--set {k}:{c}.{n} applies to the {k} seat; this run is the {} seat",
             case.kind
-        ));
+        )));
     }
     Ok(())
 }
 
 /// The seat kinds named, or all three.
-pub fn kinds(names: &[KindArg]) -> Result<Vec<&'static str>, String> {
+pub fn kinds(names: &[Kind]) -> Vec<Kind> {
     if names.is_empty() {
-        Ok(KINDS.to_vec())
+        Kind::ALL.to_vec()
     } else {
-        Ok(names.iter().map(|k| k.name()).collect())
+        names.to_vec()
     }
 }
 

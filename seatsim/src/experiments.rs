@@ -7,8 +7,7 @@ use std::sync::{Arc, Mutex};
 use fmi_master::{Coupling, Recording, SspArchive, Value};
 use serde::Serialize;
 
-/// The seat kinds, as named in the SSP files and Table 1.
-pub const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
+use crate::{Error, Kind, Result};
 
 /// How a case is run.
 #[derive(Debug, Clone)]
@@ -26,7 +25,7 @@ pub struct Settings {
     pub overrides: Vec<(String, String, Value)>,
     /// Extra parameter values for one seat kind only, `(kind, component, variable, value)`,
     /// after `overrides`: what-if studies that compare the kinds (Fig. 8).
-    pub kind_overrides: Vec<(String, String, String, Value)>,
+    pub kind_overrides: Vec<(Kind, String, String, Value)>,
     /// An SSP file to run instead of `<fmu_dir>/<kind>.ssp` (components `floor` and `seat`).
     pub system: Option<PathBuf>,
     /// How the master couples the FMUs.
@@ -48,7 +47,7 @@ impl std::fmt::Debug for Archives {
 }
 
 impl Archives {
-    fn get(&self, path: &Path) -> Result<Arc<SspArchive>, fmi_master::Error> {
+    fn get(&self, path: &Path) -> std::result::Result<Arc<SspArchive>, fmi_master::Error> {
         let mut cache = self.0.lock().expect("no thread panics holding the lock");
         if let Some((_, a)) = cache.iter().find(|(p, _)| p == path) {
             return Ok(a.clone());
@@ -61,25 +60,18 @@ impl Archives {
 
 impl Settings {
     /// A fresh system from the SSP archive at `path` (read once per study), coupled as set.
-    pub fn instantiate(&self, path: &Path) -> Result<fmi_master::SspSystem, String> {
+    pub fn instantiate(&self, path: &Path) -> Result<fmi_master::SspSystem> {
         let mut ssp = self
             .archives
             .get(path)
             .and_then(|a| a.instantiate())
-            .map_err(|e| {
-                format!(
-                    "{e}\n(build the FMUs and systems first: cargo xtask fmu, or pass --fmu-dir)"
-                )
-            })?;
+            .map_err(Error::Instantiate)?;
         ssp.system.coupling = self.coupling;
         Ok(ssp)
     }
 
     /// The overrides a run of `kind` takes, in order: those for every kind, then its own.
-    pub fn overrides_for<'a>(
-        &'a self,
-        kind: &'a str,
-    ) -> impl Iterator<Item = (&'a str, &'a str, &'a Value)> + 'a {
+    pub fn overrides_for(&self, kind: Kind) -> impl Iterator<Item = (&str, &str, &Value)> {
         let all = self
             .overrides
             .iter()
@@ -87,7 +79,7 @@ impl Settings {
         let own = self
             .kind_overrides
             .iter()
-            .filter(move |(k, ..)| k == kind)
+            .filter(move |(k, ..)| *k == kind)
             .map(|(_, c, v, x)| (c.as_str(), v.as_str(), x));
         all.chain(own)
     }
@@ -110,7 +102,7 @@ impl Settings {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Case {
-    pub kind: &'static str,
+    pub kind: Kind,
     /// ISO 7096 class, 1..9 for EM1..EM9.
     pub class: i32,
     pub body_mass: f64,
@@ -135,37 +127,33 @@ pub fn apply_override(
     component: &str,
     name: &str,
     value: &Value,
-) -> Result<(), String> {
+) -> Result<()> {
     let path = format!("{component}.{name}");
     let value = match value {
         Value::String(text) => {
-            let ty = sys.variable_type(&path).map_err(|e| e.to_string())?;
-            Value::parse(ty, text).map_err(|e| format!("--set {path}={text}: {e}"))?
+            let ty = sys.variable_type(&path)?;
+            Value::parse(ty, text).map_err(|e| Error::set(format!("{path}={text}"), e))?
         }
         v => v.clone(),
     };
-    sys.parameter(component, name, value)
-        .map_err(|e| e.to_string())
+    Ok(sys.parameter(component, name, value)?)
 }
 
-pub fn ssp_path(fmu_dir: &Path, kind: &str) -> PathBuf {
+pub fn ssp_path(fmu_dir: &Path, kind: Kind) -> PathBuf {
     fmu_dir.join(format!("{kind}.ssp"))
 }
 
 /// Runs one case and returns its criteria and the recording (floor.a_s, seat.a_1, seat.r).
-pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), String> {
+pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording)> {
     let path = s
         .system
         .clone()
         .unwrap_or_else(|| ssp_path(&s.fmu_dir, case.kind));
     let mut ssp = s.instantiate(&path)?;
     let sys = &mut ssp.system;
-    let set = |sys: &mut fmi_master::System, c: &str, v: &str, x: Value| {
-        sys.parameter(c, v, x).map_err(|e| e.to_string())
-    };
-    set(sys, "floor", "spectralClass", Value::Integer(case.class))?;
-    set(sys, "floor", "seed", Value::Integer(s.seed))?;
-    set(sys, "seat", "bodyMass", Value::Real(case.body_mass))?;
+    sys.parameter("floor", "spectralClass", Value::Integer(case.class))?;
+    sys.parameter("floor", "seed", Value::Integer(s.seed))?;
+    sys.parameter("seat", "bodyMass", Value::Real(case.body_mass))?;
     for (c, v, x) in s.overrides_for(case.kind) {
         apply_override(sys, c, v, x)?;
     }
@@ -176,11 +164,12 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording), Stri
             s.step,
             &["floor.a_s", "seat.a_1", "seat.r"],
         )
-        .map_err(|e| {
-            format!(
-                "{} seat, EM{}, {} kg: {e}",
+        .map_err(|error| Error::Run {
+            what: format!(
+                "{} seat, EM{}, {} kg",
                 case.kind, case.class, case.body_mass
-            )
+            ),
+            error,
         })?;
     Ok((criteria(&rec, s.settle, s.step), rec))
 }
@@ -270,14 +259,14 @@ pub fn psd(
     settle: f64,
     step: f64,
     segment: f64,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
+) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
     let i0 = settled_from(rec, settle);
     let len = rec.time.len() - i0;
     let n = ((segment / step).round() as usize).min(len);
     if n < 2 {
-        return Err(format!(
-            "--psd-segment {segment}: need at least two samples of the {} observed",
-            len
+        return Err(Error::argument(
+            format!("--psd-segment {segment}"),
+            format!("need at least two samples of the {len} observed"),
         ));
     }
     let mut f = Vec::new();
@@ -297,21 +286,21 @@ pub fn write_psd(
     settle: f64,
     step: f64,
     segment: f64,
-) -> Result<usize, String> {
+) -> Result<usize> {
     let (f, p) = psd(rec, settle, step, segment)?;
-    let io = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let mut w = csv::Writer::from_path(path).map_err(|e| io(&e))?;
+    let fail = |e| Error::csv(path, e);
+    let mut w = csv::Writer::from_path(path).map_err(fail)?;
     let mut header = vec!["frequency".to_owned()];
     header.extend(rec.names.iter().cloned());
-    w.write_record(&header).map_err(|e| io(&e))?;
+    w.write_record(&header).map_err(fail)?;
     let mut row = Vec::with_capacity(header.len());
     for (i, fi) in f.iter().enumerate() {
         row.clear();
         row.push(fi.to_string());
         row.extend(p.iter().map(|c| c[i].to_string()));
-        w.write_record(&row).map_err(|e| io(&e))?;
+        w.write_record(&row).map_err(fail)?;
     }
-    w.flush().map_err(|e| io(&e))?;
+    w.flush().map_err(|e| Error::io(path, e))?;
     Ok(f.len())
 }
 
@@ -319,50 +308,50 @@ pub fn write_psd(
 pub type PaperRow = (f64, f64, f64, f64);
 
 /// Table 1 of the paper, per (kind, class, mass).
-pub fn paper(kind: &str, class: i32, mass: f64) -> Option<PaperRow> {
-    const T: [(&str, i32, [PaperRow; 2]); 9] = [
+pub fn paper(kind: Kind, class: i32, mass: f64) -> Option<PaperRow> {
+    const T: [(Kind, i32, [PaperRow; 2]); 9] = [
         (
-            "passive",
+            Kind::Passive,
             3,
             [(0.891, 83.0, 0.953, 79.0), (0.783, 102.0, 0.852, 96.0)],
         ),
         (
-            "passive",
+            Kind::Passive,
             5,
             [(0.547, 48.0, 0.585, 47.0), (0.472, 54.0, 0.496, 60.0)],
         ),
         (
-            "passive",
+            Kind::Passive,
             6,
             [(0.576, 8.0, 0.579, 9.0), (0.432, 10.0, 0.447, 11.0)],
         ),
         (
-            "semi-active",
+            Kind::SemiActive,
             3,
             [(0.787, 80.0, 0.795, 79.0), (0.659, 81.0, 0.693, 77.0)],
         ),
         (
-            "semi-active",
+            Kind::SemiActive,
             5,
             [(0.498, 46.0, 0.492, 49.0), (0.406, 44.0, 0.401, 48.0)],
         ),
         (
-            "semi-active",
+            Kind::SemiActive,
             6,
             [(0.505, 14.0, 0.555, 16.0), (0.399, 12.0, 0.406, 14.0)],
         ),
         (
-            "active",
+            Kind::Active,
             3,
             [(0.444, 77.0, 0.481, 81.0), (0.465, 80.0, 0.515, 85.0)],
         ),
         (
-            "active",
+            Kind::Active,
             5,
             [(0.332, 40.0, 0.329, 42.0), (0.381, 47.0, 0.349, 43.0)],
         ),
         (
-            "active",
+            Kind::Active,
             6,
             [(0.384, 12.0, 0.356, 14.0), (0.322, 15.0, 0.366, 16.0)],
         ),
@@ -396,7 +385,7 @@ pub struct Row {
 }
 
 /// The six Table 1 cases of `kind`: EM3, EM5, EM6 x 55, 98 kg.
-pub fn kind_cases(kind: &'static str) -> Vec<Case> {
+pub fn kind_cases(kind: Kind) -> Vec<Case> {
     [3, 5, 6]
         .iter()
         .flat_map(|&class| {
@@ -411,7 +400,7 @@ pub fn kind_cases(kind: &'static str) -> Vec<Case> {
 
 /// The 18 cases of Table 1, in the paper's order.
 pub fn table1_cases() -> Vec<Case> {
-    KINDS.iter().flat_map(|&kind| kind_cases(kind)).collect()
+    Kind::ALL.into_iter().flat_map(kind_cases).collect()
 }
 
 /// Runs `cases` on `threads` threads; `progress` is called after each case.
@@ -420,7 +409,7 @@ pub fn run_parallel(
     s: &Settings,
     threads: usize,
     progress: &(dyn Fn(&Case) + Sync),
-) -> Result<Vec<Criteria>, String> {
+) -> Result<Vec<Criteria>> {
     parallel_map(
         cases,
         threads,
@@ -433,11 +422,11 @@ pub fn run_parallel(
 pub fn parallel_map<C: Sync, T: Send>(
     cases: &[C],
     threads: usize,
-    f: &(dyn Fn(&C) -> Result<T, String> + Sync),
+    f: &(dyn Fn(&C) -> Result<T> + Sync),
     progress: &(dyn Fn(&C) + Sync),
-) -> Result<Vec<T>, String> {
+) -> Result<Vec<T>> {
     let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<T, String>>>> =
+    let results: Mutex<Vec<Option<Result<T>>>> =
         Mutex::new((0..cases.len()).map(|_| None).collect());
     std::thread::scope(|scope| {
         for _ in 0..threads.max(1).min(cases.len().max(1)) {
@@ -454,7 +443,7 @@ pub fn parallel_map<C: Sync, T: Send>(
         .into_inner()
         .expect("threads joined")
         .into_iter()
-        .map(|r| r.unwrap_or_else(|| Err("case not run".into())))
+        .map(|r| r.unwrap_or(Err(Error::NotRun)))
         .collect()
 }
 
@@ -470,7 +459,7 @@ pub fn rows(cases: &[Case], results: &[Criteria]) -> Vec<Row> {
                 f64::NAN,
             ));
             Row {
-                suspension: c.kind.to_owned(),
+                suspension: c.kind.to_string(),
                 input: format!("EM{}", c.class),
                 body_mass_kg: c.body_mass,
                 tfe: r.tfe,
@@ -518,20 +507,19 @@ pub fn markdown(rows: &[Row]) -> String {
 }
 
 /// Writes `table1.csv`, `table1.json` and `table1.md` into `dir`.
-pub fn write_table1(dir: &Path, rows: &[Row]) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let io = |p: &Path, e: &dyn std::fmt::Display| format!("{}: {e}", p.display());
+pub fn write_table1(dir: &Path, rows: &[Row]) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let csv_path = dir.join("table1.csv");
-    let mut w = csv::Writer::from_path(&csv_path).map_err(|e| io(&csv_path, &e))?;
+    let mut w = csv::Writer::from_path(&csv_path).map_err(|e| Error::csv(&csv_path, e))?;
     for r in rows {
-        w.serialize(r).map_err(|e| io(&csv_path, &e))?;
+        w.serialize(r).map_err(|e| Error::csv(&csv_path, e))?;
     }
-    w.flush().map_err(|e| io(&csv_path, &e))?;
+    w.flush().map_err(|e| Error::io(&csv_path, e))?;
     let json_path = dir.join("table1.json");
-    let json = serde_json::to_string_pretty(rows).map_err(|e| io(&json_path, &e))?;
-    std::fs::write(&json_path, json + "\n").map_err(|e| io(&json_path, &e))?;
+    let json = serde_json::to_string_pretty(rows).map_err(|e| Error::json(&json_path, e))?;
+    std::fs::write(&json_path, json + "\n").map_err(|e| Error::io(&json_path, e))?;
     let md_path = dir.join("table1.md");
-    std::fs::write(&md_path, markdown(rows)).map_err(|e| io(&md_path, &e))
+    std::fs::write(&md_path, markdown(rows)).map_err(|e| Error::io(&md_path, e))
 }
 
 /// The TFE_z target: within this fraction of the reference value.

@@ -16,6 +16,8 @@
 
 use seat_criteria::Transmissibility;
 
+use crate::Kind;
+
 /// The largest normalized random error of |H1| a bin may have to count (its 95 % interval
 /// about +-20 %).
 pub const ERROR_MAX: f64 = 0.1;
@@ -36,7 +38,7 @@ pub const BINS: (f64, f64) = (0.2, 1.0);
 
 /// The H1 estimate of a run's recording (floor.a_s to seat.a_1, from `settle`): 0.2 Hz bins
 /// below [`SPLIT`] (about 70 independent averages in 360 s), 1 Hz bins from it (about 360).
-pub fn curve(kind: &str, mass: f64, rec: &fmi_master::Recording, settle: f64, step: f64) -> Curve {
+pub fn curve(kind: Kind, mass: f64, rec: &fmi_master::Recording, settle: f64, step: f64) -> Curve {
     let i0 = rec.time.iter().position(|&t| t >= settle).unwrap_or(0);
     let x = &rec.column("floor.a_s").expect("recorded")[i0..];
     let y = &rec.column("seat.a_1").expect("recorded")[i0..];
@@ -68,7 +70,7 @@ pub const MARGIN: f64 = 0.05;
 /// One seat's transmissibility: |H1|, coherence and the random error of every bin.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
-    pub kind: String,
+    pub kind: Kind,
     pub mass: f64,
     pub f: Vec<f64>,
     pub h: Vec<f64>,
@@ -79,13 +81,13 @@ pub struct Curve {
 impl Curve {
     /// The bins of `fine` below [`SPLIT`] and those of `coarse` from it.
     pub fn merged(
-        kind: &str,
+        kind: Kind,
         mass: f64,
         fine: &Transmissibility,
         coarse: &Transmissibility,
     ) -> Curve {
         let mut c = Curve {
-            kind: kind.to_owned(),
+            kind,
             mass,
             f: Vec::new(),
             h: Vec::new(),
@@ -269,7 +271,7 @@ mod tests {
 
     /// A curve on the 0.2 / 1 Hz grid with `averages` independent averages in every bin.
     fn curve_with(
-        kind: &str,
+        kind: Kind,
         h: impl Fn(f64) -> f64,
         coherence: impl Fn(f64) -> f64,
         averages: f64,
@@ -288,7 +290,7 @@ mod tests {
         Curve::merged(kind, 55.0, &t(BINS.0), &t(BINS.1))
     }
 
-    fn curve(kind: &str, h: impl Fn(f64) -> f64, coherence: impl Fn(f64) -> f64) -> Curve {
+    fn curve(kind: Kind, h: impl Fn(f64) -> f64, coherence: impl Fn(f64) -> f64) -> Curve {
         curve_with(kind, h, coherence, 70.0)
     }
 
@@ -306,12 +308,12 @@ mod tests {
         let all = |_: f64| 0.95;
         (
             curve(
-                "semi-active",
+                Kind::SemiActive,
                 |f| oscillator(1.3, 0.42)(f) * if f < 2.5 { 0.8 } else { 1.0 },
                 all,
             ),
             curve(
-                "active",
+                Kind::Active,
                 |f| oscillator(1.3, 0.42)(f) * if f < 4.0 { 0.4 } else { 0.8 },
                 all,
             ),
@@ -321,11 +323,11 @@ mod tests {
     #[test]
     fn the_paper_s_shape_meets_all_four_and_an_overdamped_passive_seat_fails_the_first() {
         let all = |_: f64| 0.95;
-        let passive = curve("passive", oscillator(1.3, 0.42), all);
+        let passive = curve(Kind::Passive, oscillator(1.3, 0.42), all);
         let (semi, active) = controlled();
         let s = check(&passive, &semi, &active);
         assert!(s.iter().all(|s| s.holds), "{s:#?}");
-        let over = curve("passive", oscillator(1.3, 0.9), all);
+        let over = curve(Kind::Passive, oscillator(1.3, 0.9), all);
         let s = check(&over, &semi, &active);
         assert!(!s[0].holds, "{:?}", s[0]);
     }
@@ -335,7 +337,7 @@ mod tests {
         let all = |_: f64| 0.95;
         let (semi, active) = controlled();
         let at = |z: f64| {
-            let passive = curve("passive", oscillator(1.3, z), all);
+            let passive = curve(Kind::Passive, oscillator(1.3, z), all);
             penalty(&[check(&passive, &semi, &active)])
         };
         // Peak 1.56 (z 0.42) is within the band with margin; overdamped seats fall short by
@@ -354,7 +356,7 @@ mod tests {
         // A spurious peak of 3 where the coherence is 0.1 (error 0.25 with 70 averages) does
         // not count.
         let passive = curve(
-            "passive",
+            Kind::Passive,
             |f| {
                 if f < 0.7 {
                     3.0
@@ -367,17 +369,17 @@ mod tests {
         let (f, h) = passive.peak(LOW).unwrap();
         assert!(f > 0.7 && (h - 1.5).abs() < 0.2, "{f} {h}");
         assert!(passive.usable_share(LOW) < 1.0);
-        let none = curve("passive", |_| 1.0, |_| 0.1);
+        let none = curve(Kind::Passive, |_| 1.0, |_| 0.1);
         assert_eq!(none.peak(LOW), None);
         assert!(!check(&none, &none, &none)[0].holds);
         // The same coherence with enough averages is a sound estimate.
-        let many = curve_with("passive", |_| 1.0, |_| 0.1, 500.0);
+        let many = curve_with(Kind::Passive, |_| 1.0, |_| 0.1, 500.0);
         assert_eq!(many.usable_share(LOW), 1.0);
     }
 
     #[test]
     fn the_merged_curve_has_fine_bins_below_the_split_and_coarse_ones_above() {
-        let c = curve("passive", oscillator(1.3, 0.42), |_| 0.95);
+        let c = curve(Kind::Passive, oscillator(1.3, 0.42), |_| 0.95);
         let below = c.f.iter().filter(|&&f| f < SPLIT).count();
         let above = c.f.iter().filter(|&&f| f >= SPLIT).count();
         assert_eq!((below, above), (20, 17));

@@ -6,8 +6,13 @@ pub mod cabin;
 pub mod calibrate;
 pub mod cli;
 pub mod commands;
+mod error;
 pub mod experiments;
 pub mod fig8;
+mod kind;
 pub mod plot;
 pub mod report;
 pub mod simulate;
+
+pub use error::{Error, Result};
+pub use kind::Kind;

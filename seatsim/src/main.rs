@@ -17,13 +17,14 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use anyhow::Context;
 use clap::{Parser, Subcommand};
-use seatsim::cli::{parse_class, parse_mass, CaseArgs, KindArg, Sim};
+use seatsim::cli::{parse_class, parse_mass, CaseArgs, Sim};
 use seatsim::commands::{
     bound, cabin_study, calibrate, classes, excitation, iso7096, report, run, sensitivity, table1,
     transmissibility_command, CalibrateOptions,
 };
-use seatsim::simulate;
+use seatsim::{simulate, Kind};
 
 #[derive(Parser)]
 #[command(
@@ -84,7 +85,7 @@ enum Command {
         sim: Sim,
         /// Seat kinds to calibrate (default: all three).
         #[arg(long, value_enum)]
-        kind: Vec<KindArg>,
+        kind: Vec<Kind>,
         #[command(flatten)]
         options: CalibrateOptions,
     },
@@ -95,7 +96,7 @@ enum Command {
         sim: Sim,
         /// Seat kinds (default: all three).
         #[arg(long, value_enum)]
-        kind: Vec<KindArg>,
+        kind: Vec<Kind>,
         /// Where the calibration files are, and the tables go.
         #[arg(long, default_value = "calibration")]
         calibration_dir: PathBuf,
@@ -209,13 +210,27 @@ fn main() -> ExitCode {
         std::process::exit(130);
     });
     let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Table1 { sim, out } => table1(&sim, &out).map(|_| ()),
+    match execute(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            // `:#`: the context, then the library's message.
+            eprintln!("seatsim: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Runs one command; its errors name the command (the library's name the files).
+fn execute(command: Command) -> anyhow::Result<()> {
+    match command {
+        Command::Table1 { sim, out } => {
+            table1(&sim, &out).context("table1")?;
+        }
         Command::Iso7096 {
             sim,
             case,
             exposure,
-        } => iso7096(&sim, &case, exposure),
+        } => iso7096(&sim, &case, exposure).context("iso7096")?,
         Command::Run {
             sim,
             case,
@@ -223,34 +238,39 @@ fn main() -> ExitCode {
             system,
             psd,
             psd_segment,
-        } => run(&sim, &case, &out, system, psd.map(|p| (p, psd_segment))),
+        } => run(&sim, &case, &out, system, psd.map(|p| (p, psd_segment))).context("run")?,
         Command::Transmissibility {
             sim,
             out,
             class,
             mass,
-        } => transmissibility_command(&sim, &out, class, mass),
+        } => transmissibility_command(&sim, &out, class, mass).context("transmissibility")?,
         Command::Bound {
             sim,
             range_factor,
             forms,
-        } => bound(&sim, range_factor, forms),
-        Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out),
-        Command::Simulate(o) => simulate::simulate(&o).map(|s| print!("{s}")),
+        } => bound(&sim, range_factor, forms).context("bound")?,
+        Command::Cabin { sim, class, out } => cabin_study(&sim, class, &out).context("cabin")?,
+        Command::Simulate(o) => {
+            let summary = simulate::simulate(&o).context("simulate")?;
+            print!("{summary}");
+        }
         Command::Report {
             sim,
             out,
             seeds,
             quick,
             calibration_dir,
-        } => report(sim, out, seeds, quick, &calibration_dir),
+        } => report(sim, out, seeds, quick, &calibration_dir).context("report")?,
         Command::Sensitivity {
             sim,
             kind,
             calibration_dir,
             delta,
-        } => sensitivity(&sim, &kind, &calibration_dir, delta),
-        Command::Calibrate { sim, kind, options } => calibrate(&sim, &kind, &options),
+        } => sensitivity(&sim, &kind, &calibration_dir, delta).context("sensitivity")?,
+        Command::Calibrate { sim, kind, options } => {
+            calibrate(&sim, &kind, &options).context("calibrate")?
+        }
         Command::Excitation {
             class,
             seed,
@@ -259,14 +279,8 @@ fn main() -> ExitCode {
             duration,
             step,
             out,
-        } => excitation(class, seed, gain, fade_in, duration, step, out),
+        } => excitation(class, seed, gain, fade_in, duration, step, out).context("excitation")?,
         Command::Classes => classes(),
-    };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("seatsim: {e}");
-            ExitCode::FAILURE
-        }
     }
+    Ok(())
 }

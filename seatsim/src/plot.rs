@@ -4,6 +4,8 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
+use crate::{Error, Result};
+
 /// One curve: label, frequencies [Hz], |H|, and the coherence of the estimate at each.
 pub type Curve = (String, Vec<f64>, Vec<f64>, Vec<f64>);
 
@@ -15,21 +17,27 @@ const BAND: std::ops::RangeInclusive<f64> = 0.5..=20.0;
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 /// Registers the built-in font as plotters' "sans-serif", once.
-fn register_font() -> Result<(), String> {
-    static DONE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
-    DONE.get_or_init(|| {
-        plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
-            .map_err(|_| "the built-in font does not load".to_owned())
-    })
-    .clone()
+fn register_font() -> Result<()> {
+    static LOADED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let loaded = LOADED.get_or_init(|| {
+        plotters::style::register_font("sans-serif", FontStyle::Normal, FONT).is_ok()
+    });
+    if *loaded {
+        Ok(())
+    } else {
+        Err(Error::Font)
+    }
 }
 
 /// Plots `curves` between 0.5 and 20 Hz on a log frequency axis into `path`: |H| (the H1
 /// estimate) above, with the line |H| = 1 that separates amplification from isolation, and the
 /// coherence of each estimate below (where it is low the curve is noise).
-pub fn transmissibility_png(path: &Path, title: &str, curves: &[Curve]) -> Result<(), String> {
+pub fn transmissibility_png(path: &Path, title: &str, curves: &[Curve]) -> Result<()> {
     register_font()?;
-    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let err = |e: &dyn std::fmt::Display| Error::Plot {
+        path: path.to_owned(),
+        message: e.to_string(),
+    };
     let root = BitMapBackend::new(path, (900, 760)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let (top, bottom) = root.split_vertically(540);

@@ -6,11 +6,12 @@ use std::fmt::Write;
 
 use crate::calibrate::{sig, CalibrationFile};
 use crate::experiments::{agreement, markdown, within, within_targets, Criteria, Row, Settings};
+use crate::Kind;
 
 /// A transmissibility curve, reduced to what the reading needs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurveSummary {
-    pub kind: String,
+    pub kind: Kind,
     pub mass: f64,
     pub peak_hz: f64,
     pub peak: f64,
@@ -22,7 +23,7 @@ pub struct CurveSummary {
 }
 
 impl CurveSummary {
-    pub fn new(kind: &str, mass: f64, f: &[f64], h: &[f64]) -> CurveSummary {
+    pub fn new(kind: Kind, mass: f64, f: &[f64], h: &[f64]) -> CurveSummary {
         let band = |a: f64, b: f64| {
             let v: Vec<f64> = f
                 .iter()
@@ -43,7 +44,7 @@ impl CurveSummary {
             .find(|(f, h)| **f > peak_hz && **f <= 20.0 && **h < 1.0)
             .map(|(f, _)| *f);
         CurveSummary {
-            kind: kind.to_owned(),
+            kind,
             mass,
             peak_hz,
             peak,
@@ -74,7 +75,7 @@ pub struct Study {
     /// from the report, not copied into it.
     pub calibration_notes: Option<String>,
     /// `calibration/<kind>-sensitivity.md` tables, by kind.
-    pub sensitivities: Vec<(String, String)>,
+    pub sensitivities: Vec<(Kind, String)>,
 }
 
 /// The fixed internal step the automatic one is checked against [s].
@@ -444,12 +445,12 @@ impl Study {
             }
         }
         r.push_str("\n## Reading\n\n");
-        let get = |k: &str, m: f64| self.curves.iter().find(|c| c.kind == k && c.mass == m);
+        let get = |k: Kind, m: f64| self.curves.iter().find(|c| c.kind == k && c.mass == m);
         for mass in [55.0, 98.0] {
             let (Some(p), Some(s), Some(a)) = (
-                get("passive", mass),
-                get("semi-active", mass),
-                get("active", mass),
+                get(Kind::Passive, mass),
+                get(Kind::SemiActive, mass),
+                get(Kind::Active, mass),
             ) else {
                 continue;
             };
@@ -509,7 +510,7 @@ mod tests {
                 }
             })
             .collect();
-        let c = CurveSummary::new("passive", 55.0, &f, &h);
+        let c = CurveSummary::new(Kind::Passive, 55.0, &f, &h);
         assert!((c.peak_hz - 1.2).abs() < 1e-9 && (c.peak - 1.5).abs() < 1e-9);
         assert!((c.isolates_from_hz.unwrap() - 1.8).abs() < 1e-9);
         let expect: f64 = f

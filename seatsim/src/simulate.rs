@@ -6,6 +6,8 @@ use std::path::PathBuf;
 use fmi_master::description::DefaultExperiment;
 use fmi_master::{short, Coupling, Experiment, Fmu, InputTable, Recording, Validation, Value};
 
+use crate::{Error, Result};
+
 /// What to run and how.
 #[derive(clap::Args)]
 pub struct Options {
@@ -48,7 +50,7 @@ pub struct Options {
 }
 
 /// Runs `o.path` (an `.fmu` or an `.ssp`) and writes its outputs as CSV; returns a summary.
-pub fn simulate(o: &Options) -> Result<String, String> {
+pub fn simulate(o: &Options) -> Result<String> {
     let ext = o.path.extension().and_then(|e| e.to_str()).unwrap_or("");
     let output = o.output.clone().unwrap_or_else(|| {
         let stem = o.path.file_stem().and_then(|s| s.to_str()).unwrap_or("out");
@@ -58,13 +60,13 @@ pub fn simulate(o: &Options) -> Result<String, String> {
         "fmu" => simulate_fmu(o)?,
         "ssp" => simulate_ssp(o)?,
         _ => {
-            return Err(format!(
-                "{}: expected an .fmu or an .ssp file",
-                o.path.display()
+            return Err(Error::argument(
+                o.path.display().to_string(),
+                "expected an .fmu or an .ssp file",
             ))
         }
     };
-    if let Err(e) = result {
+    if let Err(error) = result {
         // The rows before the failure are what a user debugs it with.
         let kept = match &rec {
             Some(r) if !r.time.is_empty() => match r.write_csv(&output) {
@@ -78,10 +80,14 @@ pub fn simulate(o: &Options) -> Result<String, String> {
             },
             _ => String::new(),
         };
-        return Err(format!("{summary}{e}{kept}"));
+        return Err(Error::Simulation {
+            summary,
+            error: Box::new(error),
+            kept,
+        });
     }
     let rec = rec.expect("a recording when the run succeeds");
-    rec.write_csv(&output).map_err(|e| e.to_string())?;
+    rec.write_csv(&output)?;
     summary.push_str(&format!(
         "wrote {} ({} rows, {} columns, t = {} .. {})\n",
         output.display(),
@@ -136,20 +142,24 @@ impl Options {
 /// `NAME=VALUE` split, the value parsed as the variable's type.
 fn assignment(
     text: &str,
-    ty: impl Fn(&str) -> Result<fmi_master::VarType, String>,
-) -> Result<(String, Value), String> {
+    ty: impl Fn(&str) -> Result<fmi_master::VarType>,
+) -> Result<(String, Value)> {
     let (name, value) = text
         .split_once('=')
-        .ok_or_else(|| format!("--set {text}: expected NAME=VALUE"))?;
-    let v = Value::parse(ty(name)?, value).map_err(|e| format!("--set {text}: {e}"))?;
+        .ok_or_else(|| Error::set(text, "expected NAME=VALUE"))?;
+    let v = Value::parse(ty(name)?, value).map_err(|e| Error::set(text, e))?;
     Ok((name.to_owned(), v))
 }
 
 /// The recording (as far as it got), the summary, and how the run ended.
-type Outcome = (Option<Recording>, String, Result<(), fmi_master::Error>);
+type Outcome = (
+    Option<Recording>,
+    String,
+    std::result::Result<(), fmi_master::Error>,
+);
 
-fn simulate_fmu(o: &Options) -> Result<Outcome, String> {
-    let fmu = Fmu::open_opts(&o.path, &o.open_options()).map_err(|e| e.to_string())?;
+fn simulate_fmu(o: &Options) -> Result<Outcome> {
+    let fmu = Fmu::open_opts(&o.path, &o.open_options())?;
     let md = &fmu.description;
     let mut summary = String::new();
     for p in &fmu.problems {
@@ -160,18 +170,19 @@ fn simulate_fmu(o: &Options) -> Result<Outcome, String> {
     exp.plain = o.plain;
     exp.limits = o.run_limits();
     for s in &o.set {
-        let (name, v) = assignment(s, |n| {
-            md.variable(n).map(|v| v.ty).map_err(|e| e.to_string())
-        })?;
+        let (name, v) = assignment(s, |n| Ok(md.variable(n)?.ty))?;
         exp.parameters.push((name, v));
     }
     let outputs: Vec<String> = md.outputs().map(|v| v.name.clone()).collect();
     exp.outputs = outputs;
-    let mut inst = fmi_master::Instance::new(&fmu, "instance", false).map_err(|e| e.to_string())?;
+    let mut inst = fmi_master::Instance::new(&fmu, "instance", false)?;
     let table = match &o.input {
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            InputTable::from_csv(&text, md).map_err(|e| format!("{}: {e}", p.display()))?
+            let text = std::fs::read_to_string(p).map_err(|e| Error::io(p, e))?;
+            InputTable::from_csv(&text, md).map_err(|error| Error::File {
+                path: p.clone(),
+                error,
+            })?
         }
         None => InputTable::empty(exp.start),
     };
@@ -195,21 +206,19 @@ fn simulate_fmu(o: &Options) -> Result<Outcome, String> {
     Ok((rec, summary, result))
 }
 
-fn simulate_ssp(o: &Options) -> Result<Outcome, String> {
+fn simulate_ssp(o: &Options) -> Result<Outcome> {
     if o.input.is_some() {
-        return Err(
+        return Err(Error::NotApplicable(
             "--input applies to an FMU; an SSP system takes its inputs from its connections".into(),
-        );
+        ));
     }
-    let mut ssp = fmi_master::SspArchive::open_opts(&o.path, &o.open_options())
-        .and_then(|a| a.instantiate())
-        .map_err(|e| e.to_string())?;
+    let mut ssp = fmi_master::SspArchive::open_opts(&o.path, &o.open_options())?.instantiate()?;
     let sys = &mut ssp.system;
     sys.limits = o.run_limits();
     for s in &o.set {
-        let (path, v) = assignment(s, |n| sys.variable_type(n).map_err(|e| e.to_string()))?;
+        let (path, v) = assignment(s, |n| Ok(sys.variable_type(n)?))?;
         let (c, n) = path.split_once('.').expect("checked by variable_type");
-        sys.parameter(c, n, v).map_err(|e| e.to_string())?;
+        sys.parameter(c, n, v)?;
     }
     if o.plain {
         sys.coupling = Coupling::Plain;

@@ -3,7 +3,7 @@
 use super::prelude::*;
 
 /// `seatsim bound`: the frictionless seat's bound, or (`forms`) the linear seat forms.
-pub fn bound(sim: &Sim, range_factor: f64, forms: bool) -> Result<(), String> {
+pub fn bound(sim: &Sim, range_factor: f64, forms: bool) -> Result<()> {
     if forms {
         crate::bound::forms(sim.threads(), range_factor)
     } else {

@@ -2,7 +2,7 @@
 
 use super::prelude::*;
 
-pub fn cabin_study(sim: &Sim, class: i32, out: &std::path::Path) -> Result<(), String> {
+pub fn cabin_study(sim: &Sim, class: i32, out: &std::path::Path) -> Result<()> {
     let settings = sim.settings()?;
     let start = std::time::Instant::now();
     let rows = cabin::study(&settings, class, sim.threads())?;

@@ -34,18 +34,18 @@ pub struct CalibrateOptions {
 }
 
 /// `seatsim calibrate`: each kind's search, its file written.
-pub fn calibrate(sim: &Sim, kind: &[KindArg], o: &CalibrateOptions) -> Result<(), String> {
+pub fn calibrate(sim: &Sim, kind: &[Kind], o: &CalibrateOptions) -> Result<()> {
     let settings = sim.settings()?;
     // Every argument is checked before the Fig. 8 term's reference runs.
-    let plan = kinds(kind)?
+    let plan = kinds(kind)
         .into_iter()
         .map(|k| Ok((k, calibrate::parse_aside(&o.aside, k)?)))
-        .collect::<Result<Vec<_>, String>>()?;
+        .collect::<Result<Vec<_>>>()?;
     let fig8_term = calibrate::Fig8Term::new(o.fig8_weight, &settings, sim.threads())?;
     for (k, aside) in plan {
         eprintln!(
             "calibrating the {k} seat ({} free parameters, at most {} evaluations)",
-            calibrate::free_parameters(k)?.len(),
+            calibrate::free_parameters(k).len(),
             o.evaluations
         );
         let (f, path) = calibrate::calibrate(

@@ -3,7 +3,7 @@
 use super::prelude::*;
 
 /// `seatsim classes`: the ISO 7096 input spectral classes.
-pub fn classes() -> Result<(), String> {
+pub fn classes() {
     println!("class  machines                        high-pass (order, Hz)  low-pass (order, Hz)  G_0    a_P* [m/s2]  band [Hz]");
     for c in &CLASSES {
         println!(
@@ -20,5 +20,4 @@ pub fn classes() -> Result<(), String> {
             c.band.1
         );
     }
-    Ok(())
 }

@@ -2,11 +2,14 @@
 
 use super::prelude::*;
 
-pub fn iso7096(sim: &Sim, case: &CaseArgs, exposure_h: f64) -> Result<(), String> {
+pub fn iso7096(sim: &Sim, case: &CaseArgs, exposure_h: f64) -> Result<()> {
     if !(exposure_h.is_finite() && exposure_h > 0.0) {
-        return Err(format!("--exposure {exposure_h}: give hours > 0"));
+        return Err(Error::argument(
+            format!("--exposure {exposure_h}"),
+            "give hours > 0",
+        ));
     }
-    let case = case.case()?;
+    let case = case.case();
     let settings = sim.settings()?;
     check_single_run(sim, &settings, &case)?;
     let (c, rec) = experiments::run_case(&case, &settings)?;

@@ -34,8 +34,8 @@ mod prelude {
     pub use fmi_master::Value;
 
     pub use crate::cli::{
-        check_single_run, kinds, progress_bar, CaseArgs, KindArg, Sim, MAX_EXCITATION_ROWS,
+        check_single_run, kinds, progress_bar, CaseArgs, Sim, MAX_EXCITATION_ROWS,
     };
-    pub use crate::experiments::{self, Case, Settings, KINDS};
-    pub use crate::{cabin, calibrate, fig8, plot, report};
+    pub use crate::experiments::{self, Case, Settings};
+    pub use crate::{cabin, calibrate, fig8, plot, report, Error, Kind, Result};
 }

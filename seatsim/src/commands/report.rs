@@ -10,7 +10,7 @@ pub fn write_report(
     out: &std::path::Path,
     seeds: usize,
     calibration_dir: &std::path::Path,
-) -> Result<(), String> {
+) -> Result<()> {
     // One line per phase on stderr, piped or not: which phase, time so far, a rough ETA.
     let phases = 2 + seeds.max(1) - 1 + 3;
     let started = std::time::Instant::now();
@@ -69,7 +69,7 @@ pub fn write_report(
     phase(phases, "Fig. 8");
     let figure = transmissibility(sim, out, 5, &[55.0, 98.0])?;
     let mut calibrations = Vec::new();
-    for kind in KINDS {
+    for kind in Kind::ALL {
         calibrations.extend(calibrate::read_file(kind, calibration_dir)?);
     }
     let study = report::Study {
@@ -83,13 +83,11 @@ pub fn write_report(
         fig8: figure.checks,
         calibrations,
         calibration_notes: std::fs::read_to_string(calibration_dir.join("README.md")).ok(),
-        sensitivities: KINDS
-            .iter()
+        sensitivities: Kind::ALL
+            .into_iter()
             .filter_map(|k| {
                 let path = calibrate::sensitivity_path(k, calibration_dir);
-                std::fs::read_to_string(path)
-                    .ok()
-                    .map(|t| (k.to_string(), t))
+                std::fs::read_to_string(path).ok().map(|t| (k, t))
             })
             .collect(),
     };
@@ -97,7 +95,7 @@ pub fn write_report(
     println!("{}", study.internal_step());
     println!("{}", study.fig8_agreement());
     let path = out.join("report.md");
-    std::fs::write(&path, study.markdown()).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, study.markdown()).map_err(|e| Error::io(&path, e))?;
     eprintln!("wrote {}", path.display());
     Ok(())
 }
@@ -109,7 +107,7 @@ pub fn report(
     seeds: Option<usize>,
     quick: bool,
     calibration_dir: &std::path::Path,
-) -> Result<(), String> {
+) -> Result<()> {
     let (out, seeds) = if quick {
         // The default duration is the paper's; a quick report shortens only that.
         if sim.duration == 362.0 {
@@ -125,6 +123,6 @@ pub fn report(
             seeds.unwrap_or(5),
         )
     };
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
     write_report(&sim, &out, seeds, calibration_dir)
 }

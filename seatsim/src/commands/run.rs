@@ -8,11 +8,13 @@ pub fn run(
     out: &std::path::Path,
     system: Option<PathBuf>,
     psd: Option<(PathBuf, f64)>,
-) -> Result<(), String> {
+) -> Result<()> {
     if system.is_some() && case.kind.is_some() {
-        return Err("--kind does not apply with --system: the system's own seat runs".into());
+        return Err(Error::NotApplicable(
+            "--kind does not apply with --system: the system's own seat runs".into(),
+        ));
     }
-    let mut case = case.case()?;
+    let mut case = case.case();
     if let Some(path) = &system {
         case.kind = system_kind(path)?;
     }
@@ -20,17 +22,20 @@ pub fn run(
     check_single_run(sim, &settings, &case)?;
     if let Some((_, segment)) = &psd {
         if !(segment.is_finite() && *segment > 0.0) {
-            return Err(format!("--psd-segment {segment}: give seconds > 0"));
+            return Err(Error::argument(
+                format!("--psd-segment {segment}"),
+                "give seconds > 0",
+            ));
         }
     }
     settings.system = system;
     let (c, rec) = experiments::run_case(&case, &settings)?;
     let create_dir = |path: &std::path::Path| match path.parent() {
-        Some(dir) => std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display())),
+        Some(dir) => std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e)),
         None => Ok(()),
     };
     create_dir(out)?;
-    rec.write_csv(out).map_err(|e| e.to_string())?;
+    rec.write_csv(out)?;
     eprintln!(
         "wrote {} ({} rows); TFE_z {:.4}, s_tz {:.1} mm",
         out.display(),
@@ -47,13 +52,16 @@ pub fn run(
 }
 
 /// The seat kind of a system: its seat's `suspension` parameter.
-pub fn system_kind(path: &std::path::Path) -> Result<&'static str, String> {
-    let ssp = fmi_master::SspSystem::open(path).map_err(|e| e.to_string())?;
-    match ssp.system.start_value("seat.suspension") {
-        Ok(Some(Value::Integer(k @ 1..=3))) => Ok(KINDS[(k - 1) as usize]),
-        other => Err(format!(
-            "{}: no seat.suspension of 1, 2 or 3 to tell its seat kind ({other:?})",
-            path.display()
-        )),
+pub fn system_kind(path: &std::path::Path) -> Result<Kind> {
+    let ssp = fmi_master::SspSystem::open(path)?;
+    let value = ssp.system.start_value("seat.suspension");
+    if let Ok(Some(Value::Integer(k))) = value {
+        if let Some(kind) = Kind::from_suspension(k) {
+            return Ok(kind);
+        }
     }
+    Err(Error::SystemKind {
+        path: path.to_owned(),
+        found: format!("{value:?}"),
+    })
 }

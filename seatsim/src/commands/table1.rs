@@ -2,7 +2,7 @@
 
 use super::prelude::*;
 
-pub fn table1(sim: &Sim, out: &std::path::Path) -> Result<Vec<experiments::Row>, String> {
+pub fn table1(sim: &Sim, out: &std::path::Path) -> Result<Vec<experiments::Row>> {
     let settings = sim.settings()?;
     let cases = experiments::table1_cases();
     let bar = progress_bar(cases.len());

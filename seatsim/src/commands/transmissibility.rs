@@ -13,12 +13,12 @@ pub fn transmissibility(
     out: &std::path::Path,
     class: i32,
     masses: &[f64],
-) -> Result<Figure8, String> {
+) -> Result<Figure8> {
     let settings = sim.settings()?;
     let cases: Vec<Case> = masses
         .iter()
         .flat_map(|&m| {
-            KINDS.iter().map(move |&k| Case {
+            Kind::ALL.into_iter().map(move |k| Case {
                 kind: k,
                 class,
                 body_mass: m,
@@ -54,24 +54,25 @@ pub fn transmissibility(
             )
         })
         .collect();
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let path = out.join("transmissibility.csv");
-    let mut w = csv::Writer::from_path(&path).map_err(|e| e.to_string())?;
+    let fail = |e| Error::csv(&path, e);
+    let mut w = csv::Writer::from_path(&path).map_err(fail)?;
     let mut header = vec!["f_hz".to_owned()];
     header.extend(curves.iter().map(|c| c.0.clone()));
     header.extend(curves.iter().map(|c| format!("{} coherence", c.0)));
     header.extend(curves.iter().map(|c| format!("{} error", c.0)));
-    w.write_record(&header).map_err(|e| e.to_string())?;
+    w.write_record(&header).map_err(fail)?;
     for (i, f) in curves[0].1.iter().enumerate() {
         if (0.5..=20.0).contains(f) {
             let mut row = vec![format!("{f}")];
             row.extend(curves.iter().map(|c| format!("{:.5}", c.2[i])));
             row.extend(estimates.iter().map(|c| format!("{:.3}", c.coherence[i])));
             row.extend(estimates.iter().map(|c| format!("{:.3}", c.error[i])));
-            w.write_record(&row).map_err(|e| e.to_string())?;
+            w.write_record(&row).map_err(fail)?;
         }
     }
-    w.flush().map_err(|e| e.to_string())?;
+    w.flush().map_err(|e| Error::io(&path, e))?;
     for mass in masses {
         let png = out.join(format!("transmissibility_{mass}kg.png"));
         let mine: Vec<plot::Curve> = curves
@@ -106,8 +107,10 @@ pub fn transmissibility(
     // The paper's Fig. 8 statements are of EM5 at 55 and 98 kg.
     let paper = class == 5;
     for &mass in masses.iter().filter(|m| paper && [55.0, 98.0].contains(*m)) {
-        let get = |k: &str| estimates.iter().find(|c| c.kind == k && c.mass == mass);
-        if let (Some(p), Some(s), Some(a)) = (get("passive"), get("semi-active"), get("active")) {
+        let get = |k: Kind| estimates.iter().find(|c| c.kind == k && c.mass == mass);
+        if let (Some(p), Some(s), Some(a)) =
+            (get(Kind::Passive), get(Kind::SemiActive), get(Kind::Active))
+        {
             let statements = fig8::check(p, s, a);
             for st in &statements {
                 println!(
@@ -130,7 +133,7 @@ pub fn transmissibility_command(
     out: &std::path::Path,
     class: i32,
     mass: Vec<f64>,
-) -> Result<(), String> {
+) -> Result<()> {
     let masses = if mass.is_empty() {
         vec![55.0, 98.0]
     } else {
