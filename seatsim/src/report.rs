@@ -19,7 +19,22 @@ pub struct CurveSummary {
     /// Mean |H| over 0.5-4 Hz and over 4-20 Hz.
     pub mean_low: f64,
     pub mean_high: f64,
+    /// The peak of the resonance curve ([`crate::fig8::resonance`]) over its usable bins.
+    pub resonance: Option<Peak>,
 }
+
+/// A curve's peak: where, how high, the normalized random error of that |H1|, and the span
+/// of the bins level with it within [`LEVEL`] standard errors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    pub hz: f64,
+    pub h: f64,
+    pub error: f64,
+    pub level: (f64, f64),
+}
+
+/// Standard errors of a difference within which a bin is level with the peak (about 95 %).
+pub const LEVEL: f64 = 2.0;
 
 impl CurveSummary {
     pub fn new(kind: &str, mass: f64, f: &[f64], h: &[f64]) -> CurveSummary {
@@ -50,7 +65,33 @@ impl CurveSummary {
             isolates_from_hz,
             mean_low: band(0.5, 4.0),
             mean_high: band(4.0, 20.0),
+            resonance: None,
         }
+    }
+
+    /// With the peak of `resonance` over [`crate::fig8::LOW`].
+    pub fn with_resonance(mut self, resonance: &crate::fig8::Curve) -> CurveSummary {
+        let band = crate::fig8::LOW;
+        self.resonance = resonance
+            .peak_bin(band)
+            .zip(resonance.level_with_peak(band, LEVEL))
+            .map(|(i, level)| Peak {
+                hz: resonance.f[i],
+                h: resonance.h[i],
+                error: resonance.error[i],
+                level,
+            });
+        self
+    }
+
+    /// "1.40 at 1.10 Hz (random error 0.013; level with it 1.00-1.25 Hz)", or "-".
+    pub fn resonance_text(&self) -> String {
+        self.resonance.map_or("-".to_owned(), |p| {
+            format!(
+                "{:.2} at {:.2} Hz (random error {:.3}; level with it {:.2}-{:.2} Hz)",
+                p.h, p.hz, p.error, p.level.0, p.level.1
+            )
+        })
     }
 }
 
@@ -404,19 +445,32 @@ impl Study {
     }
 
     fn figure(&self, r: &mut String) {
-        r.push_str(
+        let fine = crate::fig8::FINE_BIN;
+        let _ = write!(
+            r,
             "## Fig. 8: transmissibility, EM5\n\n![55 kg](transmissibility_55kg.png)\n\n\
              ![98 kg](transmissibility_98kg.png)\n\n\
-             | curve | peak | at | isolates from | mean 0.5-4 Hz | mean 4-20 Hz |\n|---|---|---|---|---|---|\n",
+             Over {}-{} Hz the line is the resonance curve: {fine} Hz bins (Welch segments of {} s, \
+             a quarter of the averages of the 0.2 Hz bins, the circles, on which the targets below \
+             are judged; `transmissibility_fine.csv`). Its peak is over the bins whose normalized \
+             random error is at most {}, given with that error and the span of the bins level with \
+             it (within {LEVEL} standard errors of the difference).\n\n\
+             | curve | peak | at | peak, {fine} Hz bins | isolates from | mean 0.5-4 Hz | mean 4-20 Hz |\n\
+             |---|---|---|---|---|---|---|\n",
+            crate::fig8::LOW.0,
+            crate::fig8::LOW.1,
+            1.0 / fine,
+            crate::fig8::ERROR_MAX,
         );
         for c in &self.curves {
             let _ = writeln!(
                 r,
-                "| {} {} kg | {:.2} | {:.1} Hz | {} | {:.2} | {:.2} |",
+                "| {} {} kg | {:.2} | {:.1} Hz | {} | {} | {:.2} | {:.2} |",
                 c.kind,
                 c.mass,
                 c.peak,
                 c.peak_hz,
+                c.resonance_text(),
                 c.isolates_from_hz
                     .map_or("-".to_owned(), |f| format!("{f:.1} Hz")),
                 c.mean_low,
@@ -460,12 +514,22 @@ impl Study {
                     "not the lowest"
                 }
             };
+            let fine = p.resonance.map_or(String::new(), |q| {
+                format!(
+                    "; in {} Hz bins {:.2} at {:.2} Hz, level with it {:.2}-{:.2} Hz",
+                    crate::fig8::FINE_BIN,
+                    q.h,
+                    q.hz,
+                    q.level.0,
+                    q.level.1
+                )
+            });
             let _ = writeln!(
                 r,
-                "- {mass} kg: the passive seat peaks at {:.2} at {:.1} Hz (the paper: about 1.5 near the natural \
-                 frequency) and isolates from {}; the semi-active seat lowers the peak to {:.2} ({:+.0} %); the \
-                 active seat's mean transmissibility is {} below 4 Hz ({:.2}, against {:.2} semi-active and {:.2} \
-                 passive) and {} above ({:.2}, against {:.2} and {:.2}).",
+                "- {mass} kg: the passive seat peaks at {:.2} at {:.1} Hz (the paper: about 1.5 near the \
+                 natural frequency{fine}) and isolates from {}; the semi-active seat lowers the peak to {:.2} \
+                 ({:+.0} %); the active seat's mean transmissibility is {} below 4 Hz ({:.2}, against {:.2} \
+                 semi-active and {:.2} passive) and {} above ({:.2}, against {:.2} and {:.2}).",
                 p.peak,
                 p.peak_hz,
                 p.isolates_from_hz
@@ -520,5 +584,35 @@ mod tests {
             .sum::<f64>()
             / 17.0;
         assert!((c.mean_low - expect).abs() < 1e-12);
+        assert_eq!(c.resonance_text(), "-");
+    }
+
+    #[test]
+    fn the_resonance_peak_comes_with_its_error_and_the_bins_level_with_it() {
+        // 0.05 Hz bins over 0.4-2.6 Hz: a peak of 1.40 at 1.10 Hz, 1.39 beside it (level with
+        // it at error 0.01), everything else 0.1 lower; the bins outside 0.5-2.5 Hz left out.
+        let f: Vec<f64> = (8..=52).map(|i| 0.05 * i as f64).collect();
+        let h = f
+            .iter()
+            .map(|&f| match (100.0 * f).round() as i64 {
+                110 => 1.40,
+                105 | 115 => 1.39,
+                40 => 3.0,
+                _ => 1.30,
+            })
+            .collect();
+        let t = seat_criteria::Transmissibility {
+            coherence: vec![1.0 / (1.0 + 2.0 * 18.0 * 1e-4); f.len()],
+            f,
+            h,
+            averages: 18.0,
+        };
+        let fine = crate::fig8::Curve::band("passive", 98.0, &t, crate::fig8::LOW);
+        assert_eq!((fine.f.len(), fine.f[0]), (41, 0.5));
+        let c = CurveSummary::new("passive", 98.0, &[1.0], &[1.36]).with_resonance(&fine);
+        assert_eq!(
+            c.resonance_text(),
+            "1.40 at 1.10 Hz (random error 0.010; level with it 1.05-1.15 Hz)"
+        );
     }
 }

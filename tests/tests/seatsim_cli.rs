@@ -157,6 +157,20 @@ fn iso7096_run_and_transmissibility_commands() {
     }
     // 0.6-3.8 Hz in 0.2 Hz bins, 4-20 Hz in 1 Hz ones, and the header.
     assert_eq!(tr.lines().count(), 1 + 17 + 17);
+    // The resonance curve: the same columns, 0.5-2.5 Hz in 0.05 Hz bins; 38 s is less than two
+    // of its 20 s segments, so no bin has a random error to go by.
+    let fine = std::fs::read_to_string(out.join("transmissibility_fine.csv")).unwrap();
+    assert_eq!(fine.lines().next().unwrap(), header);
+    let rows: Vec<Vec<&str>> = fine
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 41);
+    for (i, r) in rows.iter().enumerate() {
+        assert!((r[0].parse::<f64>().unwrap() - (0.5 + 0.05 * i as f64)).abs() < 1e-9);
+        assert!(r[13..].iter().all(|e| *e == "inf"), "{r:?}");
+    }
     for mass in ["55", "98"] {
         let png = std::fs::read(out.join(format!("transmissibility_{mass}kg.png"))).unwrap();
         assert_eq!(&png[1..4], b"PNG");

@@ -92,7 +92,7 @@ fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
     }
 }
 
-/// The committed report states the Fig. 8 checks a fresh full-length run gives.
+/// The committed report states the Fig. 8 checks and peaks a fresh full-length run gives.
 #[test]
 fn the_committed_fig8_checks_are_those_of_a_fresh_run() {
     let (printed, _) = full_run("transmissibility", "fig8_full", &[]);
@@ -122,4 +122,17 @@ fn the_committed_fig8_checks_are_those_of_a_fresh_run() {
         );
         assert!(report.contains(&row), "the report lacks {row}");
     }
+    // And the peaks of every curve, in the 0.2 Hz and the 0.05 Hz bins: "<curve>: peak <h> at
+    // <f> Hz, in 0.05 Hz bins <text>; ..." is a row "| <curve> | <h> | <f> Hz | <text> |".
+    let mut peaks = 0;
+    for line in printed.lines().filter(|l| l.contains(" Hz bins ")) {
+        let (curve, rest) = line.trim_start().split_once(": peak ").unwrap();
+        let (coarse, rest) = rest.split_once(", in 0.05 Hz bins ").unwrap();
+        let (h, f) = coarse.split_once(" at ").unwrap();
+        let fine = rest.split_once("; mean").unwrap().0;
+        let row = format!("| {curve} | {h} | {f} | {fine} |");
+        assert!(report.contains(&row), "the report lacks {row}");
+        peaks += 1;
+    }
+    assert_eq!(peaks, 6, "{printed}");
 }

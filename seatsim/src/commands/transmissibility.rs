@@ -27,56 +27,51 @@ pub fn transmissibility(
         .collect();
     let bar = progress_bar(cases.len());
     bar.set_prefix("transmissibility");
-    let estimates: Vec<fig8::Curve> = experiments::parallel_map(
+    let pairs: Vec<(fig8::Curve, fig8::Curve)> = experiments::parallel_map(
         &cases,
         sim.threads(),
         &|case: &Case| {
             let (_, rec) = experiments::run_case(case, &settings)?;
-            Ok(fig8::curve(
-                case.kind,
-                case.body_mass,
-                &rec,
-                settings.settle,
-                settings.step,
-            ))
+            let at = |f: fn(&str, f64, &fmi_master::Recording, f64, f64) -> fig8::Curve| {
+                f(
+                    case.kind,
+                    case.body_mass,
+                    &rec,
+                    settings.settle,
+                    settings.step,
+                )
+            };
+            Ok((at(fig8::curve), at(fig8::resonance)))
         },
         &|_: &Case| bar.inc(1),
     )?;
     bar.finish_and_clear();
+    let (estimates, resonances): (Vec<fig8::Curve>, Vec<fig8::Curve>) = pairs.into_iter().unzip();
+    let bins = |c: &fig8::Curve| plot::Bins {
+        f: c.f.clone(),
+        h: c.h.clone(),
+        coherence: c.coherence.clone(),
+    };
+    let label = |c: &fig8::Curve| format!("{} {} kg", c.kind, c.mass);
     let curves: Vec<plot::Curve> = estimates
         .iter()
-        .map(|c| {
-            (
-                format!("{} {} kg", c.kind, c.mass),
-                c.f.clone(),
-                c.h.clone(),
-                c.coherence.clone(),
-            )
+        .zip(&resonances)
+        .map(|(c, r)| plot::Curve {
+            label: label(c),
+            bins: bins(c),
+            fine: Some(bins(r)),
         })
         .collect();
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("transmissibility.csv");
-    let mut w = csv::Writer::from_path(&path).map_err(|e| e.to_string())?;
-    let mut header = vec!["f_hz".to_owned()];
-    header.extend(curves.iter().map(|c| c.0.clone()));
-    header.extend(curves.iter().map(|c| format!("{} coherence", c.0)));
-    header.extend(curves.iter().map(|c| format!("{} error", c.0)));
-    w.write_record(&header).map_err(|e| e.to_string())?;
-    for (i, f) in curves[0].1.iter().enumerate() {
-        if (0.5..=20.0).contains(f) {
-            let mut row = vec![format!("{f}")];
-            row.extend(curves.iter().map(|c| format!("{:.5}", c.2[i])));
-            row.extend(estimates.iter().map(|c| format!("{:.3}", c.coherence[i])));
-            row.extend(estimates.iter().map(|c| format!("{:.3}", c.error[i])));
-            w.write_record(&row).map_err(|e| e.to_string())?;
-        }
-    }
-    w.flush().map_err(|e| e.to_string())?;
+    write_csv(&path, &estimates, |f| (0.5..=20.0).contains(&f))?;
+    let fine_path = out.join("transmissibility_fine.csv");
+    write_csv(&fine_path, &resonances, |_| true)?;
     for mass in masses {
         let png = out.join(format!("transmissibility_{mass}kg.png"));
         let mine: Vec<plot::Curve> = curves
             .iter()
-            .filter(|c| c.0.ends_with(&format!(" {mass} kg")))
+            .filter(|c| c.label.ends_with(&format!(" {mass} kg")))
             .cloned()
             .collect();
         plot::transmissibility_png(
@@ -87,17 +82,23 @@ pub fn transmissibility(
         eprintln!("wrote {}", png.display());
     }
     let mut summaries = Vec::new();
-    for ((case, (name, f, h, _)), e) in cases.iter().zip(&curves).zip(&estimates) {
-        let c = report::CurveSummary::new(case.kind, case.body_mass, f, h);
+    for ((case, e), r) in cases.iter().zip(&estimates).zip(&resonances) {
+        let c = report::CurveSummary::new(case.kind, case.body_mass, &e.f, &e.h).with_resonance(r);
+        let fine = c.resonance_text();
         println!(
-            "{name:>22}: peak {:.2} at {:.1} Hz, mean {:.2} over 0.5-4 Hz, {:.2} over 4-20 Hz; \
-             random error <= {} in {:.0} % of the bins 0.5-2.5 Hz, {:.0} % of 2.5-20 Hz",
+            "{:>22}: peak {:.2} at {:.1} Hz, in {} Hz bins {fine}; mean {:.2} over 0.5-4 Hz, \
+             {:.2} over 4-20 Hz; random error <= {} in {:.0} % of the bins 0.5-2.5 Hz ({:.0} % \
+             of the {} Hz ones), {:.0} % of 2.5-20 Hz",
+            label(e),
             c.peak,
             c.peak_hz,
+            fig8::FINE_BIN,
             c.mean_low,
             c.mean_high,
             fig8::ERROR_MAX,
             100.0 * e.usable_share(fig8::LOW),
+            100.0 * r.usable_share(fig8::LOW),
+            fig8::FINE_BIN,
             100.0 * e.usable_share(fig8::HIGH)
         );
         summaries.push(c);
@@ -121,7 +122,36 @@ pub fn transmissibility(
         }
     }
     eprintln!("wrote {}", path.display());
+    eprintln!("wrote {}", fine_path.display());
     Ok(Figure8 { summaries, checks })
+}
+
+/// `f_hz`, then each curve's |H|, coherence and random error, at the frequencies `keep` keeps.
+fn write_csv(
+    path: &std::path::Path,
+    curves: &[fig8::Curve],
+    keep: impl Fn(f64) -> bool,
+) -> Result<(), String> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let names: Vec<String> = curves
+        .iter()
+        .map(|c| format!("{} {} kg", c.kind, c.mass))
+        .collect();
+    let mut header = vec!["f_hz".to_owned()];
+    header.extend(names.iter().cloned());
+    header.extend(names.iter().map(|n| format!("{n} coherence")));
+    header.extend(names.iter().map(|n| format!("{n} error")));
+    w.write_record(&header).map_err(|e| e.to_string())?;
+    for (i, &f) in curves[0].f.iter().enumerate() {
+        if keep(f) {
+            let mut row = vec![format!("{f}")];
+            row.extend(curves.iter().map(|c| format!("{:.5}", c.h[i])));
+            row.extend(curves.iter().map(|c| format!("{:.3}", c.coherence[i])));
+            row.extend(curves.iter().map(|c| format!("{:.3}", c.error[i])));
+            w.write_record(&row).map_err(|e| e.to_string())?;
+        }
+    }
+    w.flush().map_err(|e| e.to_string())
 }
 
 /// `seatsim transmissibility`: 55 and 98 kg unless masses are given.
