@@ -37,17 +37,19 @@ fn check_class(n: i32) {
         let rms = psd.band_power(c.band.0, c.band.1).sqrt();
         let err = rms / c.a_p - 1.0;
         rms_errors.push(err);
-        // The generator reproduces its target PSD's own band rms closely...
+        // The generator reproduces its target PSD's own band rms closely (measured within
+        // 1.3 %, EM1 seed 2)...
         let own = rms / c.target_band_rms() - 1.0;
         assert!(
-            own.abs() < 0.03,
+            own.abs() < 0.02,
             "{} seed {seed}: band rms {rms:.4} vs the target's {:.4}",
             c.name,
             c.target_band_rms()
         );
-        // ...and a_P* within 5 %, but for EM7, whose a_P* (2.36) in docs/model.md is 4.5 % above
-        // the band rms of its own G_0 and filters (2.255): there the margin is 6.5 %.
-        let limit = if c.name == "EM7" { 0.065 } else { 0.05 };
+        // ...and a_P* within 2 % (measured 1.16 %, EM3 seed 2), but for EM7, whose a_P* (2.36)
+        // in docs/model.md is 4.5 % above the band rms of its own G_0 and filters (2.255):
+        // there 6 % (measured -5.07 %).
+        let limit = if c.name == "EM7" { 0.06 } else { 0.02 };
         assert!(
             err.abs() < limit,
             "{} seed {seed}: band rms {rms:.4} vs a_P* {}",

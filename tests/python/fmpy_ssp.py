@@ -1,11 +1,12 @@
 """Run a seat system with fmpy's own SSP master, as a user of fmpy would (used by the Rust tests).
 
-usage: fmpy_ssp.py SSP OUTPUT_CSV STOP_TIME STEP [COMPONENT.NAME=VALUE ...]
+usage: fmpy_ssp.py SSP OUTPUT_CSV STOP_TIME STEP [--no-parameter-set | COMPONENT.NAME=VALUE ...]
 
 Applies the system's parameter set (resources/parameters.ssv inside the SSP, the file its
 SystemStructure.ssd binds) with fmpy's reader, overridden by the NAME=VALUE arguments, and
 writes time, floor.a_s, seat.a_1, seat.r, seat.seatKind. fmpy's `simulate_ssp` records each
-row after the step from `time`, so the written time is time + step.
+row after the step from `time`, so the written time is time + step. --no-parameter-set calls
+`simulate_ssp` without the set, as a user who forgets it does.
 """
 import sys
 
@@ -16,7 +17,9 @@ from fmpy.ssp.ssd import Parameter, read_ssv
 def main():
     ssp, output_csv, stop, step = sys.argv[1:5]
     parameters = read_ssv(ssp, resource="resources/parameters.ssv")
-    for item in sys.argv[5:]:
+    if sys.argv[5:] == ["--no-parameter-set"]:
+        parameters = None
+    for item in ([] if parameters is None else sys.argv[5:]):
         name, value = item.split("=", 1)
         parameters.parameters = [p for p in parameters.parameters if p.name != name]
         p = Parameter(name=name)

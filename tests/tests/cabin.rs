@@ -316,8 +316,9 @@ fn two_way_cosimulation_matches_the_monolithic_reference() {
                     1e3 * co.1,
                     1e3 * reference.1
                 );
+                // Measured at most 0.24 % TFE_z and 0.02 mm s_tz (active, 300 kg cab, plain).
                 assert!(
-                    dt.abs() < 0.01 && ds.abs() < 1e-3,
+                    dt.abs() < 0.005 && ds.abs() < 1e-4,
                     "{kind}, {m_c} kg, {}: {co:?} vs {reference:?}",
                     coupling.name()
                 );
@@ -456,8 +457,10 @@ fn fmpy_simulate_ssp_runs_the_cabin_systems_like_the_rust_master() {
             1e3 * fmpy.1,
             1e3 * ours.1
         );
+        // fmpy holds the inputs and steps before it copies; measured within 0.07 % TFE_z and
+        // 0.05 mm s_tz of our default coupling.
         assert!(
-            (fmpy.0 / ours.0 - 1.0).abs() < 0.005 && (fmpy.1 - ours.1).abs() < 1e-3,
+            (fmpy.0 / ours.0 - 1.0).abs() < 0.002 && (fmpy.1 - ours.1).abs() < 1.5e-4,
             "cabin-{kind}: fmpy {fmpy:?}, ours {ours:?}"
         );
     }

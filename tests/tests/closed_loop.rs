@@ -63,10 +63,21 @@ fn run_ssp(
     settled_record_criteria(&rec)
 }
 
-/// The agreement targets: TFE_z within 0.5 %, s_tz within 1 mm.
+/// The same run in two masters: TFE_z and s_tz equal to the last bits the CSV carries
+/// (repr, 17 digits).
+fn assert_same(what: &str, theirs: (f64, f64), ours: (f64, f64)) {
+    assert!(
+        (theirs.0 / ours.0 - 1.0).abs() < 1e-12 && (theirs.1 - ours.1).abs() < 1e-12,
+        "{what}: TFE_z, s_tz {theirs:?} against {ours:?}"
+    );
+}
+
+/// Another coupling or master against our default: TFE_z within 0.3 %, s_tz within 0.3 mm
+/// (measured at most 0.22 % and 0.17 mm over the couplings, 40 s; 0.12 % and 0.04 mm for
+/// fmpy and libcosim, 20 s).
 fn assert_agrees(what: &str, theirs: (f64, f64), ours: (f64, f64)) {
     assert!(
-        (theirs.0 / ours.0 - 1.0).abs() < 0.005 && (theirs.1 - ours.1).abs() < 1e-3,
+        (theirs.0 / ours.0 - 1.0).abs() < 0.003 && (theirs.1 - ours.1).abs() < 3e-4,
         "{what}: TFE_z, s_tz {theirs:?} against ours {ours:?}"
     );
 }
@@ -112,8 +123,8 @@ fn controllable_seats_isolate_better_em5_both_masses() {
 #[test]
 fn every_coupling_gives_the_same_answer() {
     // Held inputs and no propagation (most masters), and stepping everything before copying
-    // all outputs at once (fmpy's simulate_ssp), against our default: the targets,
-    // 0.5 % TFE_z and 1 mm s_tz, on the most sensitive inputs of each seat.
+    // all outputs at once (fmpy's simulate_ssp), against our default (assert_agrees), on the
+    // most sensitive inputs of each seat.
     for kind in KINDS {
         for (class, mass) in [(5, 55.0), (6, 98.0)] {
             let ours = run_ssp(kind, class, mass, 40.0, 1e-3, Coupling::Propagating);
@@ -147,9 +158,12 @@ fn held_inputs_converge_in_the_step() {
             tfe[0], tfe[1], tfe[2]
         );
         let (d1, d2) = ((tfe[0] / tfe[2] - 1.0).abs(), (tfe[1] / tfe[2] - 1.0).abs());
-        assert!(d1 < 0.005 && d2 < 0.005, "{kind}: {tfe:?}");
-        // Held inputs without reconstruction were 4-12 % off at 1 ms.
-        assert!(d2 <= d1 + 2e-4, "{kind}: no convergence {tfe:?}");
+        // Measured d1 at most 0.41 % (semi-active), d2 at most 0.03 % (passive). Held inputs
+        // without reconstruction were 4-12 % off at 1 ms.
+        assert!(d1 < 0.005 && d2 < 0.001, "{kind}: {tfe:?}");
+        // Halving the step at least halves the error (measured d2 / d1 0.22 passive, 0.03
+        // semi-active, 0.05 active).
+        assert!(d2 < 0.5 * d1, "{kind}: no convergence {tfe:?}");
     }
 }
 
@@ -182,6 +196,57 @@ fn other_master(script: &str, kind: &str, mass: f64) -> (f64, f64) {
 }
 
 #[test]
+fn simulate_ssp_without_the_parameter_set_runs_the_fmu_defaults_and_says_so() {
+    // A user who forgets parameter_set= gets the FMUs' defaults: for the passive system that
+    // is the calibrated passive seat, the same numbers as with the set; for a controllable
+    // system a passive plant under the controller, which warns naming suspension, and the
+    // recorded seat.seatKind shows it.
+    fmu_path("SeatPlant");
+    let dir = scratch_dir("other_masters");
+    let run = |kind: &str, set: bool| {
+        let out = dir.join(format!("no_set_{kind}_{set}.csv"));
+        let mut cmd = std::process::Command::new(python());
+        cmd.arg(python_script("fmpy_ssp.py"))
+            .arg(xtask::default_out_dir().join(format!("{kind}.ssp")))
+            .arg(&out)
+            .args(["5", "0.001"]);
+        if !set {
+            cmd.arg("--no-parameter-set");
+        }
+        let printed = run_command(&mut cmd);
+        let mut reader = csv::Reader::from_path(&out).unwrap();
+        let rows: Vec<Vec<f64>> = reader
+            .records()
+            .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows.len(), 5000, "{kind}");
+        (printed, rows)
+    };
+    let (quiet, with_set) = run("passive", true);
+    let (_, without) = run("passive", false);
+    assert!(
+        without == with_set,
+        "passive.ssp without its set is another seat"
+    );
+    assert!(!quiet.contains("WARNING"), "{quiet}");
+    for (kind, code) in [("semi-active", 2), ("active", 3)] {
+        let (printed, rows) = run(kind, false);
+        assert!(rows.iter().all(|r| r[4] == 1.0), "{kind}: seatKind");
+        assert!(
+            printed.contains(&format!(
+                "seatKind = 1: the plant runs as passive, but this controller drives a {kind} seat"
+            )) && printed.contains(&format!("set the plant's suspension = {code}")),
+            "{kind}: {printed}"
+        );
+        let (_, rows) = run(kind, true);
+        assert!(
+            rows.iter().all(|r| r[4] == code as f64),
+            "{kind}: seatKind with the set"
+        );
+    }
+}
+
+#[test]
 fn fmpy_simulate_ssp_runs_every_system_like_the_rust_master() {
     for kind in KINDS {
         for mass in [55.0, 98.0] {
@@ -196,11 +261,8 @@ fn fmpy_simulate_ssp_runs_every_system_like_the_rust_master() {
                 1e3 * fmpy.1,
                 1e3 * ours.1
             );
-            // The same loop as fmpy's: the same numbers.
-            assert!(
-                (fmpy.0 / same_way.0 - 1.0).abs() < 1e-9,
-                "{kind}: {fmpy:?} vs {same_way:?}"
-            );
+            // The same loop as fmpy's: the same numbers, TFE_z and s_tz.
+            assert_same(&format!("fmpy, {kind}, {mass} kg"), fmpy, same_way);
             assert_agrees(&format!("fmpy, {kind}, {mass} kg"), fmpy, ours);
         }
     }
@@ -214,13 +276,17 @@ fn libcosim_runs_every_system_like_the_rust_master() {
         for mass in [55.0, 98.0] {
             let cosim = other_master("libcosim_ssp.py", kind, mass);
             let ours = run_ssp(kind, 5, mass, 20.0, 1e-3, Coupling::Propagating);
+            let same_way = run_ssp(kind, 5, mass, 20.0, 1e-3, Coupling::PlainStepFirst);
             println!(
-                "{kind}, EM5, {mass} kg, 20 s: TFE_z libcosim {:.5}, ours {:.5}; s_tz {:.2} / {:.2} mm",
+                "{kind}, EM5, {mass} kg, 20 s: TFE_z libcosim {:.5}, ours {:.5} (plain-step-first {:.5}); s_tz {:.2} / {:.2} mm",
                 cosim.0,
                 ours.0,
+                same_way.0,
                 1e3 * cosim.1,
                 1e3 * ours.1
             );
+            // libcosim holds the inputs and transfers after the steps, as plain-step-first.
+            assert_same(&format!("libcosim, {kind}, {mass} kg"), cosim, same_way);
             assert_agrees(&format!("libcosim, {kind}, {mass} kg"), cosim, ours);
         }
     }

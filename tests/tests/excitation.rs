@@ -247,12 +247,26 @@ fn seat_excitation_drives_seat_plant_for_60_s_of_em5() {
         1e3 * stroke
     );
     assert!(rec.columns.iter().all(|c| c.iter().all(|x| x.is_finite())));
+    // Wired by hand on the FMUs' defaults, it is the packaged passive system (whose parameter
+    // set is the calibrated passive seat, SeatPlant's defaults) sample by sample.
+    let mut ssp = integration_tests::open_ssp("passive");
+    ssp.system
+        .parameter("seat", "bodyMass", Value::Real(55.0))
+        .unwrap();
+    let packaged = ssp
+        .system
+        .run(
+            0.0,
+            60.0,
+            1e-3,
+            &["floor.a_s", "seat.a_1", "seat.r", "seat.p_as"],
+        )
+        .unwrap();
+    assert_eq!(packaged.time, rec.time);
     assert!(
-        seat / floor > 0.2 && seat / floor < 1.2,
-        "TFE {}",
-        seat / floor
+        packaged.columns == rec.columns,
+        "the wiring differs from passive.ssp"
     );
-    assert!(stroke > 0.005 && stroke < 0.1, "s_tz {stroke}");
     // Wiring errors are caught when the system is built.
     let e = sys
         .connect("seat.a_1", "floor.q_s")
@@ -301,8 +315,19 @@ fn the_fmpy_wiring_example_matches_the_rust_system() {
     let ours = sys
         .run(0.0, 5.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
         .unwrap();
+    // A whole run each (5001 samples, t = 0 .. 5): a truncated one must not pass the zip.
+    assert_eq!(ours.time.len(), 5001);
+    assert_eq!(
+        theirs[0].len(),
+        ours.time.len(),
+        "fmpy's loop wrote another length"
+    );
+    for (a, b) in theirs[0].iter().zip(&ours.time) {
+        assert!((a - b).abs() < 1e-9, "time {a} vs {b}");
+    }
     for (i, name) in ["floor.a_s", "seat.a_1", "seat.r"].iter().enumerate() {
         let mine = ours.column(name).unwrap();
+        assert_eq!(theirs[i + 1].len(), mine.len(), "{name}");
         let scale = mine.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let worst = mine
             .iter()

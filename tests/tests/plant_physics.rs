@@ -70,8 +70,9 @@ fn rigid_load_natural_frequency_matches_the_linearized_analytic_value() {
     let k = d * d * a * a * p_as0 / (a * l);
     let f_analytic = (k / load).sqrt() / (2.0 * std::f64::consts::PI);
     let err = (f_sim / f_analytic - 1.0).abs();
+    // Measured 3.1e-6 (RK4 and the zero-crossing interpolation).
     assert!(
-        err < 0.02,
+        err < 1e-5,
         "simulated {f_sim} Hz vs analytic {f_analytic} Hz ({err})"
     );
     let f_n = rec.column("f_n").unwrap()[0];
@@ -136,7 +137,8 @@ fn halving_the_communication_step_changes_rms_seat_acceleration_by_under_half_a_
         "rms a_1 with input derivatives: {a1} (1 ms), {a05} (0.5 ms), change {:.5} %",
         100.0 * change
     );
-    assert!(change < 0.005, "rms changed by {change}");
+    // Measured 0.0043 %.
+    assert!(change < 1e-4, "rms changed by {change}");
     // Held inputs (fmpy's default): the plant extrapolates the floor velocity from the last
     // two communication points (seat_physics::floor). Held as given, it made a saw-tooth in
     // the friction force: first order, 0.83 % then 0.43 %. Now at least second order.
@@ -151,13 +153,14 @@ fn halving_the_communication_step_changes_rms_seat_acceleration_by_under_half_a_
         100.0 * c1,
         100.0 * c2
     );
-    assert!(c1 < 0.0005, "held inputs: halving 1 ms changed rms by {c1}");
+    // Measured 0.004 %, then 0.001 %.
+    assert!(c1 < 1e-4, "held inputs: halving 1 ms changed rms by {c1}");
     assert!(
         c1 / c2 > 3.5,
         "held inputs should converge at second order or better: {c1} then {c2}"
     );
-    // And they agree with the derivative-driven result.
-    assert!((held[0] / a05 - 1.0).abs() < 0.0005, "{held:?} vs {a05}");
+    // And they agree with the derivative-driven result (measured 0.0065 % at 1 ms).
+    assert!((held[0] / a05 - 1.0).abs() < 2e-4, "{held:?} vs {a05}");
 }
 
 #[test]
@@ -376,8 +379,9 @@ fn the_load_scaled_damper_decays_as_its_analytic_damping_ratio() {
         println!(
             "load {load} kg: decrement {measured:.5} vs analytic {analytic:.5} (zeta {zeta:.4})"
         );
+        // Measured 0.016 % (60 kg) and 0.024 % (92 kg).
         assert!(
-            (measured / analytic - 1.0).abs() < 0.01,
+            (measured / analytic - 1.0).abs() < 1e-3,
             "load {load} kg: decrement {measured} vs analytic {analytic} (zeta {zeta})"
         );
     }
@@ -423,8 +427,11 @@ fn the_frictionless_seat_follows_its_analytic_transmissibility() {
             let measured = s.hypot(c) / (floor.amp * w * w);
             let analytic = reference.linear_transmissibility(f).norm();
             println!("{body_mass} kg, {f} Hz: |H| {measured:.5} vs analytic {analytic:.5}");
+            // Measured at most 0.54 % (12 Hz, where |H| is smallest: the 1 ms step), under
+            // 0.04 % up to 2 Hz.
+            let tolerance = if f <= 2.0 { 1e-3 } else { 0.01 };
             assert!(
-                (measured / analytic - 1.0).abs() < 0.01,
+                (measured / analytic - 1.0).abs() < tolerance,
                 "{body_mass} kg, {f} Hz: |H| {measured} vs analytic {analytic}"
             );
         }
