@@ -55,10 +55,10 @@ fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
     LIVE.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// Freed instances and states are dropped only after this many later frees, so that their
-/// addresses are not reused at once: a stale pointer to one of them cannot alias a new live
-/// object, and its second free is recognized.
-const QUARANTINE: usize = 64;
+/// A freed instance or state is kept (not dropped) through this many later frees and dropped
+/// at the next, so that its address is not reused meanwhile: a stale pointer to it cannot alias
+/// a new live object, and its second free is recognized (`tests/quarantine.rs`).
+pub const QUARANTINE: usize = 64;
 
 type Dropper = unsafe fn(usize);
 static FREED: Mutex<std::collections::VecDeque<(usize, Dropper)>> =
@@ -69,7 +69,8 @@ fn retire(p: usize, drop_it: Dropper) {
     let oldest = {
         let mut freed = FREED.lock().unwrap_or_else(|e| e.into_inner());
         freed.push_back((p, drop_it));
-        if freed.len() > QUARANTINE {
+        // The one just freed and the QUARANTINE before it.
+        if freed.len() > QUARANTINE + 1 {
             freed.pop_front()
         } else {
             None

@@ -273,20 +273,86 @@ fn tunable_parameters_change_in_step_mode_fixed_ones_do_not() {
     assert!(inst.last().contains("state Error"));
 }
 
+/// Every variable's value (Reals by their bits, Strings by their bytes) and the serialized
+/// FMU state of `inst`.
+fn fingerprint(inst: &Inst) -> (Vec<Vec<u8>>, Vec<c_char>) {
+    let mut values = Vec::new();
+    for var in v::VARIABLES {
+        let vr = var.vr.0;
+        // SAFETY: one value of the variable's type each.
+        let (status, bytes) = unsafe {
+            match var.ty {
+                fmu_src::VarType::Real => {
+                    let mut x = 0.0f64;
+                    let st = abi::get_real::<Lag>(inst.c, &vr, 1, &mut x);
+                    (st, x.to_bits().to_le_bytes().to_vec())
+                }
+                fmu_src::VarType::Integer => {
+                    let mut x = 0;
+                    let st = abi::get_integer::<Lag>(inst.c, &vr, 1, &mut x);
+                    (st, x.to_le_bytes().to_vec())
+                }
+                fmu_src::VarType::Boolean => {
+                    let mut x = 0;
+                    let st = abi::get_boolean::<Lag>(inst.c, &vr, 1, &mut x);
+                    (st, x.to_le_bytes().to_vec())
+                }
+                fmu_src::VarType::String => {
+                    let mut x: fmi2String = null();
+                    let st = abi::get_string::<Lag>(inst.c, &vr, 1, &mut x);
+                    (st, CStr::from_ptr(x).to_bytes().to_vec())
+                }
+            }
+        };
+        assert_eq!(status, fmi2OK, "reading {}", var.name);
+        values.push(bytes);
+    }
+    let mut s: fmi2FMUstate = null_mut();
+    let mut size = 0usize;
+    // SAFETY: pointers valid; the size is what the layer reported.
+    let state = unsafe {
+        assert_eq!(abi::get_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
+        assert_eq!(
+            abi::serialized_fmu_state_size::<Lag>(inst.c, s, &mut size),
+            fmi2OK
+        );
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!(
+            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size),
+            fmi2OK
+        );
+        assert_eq!(abi::free_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
+        buf
+    };
+    (values, state)
+}
+
 #[test]
 fn a_call_in_the_wrong_state_is_refused_and_changes_nothing() {
     let inst = Inst::new(6);
     inst.init();
-    // SAFETY: live component.
-    unsafe {
-        assert_eq!(abi::exit_initialization_mode::<Lag>(inst.c), fmi2Error);
-    }
+    assert_eq!(inst.set(v::u, 0.7), fmi2OK);
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    let before = fingerprint(&inst);
+    // Each is refused in StepComplete.
+    // SAFETY: live component; valid arguments.
+    let refused = unsafe {
+        [
+            abi::exit_initialization_mode::<Lag>(inst.c),
+            abi::enter_initialization_mode::<Lag>(inst.c),
+            abi::setup_experiment::<Lag>(inst.c, 0, 0.0, 5.0, 0, 0.0),
+        ]
+    };
+    assert_eq!(refused, [fmi2Error; 3]);
     assert!(
         inst.last().contains("illegal call sequence"),
         "{}",
         inst.last()
     );
-    assert_eq!(inst.step(0.0, 0.1), fmi2OK, "the instance carries on");
+    let after = fingerprint(&inst);
+    assert_eq!(before.0, after.0, "a value changed");
+    assert_eq!(before.1, after.1, "the serialized state changed");
+    assert_eq!(inst.step(0.1, 0.1), fmi2OK, "the instance carries on");
 }
 
 #[test]
@@ -457,15 +523,18 @@ fn a_serialized_state_is_accepted_only_intact() {
         (status, fresh.last())
     };
     assert_eq!(try_state(&bytes).0, fmi2OK);
-    // Every single changed byte, a changed pair, truncation and trailing bytes are refused.
-    let mut accepted = 0;
+    // Every single-bit change of every byte, truncation and trailing bytes are refused.
+    let (mut accepted, mut tried) = (0, 0);
     for i in 0..bytes.len() {
-        for flip in [0x01, 0x40] {
+        for bit in 0..8 {
             let mut b = bytes.clone();
-            b[i] ^= flip;
+            b[i] ^= (1u8 << bit) as c_char;
             accepted += (try_state(&b).0 == fmi2OK) as usize;
+            tried += 1;
         }
     }
+    assert_eq!(tried, 8 * bytes.len());
+    println!("{tried} single-bit changes of a {}-byte state", bytes.len());
     assert_eq!(accepted, 0, "corrupted states accepted");
     let (status, msg) = try_state(&bytes[..bytes.len() - 1]);
     assert_eq!(status, fmi2Error);

@@ -4,7 +4,7 @@ use serde::Deserialize;
 
 use crate::Error;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {
     Real,
     Integer,
@@ -35,6 +35,10 @@ pub struct ScalarVariable {
     pub start: Option<String>,
     pub unit: Option<String>,
     pub description: Option<String>,
+    /// The declared range: the variable's `min` and `max`, else its declaredType's (`None`
+    /// where not declared or not a number).
+    pub min: Option<f64>,
+    pub max: Option<f64>,
 }
 
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -78,6 +82,15 @@ impl ModelDescription {
         let cs = raw.co_simulation.ok_or_else(|| {
             Error::Description("no <CoSimulation> element: not a co-simulation FMU".into())
         })?;
+        let simple_types = raw
+            .type_definitions
+            .as_ref()
+            .map_or(&[][..], |d| &d.types[..]);
+        let bound = |x: &Option<String>| {
+            x.as_deref()
+                .and_then(|x| x.trim().parse::<f64>().ok())
+                .filter(|x| !x.is_nan())
+        };
         let variables = raw
             .model_variables
             .map(|m| m.variables)
@@ -100,7 +113,16 @@ impl ModelDescription {
                         v.name
                     )));
                 };
+                let declared = simple_types
+                    .iter()
+                    .find(|s| Some(&s.name) == t.declared_type.as_ref())
+                    .and_then(|s| s.real.as_ref().or(s.integer.as_ref()));
+                let range = |own: &Option<String>, of: fn(&RawType) -> &Option<String>| {
+                    bound(own).or_else(|| declared.and_then(|d| bound(of(d))))
+                };
                 Ok(ScalarVariable {
+                    min: range(&t.min, |d| &d.min),
+                    max: range(&t.max, |d| &d.max),
                     name: v.name,
                     value_reference: v.value_reference,
                     causality: v.causality.unwrap_or_else(|| "local".into()),
@@ -238,6 +260,10 @@ pub(crate) struct RawSimpleType {
     pub(crate) name: String,
     #[serde(rename = "Enumeration")]
     pub(crate) enumeration: Option<RawEnumerationType>,
+    #[serde(rename = "Real")]
+    pub(crate) real: Option<RawType>,
+    #[serde(rename = "Integer")]
+    pub(crate) integer: Option<RawType>,
 }
 
 #[derive(Deserialize)]
@@ -370,5 +396,36 @@ pub fn check_xml(xml: &str) -> Result<(), String> {
             Ok(quick_xml::events::Event::Eof) | Err(_) => return Ok(()),
             Ok(_) => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_come_from_the_variable_else_its_declared_type() {
+        let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g">
+  <CoSimulation modelIdentifier="m"/>
+  <TypeDefinitions>
+    <SimpleType name="Angle"><Real unit="rad" min="-3.2" max="3.2"/></SimpleType>
+    <SimpleType name="Count"><Integer min="0"/></SimpleType>
+  </TypeDefinitions>
+  <ModelVariables>
+    <ScalarVariable name="a" valueReference="0"><Real declaredType="Angle"/></ScalarVariable>
+    <ScalarVariable name="b" valueReference="1"><Real declaredType="Angle" max="1"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="0"><Integer declaredType="Count"/></ScalarVariable>
+    <ScalarVariable name="x" valueReference="2"><Real min="oops"/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#;
+        let md = ModelDescription::parse(xml).unwrap();
+        let range = |n: &str| {
+            let v = md.variable(n).unwrap();
+            (v.min, v.max)
+        };
+        assert_eq!(range("a"), (Some(-3.2), Some(3.2)));
+        assert_eq!(range("b"), (Some(-3.2), Some(1.0)));
+        assert_eq!(range("n"), (Some(0.0), None));
+        assert_eq!(range("x"), (None, None), "not a number: no range");
     }
 }

@@ -11,12 +11,14 @@
 //!   free and logging calls may succeed;
 //! - a successful call moves the state as the standard says (and fmi2SetFMUstate to the state
 //!   the FMU state was saved in);
-//! - Real outputs read with fmi2OK are finite; a corrupted serialized state is never accepted;
-//!   no call takes longer than a bound ([`SLOW`] by default); no call reports an internal
-//!   error (a caught panic).
+//! - Real values read with fmi2OK are finite, and every value read with fmi2OK is in its
+//!   declared range (min, max); a corrupted serialized state is never accepted; no call takes
+//!   longer than a bound ([`SLOW`] by default); no call reports an internal error (a caught
+//!   panic).
 //!
 //! A violation is recorded with the seed, the sequence and the call, so it can be replayed.
 
+use std::collections::HashMap;
 use std::ffi::{c_char, c_int, CString};
 use std::ptr::null_mut;
 use std::sync::Arc;
@@ -27,8 +29,8 @@ use crate::Error;
 
 /// The most calls in one sequence.
 pub const CALLS: usize = 40;
-/// A call slower than this is a violation (a hang, for the purpose of the oracle), unless the
-/// caller gives its own bound (a loaded CI machine needs a wider one).
+/// A call slower than this is a violation, unless the caller gives its own bound. CI holds the
+/// packaged FMUs to it on 2 loaded cores (slowest measured: 425 ms).
 pub const SLOW: Duration = Duration::from_secs(1);
 
 const OK: c_int = 0;
@@ -50,11 +52,18 @@ use St::*;
 pub struct Report {
     pub sequences: usize,
     pub calls: usize,
+    /// The first 50 distinct violations (by what was found), each with where.
     pub violations: Vec<String>,
+    /// All violations.
+    pub violation_count: usize,
     pub slowest: Duration,
+    /// Where the slowest call was made, and which.
+    pub slowest_call: String,
     pub corrupted_tried: usize,
     pub corrupted_accepted: usize,
     pub nonfinite_with_ok: usize,
+    /// Get calls that returned a value outside its declared range with fmi2OK.
+    pub out_of_range_with_ok: usize,
     pub panics: usize,
     /// The bound on one call.
     pub slow: Duration,
@@ -95,6 +104,9 @@ pub fn fuzz(fmu: &Arc<Fmu>, seed: u64, sequences: usize, slow: Duration) -> Resu
     Ok(report)
 }
 
+/// The declared ranges by function family and value reference: name, min, max.
+type Ranges = HashMap<(crate::VarType, u32), Vec<(String, f64, f64)>>;
+
 struct Seq<'a> {
     inst: Instance,
     st: St,
@@ -106,14 +118,37 @@ struct Seq<'a> {
     serialized: Option<(Vec<c_char>, St, f64)>,
     report: &'a mut Report,
     label: String,
+    ranges: Ranges,
 }
 
 impl Seq<'_> {
     fn violation(&mut self, what: String) {
-        if self.report.violations.len() < 50 {
+        self.report.violation_count += 1;
+        let seen = |v: &String| v.split_once(": ").is_some_and(|(_, w)| w == what);
+        if self.report.violations.len() < 50 && !self.report.violations.iter().any(seen) {
             self.report
                 .violations
                 .push(format!("{}: {what}", self.label));
+        }
+    }
+
+    /// A violation for each value read with fmi2OK outside its declared range.
+    fn check_ranges(&mut self, name: &str, ty: crate::VarType, vrs: &[u32], xs: &[f64]) {
+        let mut outside = Vec::new();
+        for (vr, &x) in vrs.iter().zip(xs) {
+            for (var, lo, hi) in self.ranges.get(&(ty, *vr)).into_iter().flatten() {
+                // A value not finite is reported on its own.
+                if x.is_finite() && (x < *lo || x > *hi) {
+                    outside.push(format!("{var} = {x} outside [{lo}, {hi}]"));
+                }
+            }
+        }
+        if !outside.is_empty() {
+            self.report.out_of_range_with_ok += 1;
+            self.violation(format!(
+                "{name} returned {} with fmi2OK",
+                outside.join(", ")
+            ));
         }
     }
 
@@ -133,7 +168,10 @@ impl Seq<'_> {
             eprintln!("{}: {name} in {:?} -> {status}", self.label, self.st);
         }
         self.report.calls += 1;
-        self.report.slowest = self.report.slowest.max(took);
+        if took > self.report.slowest {
+            self.report.slowest = took;
+            self.report.slowest_call = format!("{}: {name} in state {:?}", self.label, self.st);
+        }
         if took > self.report.slow {
             self.violation(format!("{name} took {took:?}"));
         }
@@ -186,6 +224,21 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
         .filter(|v| v.ty == crate::VarType::Integer)
         .map(|v| v.value_reference)
         .collect();
+    let mut ranges = Ranges::new();
+    for v in md
+        .variables
+        .iter()
+        .filter(|v| v.min.is_some() || v.max.is_some())
+    {
+        ranges
+            .entry((v.ty.api(), v.value_reference))
+            .or_default()
+            .push((
+                v.name.clone(),
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY),
+            ));
+    }
     let mut s = Seq {
         inst,
         st: Instantiated,
@@ -195,6 +248,7 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
         serialized: None,
         report,
         label: format!("sequence {n}"),
+        ranges,
     };
     let api = &fmu.api;
     let c = s.inst.raw().1;
@@ -330,6 +384,9 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 if status == OK && out.iter().any(|x| !x.is_finite()) {
                     s.report.nonfinite_with_ok += 1;
                     s.violation(format!("fmi2GetReal {vr:?} returned {out:?} with fmi2OK"));
+                }
+                if status == OK {
+                    s.check_ranges("fmi2GetReal", crate::VarType::Real, &vr, &out);
                 }
             }
             10 | 11 => {
@@ -501,12 +558,17 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                     }
                 }
                 _ => {
-                    let vr = [reference(rng, &reals)];
+                    let pool = if rng.chance(0.6) { &integers } else { &reals };
+                    let vr = [reference(rng, pool)];
                     let mut out = [0 as c_int];
                     // SAFETY: one of each.
-                    s.call("fmi2GetInteger", GET, None, || unsafe {
+                    let status = s.call("fmi2GetInteger", GET, None, || unsafe {
                         (api.get_integer)(c, vr.as_ptr(), 1, out.as_mut_ptr())
                     });
+                    if status == OK {
+                        let x = [out[0] as f64];
+                        s.check_ranges("fmi2GetInteger", crate::VarType::Integer, &vr, &x);
+                    }
                 }
             },
         }

@@ -362,6 +362,55 @@ pub fn probe_fmu() -> PathBuf {
         .clone()
 }
 
+/// `FuzzProbe.fmu`, the C test FMU of `tests/fmus/fuzzprobe` that keeps every rule of the
+/// fuzzer's oracle, or with `fault` (`"FAULT_NAN"`, ...: see `fuzzprobe.c`) breaking one: built
+/// once per fault and test process, into `target/test-output/fuzzprobe/`.
+pub fn fuzz_probe_fmu(fault: Option<&str>) -> PathBuf {
+    static BUILT: std::sync::Mutex<Vec<(Option<String>, PathBuf)>> =
+        std::sync::Mutex::new(Vec::new());
+    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
+    let key = fault.map(str::to_owned);
+    if let Some((_, p)) = built.iter().find(|(k, _)| *k == key) {
+        return p.clone();
+    }
+    let src = xtask::workspace_root()
+        .join("tests")
+        .join("fmus")
+        .join("fuzzprobe");
+    let dir = scratch_dir("fuzzprobe").join(format!(
+        "build-{}-{}",
+        std::process::id(),
+        fault.unwrap_or("none")
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let lib = dir.join("FuzzProbe.so");
+    let mut cc = Command::new("cc");
+    cc.args(["-shared", "-fPIC", "-O2", "-Wall", "-Wextra", "-Werror"])
+        .args(["-fvisibility=hidden", "-o"])
+        .arg(&lib)
+        .arg(src.join("fuzzprobe.c"))
+        .arg("-lm");
+    if let Some(f) = fault {
+        cc.arg(format!("-D{f}"));
+    }
+    run_command(&mut cc);
+    let fmu = dir.join("FuzzProbe.fmu");
+    let read = |p: PathBuf| std::fs::read(p).unwrap();
+    write_zip(
+        &fmu,
+        [
+            (
+                "modelDescription.xml",
+                read(src.join("modelDescription.xml")),
+            ),
+            ("binaries/linux64/FuzzProbe.so", read(lib)),
+        ],
+    );
+    built.push((key, fmu.clone()));
+    fmu
+}
+
 /// Writes a zip archive (an FMU or an SSP) of `entries`, name and contents.
 pub fn write_zip<N: AsRef<str>>(path: &Path, entries: impl IntoIterator<Item = (N, Vec<u8>)>) {
     let mut zip = zip::ZipWriter::new(std::fs::File::create(path).unwrap());

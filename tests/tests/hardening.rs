@@ -1,7 +1,7 @@
 //! What a hostile master finds (issue 10), on the packaged FMUs: bounded work per call,
 //! corrupted FMU states refused, values beyond physics refused or failing by name.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use fmi_master::{Instance, Value};
 use integration_tests::{instance, open};
@@ -30,29 +30,72 @@ fn expect_err<T: std::fmt::Debug>(r: Result<T, fmi_master::Error>, needles: &[&s
     }
 }
 
+/// The bound on one call on a loaded machine, as in `tests/tests/fuzz.rs` (README).
+const CALL: Duration = fmi_master::fuzz::SLOW;
+
+/// The fastest of three runs of `call`, which times one FMI call and checks its result: its
+/// work, without a loaded machine's scheduling. Every run is under [`CALL`].
+fn fastest_of_3(what: &str, mut call: impl FnMut() -> Duration) -> Duration {
+    let fastest = (0..3)
+        .map(|_| {
+            let took = call();
+            assert!(took < CALL, "{what} took {took:?}");
+            took
+        })
+        .min()
+        .unwrap();
+    println!("{what}: {fastest:?}");
+    fastest
+}
+
+fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
+    let start = Instant::now();
+    let r = f();
+    (r, start.elapsed())
+}
+
 #[test]
 fn every_call_finishes_in_bounded_work() {
     // Steps that would take without bound fail at once, with the reason.
-    let clock = Instant::now();
-    let mut plant = started("SeatPlant", &[]);
-    expect_err(
-        plant.do_step(0.0, 1e3),
-        &["internal steps", "communicationStepSize"],
-    );
-    let mut floor = started("SeatExcitation", &[]);
-    expect_err(
-        floor.do_step(0.0, 1e5),
-        &["communicationStepSize", "at most"],
-    );
+    let mut refusals = vec![fastest_of_3("SeatPlant refusing a 1000 s step", || {
+        let mut plant = started("SeatPlant", &[]);
+        let (r, took) = timed(|| plant.do_step(0.0, 1e3));
+        expect_err(r, &["internal steps", "communicationStepSize"]);
+        took
+    })];
+    refusals.push(fastest_of_3("SeatExcitation refusing a 1e5 s step", || {
+        let mut floor = started("SeatExcitation", &[]);
+        let (r, took) = timed(|| floor.do_step(0.0, 1e5));
+        expect_err(r, &["communicationStepSize", "at most"]);
+        took
+    }));
     // A start time the generator cannot reach in bounded work is refused at setup, as is one
     // before the signal starts.
+    let fmu = open("SeatExcitation");
     for start in [1e300, 1e6, -1.0] {
-        let fmu = open("SeatExcitation");
-        let mut inst = instance(&fmu, "start");
-        expect_err(inst.setup_experiment(start, None), &["startTime"]);
+        refusals.push(fastest_of_3(
+            &format!("SeatExcitation refusing startTime {start:e}"),
+            || {
+                let mut inst = instance(&fmu, "start");
+                let (r, took) = timed(|| inst.setup_experiment(start, None));
+                expect_err(r, &["startTime"]);
+                took
+            },
+        ));
     }
-    // Measured, not asserted as a speed: all of the above is far below a second.
-    println!("refusals took {:?}", clock.elapsed());
+    // Measured: 1-16 us each (1 ms allowed: a scheduler tick).
+    for took in refusals {
+        assert!(took < Duration::from_millis(1), "a refusal took {took:?}");
+    }
+    // The longest call served: SeatExcitation's longest step, 1000 s of floor signal.
+    // Measured: 17-32 ms (100 ms allowed).
+    let longest = fastest_of_3("SeatExcitation serving a 1000 s step", || {
+        let mut floor = started("SeatExcitation", &[]);
+        let (r, took) = timed(|| floor.do_step(0.0, 1e3));
+        r.unwrap();
+        took
+    });
+    assert!(longest < Duration::from_millis(100), "{longest:?}");
 }
 
 #[test]

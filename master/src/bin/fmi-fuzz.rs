@@ -43,17 +43,20 @@ fn main() -> ExitCode {
         match fmi_master::fuzz::fuzz(&fmu, seed, n, fmi_master::fuzz::SLOW) {
             Ok(r) => {
                 println!(
-                    "{}: {} sequences, {} calls in {:.1} s; slowest call {:?}; {} violations, \
-                     {} of {} corrupted states accepted, {} non-finite outputs with fmi2OK, {} panics",
+                    "{}: {} sequences, {} calls in {:.1} s; slowest call {:?} ({}); {} violations, \
+                     {} of {} corrupted states accepted, {} non-finite outputs with fmi2OK, {} values \
+                     out of range with fmi2OK, {} panics",
                     fmu.description.model_identifier,
                     r.sequences,
                     r.calls,
                     start.elapsed().as_secs_f64(),
                     r.slowest,
-                    r.violations.len(),
+                    r.slowest_call,
+                    r.violation_count,
                     r.corrupted_accepted,
                     r.corrupted_tried,
                     r.nonfinite_with_ok,
+                    r.out_of_range_with_ok,
                     r.panics
                 );
                 for v in &r.violations {
