@@ -151,12 +151,34 @@ impl Curve {
 /// One statement of Fig. 8 evaluated: what was measured, whether it holds, and a margin
 /// (positive when it holds, in relative units, over the parts that have usable bins; None
 /// where no part has). A statement holds only if every part of it could be judged.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Statement {
     pub what: &'static str,
     pub measured: String,
     pub holds: bool,
     pub margin: Option<f64>,
+}
+
+/// The statements per operator mass as `fig8.json`: one object per statement with the mass,
+/// so that the margins can be read (and tested) without parsing the printed text.
+pub fn write_json(path: &std::path::Path, checks: &[(f64, Vec<Statement>)]) -> crate::Result<()> {
+    #[derive(serde::Serialize)]
+    struct Judged<'a> {
+        mass_kg: f64,
+        #[serde(flatten)]
+        statement: &'a Statement,
+    }
+    let all: Vec<Judged> = checks
+        .iter()
+        .flat_map(|(mass, s)| {
+            s.iter().map(|statement| Judged {
+                mass_kg: *mass,
+                statement,
+            })
+        })
+        .collect();
+    let json = serde_json::to_string_pretty(&all).map_err(|e| crate::Error::json(path, e))?;
+    std::fs::write(path, json + "\n").map_err(|e| crate::Error::io(path, e))
 }
 
 fn statement(what: &'static str, measured: String, margin: Option<f64>) -> Statement {

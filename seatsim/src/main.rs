@@ -7,7 +7,8 @@
 //! - `seatsim run`: one system with parameter overrides, as a CSV time series (and its PSD);
 //! - `seatsim simulate`: any FMI 2.0 co-simulation FMU or SSP system, CSV in and out;
 //! - `seatsim cabin`: each seat on a light and a heavy cab, two-way against one-way coupled;
-//! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV;
+//! - `seatsim transmissibility`: the Fig. 8 curves (EM5, both masses, three seats) as CSV, the
+//!   statements judged with their margins as `fig8.json`;
 //! - `seatsim excitation`: an ISO 7096 floor signal as `time,q_s,v_s,a_s`;
 //! - `seatsim calibrate`: the seat parameters identified from the paper's simulated Table 1;
 //! - `seatsim bound`: the frictionless passive seat's highest Fig. 8 peak with EM3 and EM5 within;
@@ -159,7 +160,7 @@ enum Command {
         out: PathBuf,
     },
     /// Seat/floor acceleration transmissibility (Fig. 8: EM5, 55 and 98 kg), the three seats;
-    /// the Fig. 8 statements are checked for EM5 at 55 and 98 kg.
+    /// the Fig. 8 statements are checked for EM5 at 55 and 98 kg (written to <out>/fig8.json).
     Transmissibility {
         #[command(flatten)]
         sim: Sim,

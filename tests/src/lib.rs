@@ -1,6 +1,7 @@
 //! Shared helpers of the integration tests: the packaged FMUs (built once per test process from
 //! the current source), floor signals and statistics.
 
+pub mod claims;
 pub mod hostile;
 
 use std::path::{Path, PathBuf};

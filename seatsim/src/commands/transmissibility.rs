@@ -124,6 +124,11 @@ pub fn transmissibility(
         }
     }
     eprintln!("wrote {}", path.display());
+    if !checks.is_empty() {
+        let json = out.join("fig8.json");
+        fig8::write_json(&json, &checks)?;
+        eprintln!("wrote {}", json.display());
+    }
     Ok(Figure8 { summaries, checks })
 }
 
