@@ -397,6 +397,11 @@ fn the_committed_fig8_files_are_a_fresh_run_s() {
         &run.dir.join("transmissibility.csv"),
         &results("transmissibility.csv"),
     );
+    assert_same_csv(
+        "transmissibility_fine.csv",
+        &run.dir.join("transmissibility_fine.csv"),
+        &results("transmissibility_fine.csv"),
+    );
     assert_same_rows(
         "fig8.json",
         &json(run.dir.join("fig8.json")),
@@ -476,6 +481,40 @@ fn range(values: &[f64], digits: usize) -> String {
     }
 }
 
+/// A resonance curve's peak: |H1|, where, and its normalized random error.
+struct Peak {
+    h: f64,
+    hz: f64,
+    error: f64,
+}
+
+/// The peak of each curve of results/transmissibility_fine.csv over 0.5-2.5 Hz among the bins
+/// whose random error is at most 0.1 (`fig8::ERROR_MAX`), as the report finds it.
+fn fine_peaks() -> Vec<(String, Peak)> {
+    let mut reader = csv::Reader::from_path(results("transmissibility_fine.csv")).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (1..=6)
+        .map(|j| {
+            let mut best = Peak {
+                h: 0.0,
+                hz: 0.0,
+                error: 0.0,
+            };
+            for r in &rows {
+                let (f, h, error) = (r[0], r[j], r[j + 12]);
+                if (0.5..2.5).contains(&f) && error <= 0.1 && h > best.h {
+                    best = Peak { h, hz: f, error };
+                }
+            }
+            (header[j].clone(), best)
+        })
+        .collect()
+}
+
 /// One Fig. 8 curve as the report reduces it (`report::CurveSummary`), from the committed CSV.
 struct Summary {
     peak: f64,
@@ -546,11 +585,14 @@ fn the_readme_and_docs_quote_the_committed_results() {
     // Fig. 8: the report's curve table and the README's sentence, from the committed curves.
     let curves = summaries();
     let report = read(results("report.md"));
+    let fine = fine_peaks();
     let rows = table(
         &report,
-        "| curve | peak | at | isolates from | mean 0.5-4 Hz | mean 4-20 Hz |",
+        "| curve | peak | at | peak, 0.05 Hz bins | isolates from | mean 0.5-4 Hz | mean 4-20 Hz |",
     );
-    for (row, (name, c)) in rows.iter().zip(&curves) {
+    assert_eq!(rows.len(), 6);
+    for (row, ((name, c), (fine_name, p))) in rows.iter().zip(curves.iter().zip(&fine)) {
+        assert_eq!(name, fine_name);
         let expected = [
             name.clone(),
             format!("{:.2}", c.peak),
@@ -559,7 +601,17 @@ fn the_readme_and_docs_quote_the_committed_results() {
             format!("{:.2}", c.mean_low),
             format!("{:.2}", c.mean_high),
         ];
-        assert_eq!(row.as_slice(), expected, "report.md's curve table");
+        let mut kept = row.clone();
+        let resonance = kept.remove(3);
+        assert_eq!(kept.as_slice(), expected, "report.md's curve table");
+        let said = format!(
+            "{:.2} at {:.2} Hz (random error {:.3}; ",
+            p.h, p.hz, p.error
+        );
+        assert!(
+            resonance.starts_with(&said),
+            "{name}: {resonance} vs {said}"
+        );
     }
     let curve = |name: &str| &curves.iter().find(|(n, _)| n == name).unwrap().1;
     let both = |kind: &str, f: &dyn Fn(&Summary) -> f64| {
@@ -572,14 +624,21 @@ fn the_readme_and_docs_quote_the_committed_results() {
                 - curve(&format!("semi-active {m} kg")).peak
                     / curve(&format!("passive {m} kg")).peak)
     });
+    let fine_of = |name: &str| &fine.iter().find(|(n, _)| n == name).unwrap().1;
+    let fine_passive = [55, 98].map(|m| fine_of(&format!("passive {m} kg")));
     let sentence = format!(
         "the passive seat resonates at {} Hz, with a peak |H| of {:.2} (55 kg) and {:.2} (98 kg) \
-         (the paper: about 50 % near the natural frequency), and isolates from {} Hz; the \
-         semi-active seat lowers the peak by {} %; the active seat has the lowest mean \
+         in 0.05 Hz bins (random error {}; {:.2} and {:.2} at {} Hz in the 0.2 Hz bins the \
+         checks use; the paper: about 50 % near the natural frequency), and isolates from {} Hz; \
+         the semi-active seat lowers the peak by {} %; the active seat has the lowest mean \
          transmissibility below 4 Hz ({} against {} semi-active and {} passive)",
-        range(&both("passive", &|c| c.peak_hz), 1),
+        range(&fine_passive.map(|p| p.hz), 2),
+        fine_passive[0].h,
+        fine_passive[1].h,
+        range(&fine_passive.map(|p| p.error), 3),
         peaks[0],
         peaks[1],
+        range(&both("passive", &|c| c.peak_hz), 1),
         range(&both("passive", &|c| c.isolates_from_hz), 1),
         range(&reduction, 0),
         range(&both("active", &|c| c.mean_low), 2),
