@@ -43,39 +43,9 @@ pub mod vars {
 
 use vars as v;
 
-const DOCUMENTATION: &str = "<p>The cab body as one vertical mass <code>m_c</code> on elastomer \
-mounts (stiffness <code>k_m</code>, damping <code>d_m</code>, all mounts together) over the \
-machine frame: m<sub>c</sub> y'' = k<sub>m</sub> (q<sub>f</sub> - y) + d<sub>m</sub> \
-(v<sub>f</sub> - y') + F<sub>seat</sub> + g m<sub>seat</sub>. <code>F_seat</code> is the total \
-vertical force of the seat on the floor, positive up (SeatPlant's <code>F_base</code>, -g \
-m<sub>carried</sub> at rest). <code>q_s</code> is measured from where the cab rests on the frame \
-under its weight and g <code>m_seat</code>, so with <code>m_seat</code> = SeatPlant's \
-<code>m_carried</code> the cab rests at q<sub>s</sub> = q<sub>f</sub>; a heavier load settles \
-lower by the extra weight over k<sub>m</sub>, and <code>delta_m</code> shows the mounts' whole \
-compression. The cab starts at rest there (at q<sub>f</sub>, moving with the frame), whatever the \
-master sets in initialization mode, so every master starts it alike.</p>\n<p><b>Within a \
-step</b> the frame and the seat force follow the time derivatives a master gives; where it gives \
-none (held inputs) the frame velocity and the seat force are extrapolated along the line through \
-their values at this and the previous communication point, and the frame displacement is the \
-given one plus the integral of that velocity (as SeatPlant reconstructs its floor): the \
-coupling is then second order in the step. Outputs: <code>q_s</code>, <code>v_s</code> are \
-states (no direct feedthrough, so a seat connected to them and feeding <code>F_seat</code> back \
-makes no algebraic loop); <code>a_s</code> depends directly on the inputs. First output \
-derivatives: q<sub>s</sub>' = v<sub>s</sub>, v<sub>s</sub>' = a<sub>s</sub>, a<sub>s</sub>' \
-from the inputs' slopes.</p>\n<p><b>Defaults.</b> Rubber-mounted cabs of construction machines \
-have vertical mount modes of roughly 8-20 Hz with damping ratios of 0.1-0.2 (elastomer loss \
-factors of 0.2-0.4); cab masses run from about 300 kg (compact loaders, rollers) to over 1 000 \
-kg (large loaders, dozers). Sources: Kang, Nguyen et al., Research on ride comfort of vibratory \
-rollers, Part 1: the effect of different cab isolation mounts, J. Vibroengineering (2021); SAE \
-Off-Highway Engineering, Mounting structure stiffness critical for isolation performance on \
-off-highway machines (Caterpillar, 2015): construction-machine isolators are much stiffer \
-than automotive ones; De Temmerman et al., Conceptual cab suspension system for a \
-self-propelled agricultural machine, Biosystems Engineering 89 (2004). The defaults take a 600 \
-kg cab whose mounts give 10 Hz and a damping ratio of 0.15 with SeatPlant's default load (75 \
-kg): k<sub>m</sub> = 2.66 MN/m, d<sub>m</sub> = 12.7 kN s/m. Vertical only: the ISO 7096 \
-test and the seat model are vertical, and a pitch mode needs the cab's inertia and mount \
-layout, which no source gives for a generic cab.</p>\n<p>The model, its equations and parameters: <code>docs/model.md</code> in the \
-seat-vibration-fmu source repository.</p>";
+/// The paragraphs of documentation/index.html above its generated variable table (trimmed:
+/// the file ends with a newline, the page has none there).
+const DOCUMENTATION: &str = include_str!("../doc/index-intro.html").trim_ascii_end();
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Cabin {

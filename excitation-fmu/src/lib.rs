@@ -27,20 +27,9 @@ pub mod vars {
 
 use vars as v;
 
-const DOCUMENTATION: &str = "<p>Random floor motion whose acceleration has the target PSD of an \
-ISO 7096 input spectral class: G(f) = G<sub>0</sub> |H<sub>HP</sub>|<sup>2</sup> \
-|H<sub>LP</sub>|<sup>2</sup> with Butterworth high- and low-pass stages. A seeded uniform \
-random source (ChaCha8, 500 Hz, linear between samples) drives the shaping filter, solved \
-exactly between samples. Displacement and velocity are states of the last high-pass stage: \
-exact integrals of the acceleration, stationary and without drift. The filter runs 30 s before \
-t = 0, so the signal is stationary from the start.</p>\n<p>The signal fades in from rest over \
-<code>fadeIn</code> seconds (default 1 s) after the start time: it is multiplied by a quintic \
-smoothstep, with velocity, acceleration and jerk by the product rule, so they stay exact \
-derivatives of one another. At the start time the floor is at rest at q = 0, as on a test rig; \
-a master that propagates no outputs in initialization mode, or sets its inputs to 0 before the \
-first step, then gives the plant the true floor from the start.</p>\n<p>EM3: wheeled loaders over 4 500 kg; \
-EM5: wheeled bulldozers; EM6: tracked bulldozers and loaders (the classes of the paper).</p>\n<p>The model, its equations and parameters: <code>docs/model.md</code> in the \
-seat-vibration-fmu source repository.</p>";
+/// The paragraphs of documentation/index.html above its generated variable table (trimmed:
+/// the file ends with a newline, the page has none there).
+const DOCUMENTATION: &str = include_str!("../doc/index-intro.html").trim_ascii_end();
 
 /// The latest start time and the longest step [s]: the generator replays its source sample by
 /// sample (500 per second, about 70 ns each), so both bound the work of one call (about 40 ms,

@@ -6,14 +6,16 @@ use std::cell::Cell;
 use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::{Mutex, Once};
+use std::sync::{Mutex, Once, OnceLock};
 
 use crate::ffi::*;
-use crate::instance::{
-    allowed, guid, Allowed, CallResult, Fail, Instance, Snapshot, INSTANCE_MAGIC,
-};
+use crate::identity::guid;
+use crate::instance::{Instance, INSTANCE_MAGIC};
 use crate::model::Model;
+use crate::snapshot::Snapshot;
+use crate::state::{allowed, Allowed, CallResult, Fail};
 use crate::variables::{Value, VarType};
+use crate::xml;
 
 const STATE_MAGIC: u64 = 0x464d_5553_5441_5445;
 
@@ -613,7 +615,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     call::<M>(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
         // SAFETY: as documented.
         let b = unsafe { state_box::<M>(state) }?;
-        let bytes = Instance::serialize(&b.snapshot)?;
+        let bytes = b.snapshot.to_bytes()?;
         // SAFETY: a single writable size_t.
         let out = unsafe { slice_mut(size, 1, "size") }?;
         out[0] = bytes.len();
@@ -632,7 +634,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     call::<M>(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
         // SAFETY: as documented.
         let b = unsafe { state_box::<M>(state) }?;
-        let bytes = Instance::serialize(&b.snapshot)?;
+        let bytes = b.snapshot.to_bytes()?;
         if size < bytes.len() {
             return Err(Fail::Failed(format!(
                 "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
@@ -657,7 +659,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     call::<M>(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
         // SAFETY: `size` readable bytes, per FMI.
         let bytes = unsafe { slice(data as *const u8, size, "serializedState") }?;
-        let snapshot = Instance::<M>::deserialize(bytes)?;
+        let snapshot = Snapshot::<M>::from_bytes(bytes)?;
         // SAFETY: as documented.
         unsafe { put_state(state, snapshot) }.map(ok)
     })
@@ -821,14 +823,21 @@ pub unsafe fn get_string_status<M: Model>(c: fmi2Component) -> fmi2Status {
     )
 }
 
+/// A text for packaging tools (`fmuSrcModelDescription`, `fmuSrcDocumentation`), made once;
+/// null if making it panics, since a panic must not unwind into the C caller. The panic still
+/// reaches the process's hook, which tells the packager why.
+pub fn packaging_text(text: &'static OnceLock<CString>, make: fn() -> CString) -> *const c_char {
+    catch_unwind(|| text.get_or_init(make).as_ptr()).unwrap_or(std::ptr::null())
+}
+
 /// The modelDescription.xml of a model, as a C string (for packaging tools).
 pub fn model_description_cstring<M: Model>() -> CString {
-    CString::new(crate::xml::model_description::<M>()).unwrap_or_default()
+    CString::new(xml::model_description::<M>()).unwrap_or_default()
 }
 
 /// The documentation page of a model, as a C string (for packaging tools).
 pub fn documentation_cstring<M: Model>() -> CString {
-    CString::new(crate::xml::documentation_html::<M>()).unwrap_or_default()
+    CString::new(xml::documentation_html::<M>()).unwrap_or_default()
 }
 
 pub type CharPtr = *const c_char;

@@ -1,122 +1,15 @@
-//! The generic instance: FMI 2.0 state machine, logger, time, error latch and FMU state,
-//! around a [`Model`]. Nothing here is unsafe; pointers are handled in [`crate::abi`].
+//! The generic instance around a [`Model`]: time, variable values, get and set, stepping.
+//! Nothing here is unsafe; pointers are handled in [`crate::abi`].
 
 use std::ffi::CString;
 
-use serde::{Deserialize, Serialize};
-
 use crate::ffi::*;
+use crate::identity::guid_tag;
+use crate::logging::{Logger, CAT_ERROR, CAT_WARNING};
 use crate::model::{short, Model};
+use crate::snapshot::Snapshot;
+use crate::state::{failed, Allowed, CallResult, State, State::*};
 use crate::variables::{Causality, Store, Value, VarType, Variability, Variable, Vr};
-
-/// The states of the FMI 2.0 co-simulation state machine that a synchronous slave can be in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    /// Latched after any fmi2Error other than an illegal call; left by reset or by restoring a state.
-    Error,
-}
-
-impl State {
-    const fn bit(self) -> u8 {
-        match self {
-            State::Instantiated => 1,
-            State::InitializationMode => 2,
-            State::StepComplete => 4,
-            State::Terminated => 8,
-            State::Error => 16,
-        }
-    }
-}
-
-/// A set of states in which a function may be called.
-#[derive(Debug, Clone, Copy)]
-pub struct Allowed(u8);
-
-impl Allowed {
-    const fn of(states: &[State]) -> Self {
-        let mut bits = 0;
-        let mut i = 0;
-        while i < states.len() {
-            bits |= states[i].bit();
-            i += 1;
-        }
-        Allowed(bits)
-    }
-    pub const fn contains(self, s: State) -> bool {
-        self.0 & s.bit() != 0
-    }
-}
-
-use State::*;
-/// Allowed states per function (FMI 2.0, section 4.2.4), for a slave that never pends.
-pub mod allowed {
-    use super::*;
-    pub const ANY: Allowed = Allowed::of(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        Terminated,
-        Error,
-    ]);
-    pub const SETUP: Allowed = Allowed::of(&[Instantiated]);
-    pub const EXIT_INIT: Allowed = Allowed::of(&[InitializationMode]);
-    pub const TERMINATE: Allowed = Allowed::of(&[StepComplete]);
-    pub const GET: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
-    pub const SET: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
-    pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
-    /// fmi2SetRealInputDerivatives: in initialization mode and between steps (FMI 2.0 4.2.4).
-    pub const INPUT_DERIVATIVES: Allowed = Allowed::of(&[InitializationMode, StepComplete]);
-    pub const OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated, Error]);
-    pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
-}
-
-/// Log categories, in the order of the XML's `LogCategories`.
-pub const LOG_CATEGORIES: [(&str, &str); 4] = [
-    ("logStatusWarning", "Warnings"),
-    (
-        "logStatusError",
-        "Errors: illegal calls, bad values, failed steps",
-    ),
-    ("logCalls", "Every FMI call, for tracing (verbose)"),
-    ("logAll", "All of the above"),
-];
-const CAT_WARNING: usize = 0;
-const CAT_ERROR: usize = 1;
-const CAT_CALLS: usize = 2;
-
-/// Why a call returns fmi2Error. The error policy of every FMU built on this crate:
-/// - a function called in a state where the FMI 2.0 state machine does not allow it, or one
-///   this FMU does not support, is **refused**: fmi2Error, logged, and nothing changes (the
-///   call had no effect, so the instance is as consistent as before);
-/// - every other error (a null pointer, an unknown value reference or a wrong type, a value
-///   that is not finite or outside its range, a variable that may not be set now, bad
-///   experiment or step arguments (a start time or step beyond [`Model::START_TIMES`],
-///   [`Model::MAX_STEP`]), a state that is not an intact state of this FMU, a failed
-///   initialization or step, an output outside its physical range, an internal error)
-///   **fails**: fmi2Error, logged, and the instance latches the Error state, where FMI 2.0
-///   allows only get, FMU-state, reset and free calls (and logging settings);
-/// - except a free of an FMU state that is not live (stale, double, foreign): the host's
-///   mistake, which leaves the instance as it was, so it is refused.
-#[derive(Debug)]
-pub enum Fail {
-    /// Not allowed in this state, or not supported: nothing changed.
-    Refused(String),
-    /// Anything else: the instance latches the error state.
-    Failed(String),
-}
-
-pub type CallResult<T = ()> = Result<T, Fail>;
-
-fn refused<T>(msg: impl Into<String>) -> CallResult<T> {
-    Err(Fail::Refused(msg.into()))
-}
-fn failed<T>(msg: impl Into<String>) -> CallResult<T> {
-    Err(Fail::Failed(msg.into()))
-}
 
 /// What get and set check of a variable, found once per instance from the variable table so
 /// that a call does not interpret the table for every value.
@@ -149,30 +42,9 @@ impl Meta {
 /// Relative tolerance on the communication point a master passes to fmi2DoStep.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub(crate) struct Snapshot<M> {
-    pub(crate) guid_tag: u64,
-    state: State,
-    time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    init_pending: bool,
-    outputs_stale: bool,
-    store: Store,
-    model: M,
-}
-
-/// Serialized FMU state: this magic (format version 2), the GUID tag, the payload's length and
-/// its FNV-1a checksum (little-endian u64 each), then the payload (postcard).
-const SNAPSHOT_MAGIC: &[u8; 8] = b"FMUSRC02";
-const SNAPSHOT_HEADER: usize = 32;
-
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
-    name: CString,
-    callbacks: fmi2CallbackFunctions,
-    logging_on: bool,
-    categories: [bool; LOG_CATEGORIES.len()],
+    logger: Logger,
     pub(crate) state: State,
     time: f64,
     start_time: f64,
@@ -204,10 +76,7 @@ impl<M: Model> Instance<M> {
         let model = M::new(&store);
         Instance {
             magic: INSTANCE_MAGIC,
-            name: CString::new(name.replace('\0', "")).unwrap_or_default(),
-            callbacks,
-            logging_on,
-            categories: [logging_on; LOG_CATEGORIES.len()],
+            logger: Logger::new(name, callbacks, logging_on),
             state: Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -247,78 +116,27 @@ impl<M: Model> Instance<M> {
 
     // ---- logging ----
 
-    /// Sends a message to the master's logger: errors and warnings always, the rest only when
-    /// debug logging is on for its category. `%` is escaped: the logger is printf-like.
-    pub fn log(&self, status: fmi2Status, category: usize, msg: &str) {
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
-        let always = status >= fmi2Warning;
-        if !(always || self.logging_on && self.categories[category]) {
-            return;
-        }
-        let text = CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
-        let cat = CString::new(LOG_CATEGORIES[category].0).unwrap_or_default();
-        // SAFETY: the master gave us this logger for this environment; all strings are valid,
-        // NUL-terminated and outlive the call, and the message has no format directives left.
-        unsafe {
-            logger(
-                self.callbacks.componentEnvironment,
-                self.name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                text.as_ptr(),
-            )
-        }
-    }
-
     pub fn log_error(&self, msg: &str) {
-        self.log(fmi2Error, CAT_ERROR, msg);
+        self.logger.log(fmi2Error, CAT_ERROR, msg);
     }
 
     pub fn log_warning(&self, msg: &str) {
-        self.log(fmi2Warning, CAT_WARNING, msg);
+        self.logger.log(fmi2Warning, CAT_WARNING, msg);
     }
 
     pub fn log_call(&self, msg: impl FnOnce() -> String) {
-        if self.logging_on && self.categories[CAT_CALLS] {
-            self.log(fmi2OK, CAT_CALLS, &msg());
-        }
+        self.logger.call(msg);
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
-        if categories.is_empty() {
-            self.categories = [on; LOG_CATEGORIES.len()];
-        } else {
-            for c in categories {
-                let Some(i) = LOG_CATEGORIES.iter().position(|(n, _)| n == c) else {
-                    let known: Vec<_> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return failed(format!(
-                        "unknown log category \"{c}\"; known: {}",
-                        known.join(", ")
-                    ));
-                };
-                if c == "logAll" {
-                    self.categories = [on; LOG_CATEGORIES.len()];
-                } else {
-                    self.categories[i] = on;
-                }
-            }
-        }
-        self.logging_on = on || self.categories.iter().any(|&b| b);
-        Ok(())
+        self.logger
+            .set_debug_logging(on, categories)
+            .or_else(failed)
     }
 
     /// Applies the state machine: refuses a call in a state where it is not allowed.
     pub fn check_state(&self, function: &str, allowed: Allowed) -> CallResult {
-        if allowed.contains(self.state) {
-            Ok(())
-        } else {
-            refused(format!(
-                "{function} may not be called in state {:?} (illegal call sequence)",
-                self.state
-            ))
-        }
+        self.state.check(function, allowed)
     }
 
     pub fn latch_error(&mut self) {
@@ -683,7 +501,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn restore(&mut self, s: &Snapshot<M>) -> CallResult {
-        if s.guid_tag != guid_tag::<M>() {
+        if !s.is_of_this_model() {
             return failed("fmi2SetFMUstate: the state belongs to another model or version");
         }
         self.state = s.state;
@@ -698,91 +516,6 @@ impl<M: Model> Instance<M> {
         self.model.clone_from(&s.model);
         Ok(())
     }
-
-    pub(crate) fn serialize(s: &Snapshot<M>) -> CallResult<Vec<u8>> {
-        let body =
-            postcard::to_stdvec(s).or_else(|e| failed(format!("serializing the state: {e}")))?;
-        let mut bytes = Vec::with_capacity(SNAPSHOT_HEADER + body.len());
-        bytes.extend_from_slice(SNAPSHOT_MAGIC);
-        bytes.extend_from_slice(&guid_tag::<M>().to_le_bytes());
-        bytes.extend_from_slice(&(body.len() as u64).to_le_bytes());
-        bytes.extend_from_slice(&fnv1a(0, &body).to_le_bytes());
-        bytes.extend_from_slice(&body);
-        Ok(bytes)
-    }
-
-    /// Reads a serialized state, rejecting anything but an intact state of this model (header,
-    /// length, checksum), and validates every value before it can be used.
-    pub(crate) fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
-        const F: &str = "fmi2DeSerializeFMUstate";
-        let word = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
-        if bytes.len() < SNAPSHOT_HEADER || &bytes[..8] != SNAPSHOT_MAGIC {
-            return failed(format!(
-                "{F}: not a serialized state of this FMU's format (bad header)"
-            ));
-        }
-        if word(8) != guid_tag::<M>() {
-            return failed(format!(
-                "{F}: the state belongs to another model or version"
-            ));
-        }
-        let body = &bytes[SNAPSHOT_HEADER..];
-        if word(16) != body.len() as u64 {
-            return failed(format!(
-                "{F}: the state is {} bytes long, its header says {} (truncated or with trailing bytes)",
-                body.len(),
-                word(16)
-            ));
-        }
-        if word(24) != fnv1a(0, body) {
-            return failed(format!(
-                "{F}: the state's checksum does not match (corrupted)"
-            ));
-        }
-        let (s, rest): (Snapshot<M>, &[u8]) = postcard::take_from_bytes(body)
-            .or_else(|e| failed(format!("{F}: corrupt state: {e}")))?;
-        if !rest.is_empty() || s.guid_tag != guid_tag::<M>() {
-            return failed(format!("{F}: corrupt state"));
-        }
-        s.validate()
-            .or_else(|e| failed(format!("{F}: invalid state: {e}")))?;
-        Ok(s)
-    }
-}
-
-impl<M: Model> Snapshot<M> {
-    /// Every value a state may carry, checked against the model's table and its own rules.
-    fn validate(&self) -> Result<(), String> {
-        if !matches!(self.state, InitializationMode | StepComplete | Terminated) {
-            return Err(format!(
-                "an instance state {:?} cannot be restored",
-                self.state
-            ));
-        }
-        let times_ok = self.time.is_finite()
-            && self.start_time.is_finite()
-            && self.time >= self.start_time
-            && self
-                .stop_time
-                .is_none_or(|t| t.is_finite() && t >= self.start_time);
-        if !times_ok {
-            return Err(format!(
-                "times start {}, now {}, stop {:?}",
-                self.start_time, self.time, self.stop_time
-            ));
-        }
-        self.store.validate(M::variables())?;
-        self.model.validate_state(&self.store)
-    }
-}
-
-fn fnv1a(seed: u64, bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ seed;
-    for &b in bytes {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
 }
 
 /// Finite and in [lo, hi].
@@ -819,47 +552,4 @@ fn check_value(function: &str, v: &Variable, value: &Value) -> CallResult {
         }
     }
     Ok(())
-}
-
-/// A 64-bit FNV-1a hash of the model's interface, the seed of its GUID.
-pub fn interface_hash<M: Model>(salt: u64) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ salt;
-    let mut eat = |bytes: &[u8]| {
-        for &b in bytes {
-            h ^= b as u64;
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-        h ^= 0xff;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    };
-    eat(M::INFO.model_identifier.as_bytes());
-    eat(M::INFO.version.as_bytes());
-    for v in M::variables() {
-        eat(v.name.as_bytes());
-        eat(&v.vr.0.to_le_bytes());
-        eat(v.ty.xml_name().as_bytes());
-        eat(v.causality.xml_name().as_bytes());
-        eat(v.variability.xml_name().as_bytes());
-        eat(v.unit.unwrap_or("").as_bytes());
-        eat(format!("{:?}{:?}{:?}", v.start, v.min, v.max).as_bytes());
-    }
-    h
-}
-
-fn guid_tag<M: Model>() -> u64 {
-    interface_hash::<M>(0)
-}
-
-/// The model's GUID: a function of its interface, so that it changes whenever the interface does.
-pub fn guid<M: Model>() -> String {
-    let a = interface_hash::<M>(0);
-    let b = interface_hash::<M>(0x9e37_79b9_7f4a_7c15);
-    format!(
-        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-        a >> 32,
-        (a >> 16) & 0xffff,
-        a & 0xffff,
-        b >> 48,
-        b & 0xffff_ffff_ffff
-    )
 }

@@ -6,13 +6,19 @@
 
 pub mod abi;
 pub mod ffi;
+pub mod identity;
 pub mod instance;
+pub mod logging;
 pub mod model;
+pub mod snapshot;
+pub mod state;
+pub mod units;
 pub mod variables;
 pub mod xml;
 
-pub use instance::{guid, State};
+pub use identity::guid;
 pub use model::{short, DefaultExperiment, Model, ModelError, ModelInfo};
+pub use state::State;
 pub use variables::{
     check_table, Causality, Initial, Start, Store, Value, VarType, Variability, Variable, Vr,
 };
@@ -339,19 +345,12 @@ macro_rules! export_fmi2 {
             /// The generated modelDescription.xml (not part of FMI; for packaging).
             #[no_mangle]
             pub extern "C" fn fmuSrcModelDescription() -> *const std::ffi::c_char {
-                std::panic::catch_unwind(|| {
-                    MODEL_DESCRIPTION
-                        .get_or_init(abi::model_description_cstring::<M>)
-                        .as_ptr()
-                })
-                .unwrap_or(std::ptr::null())
+                abi::packaging_text(&MODEL_DESCRIPTION, abi::model_description_cstring::<M>)
             }
             /// The generated documentation/index.html (not part of FMI; for packaging).
             #[no_mangle]
             pub extern "C" fn fmuSrcDocumentation() -> *const std::ffi::c_char {
-                DOCUMENTATION
-                    .get_or_init(abi::documentation_cstring::<M>)
-                    .as_ptr()
+                abi::packaging_text(&DOCUMENTATION, abi::documentation_cstring::<M>)
             }
         }
     };

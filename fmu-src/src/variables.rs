@@ -312,9 +312,9 @@ pub fn check_table(table: &[Variable]) -> Result<(), String> {
             ));
         }
         if let Some(u) = v.unit {
-            if crate::xml::unit_exponents(u).is_none() {
+            if crate::units::unit_exponents(u).is_none() {
                 return Err(format!(
-                    "{}: unit {u} is not in fmu_src::xml::UNITS",
+                    "{}: unit {u} is not in fmu_src::units::UNITS",
                     v.name
                 ));
             }

@@ -2,41 +2,11 @@
 
 use serde::Serialize;
 
-use crate::instance::{guid, LOG_CATEGORIES};
+use crate::identity::guid;
+use crate::logging::LOG_CATEGORIES;
 use crate::model::Model;
-use crate::variables::{Start, VarType, Variable};
-
-/// SI base-unit exponents `[kg, m, s, A, K]` of every unit a model may declare.
-pub const UNITS: &[(&str, [i32; 5])] = &[
-    ("1", [0, 0, 0, 0, 0]),
-    ("kg", [1, 0, 0, 0, 0]),
-    ("m", [0, 1, 0, 0, 0]),
-    ("s", [0, 0, 1, 0, 0]),
-    ("A", [0, 0, 0, 1, 0]),
-    ("K", [0, 0, 0, 0, 1]),
-    ("m/s", [0, 1, -1, 0, 0]),
-    ("m/s2", [0, 1, -2, 0, 0]),
-    ("m2", [0, 2, 0, 0, 0]),
-    ("m3", [0, 3, 0, 0, 0]),
-    ("Hz", [0, 0, -1, 0, 0]),
-    ("N", [1, 1, -2, 0, 0]),
-    ("N/m", [1, 0, -2, 0, 0]),
-    ("N.s/m", [1, 0, -1, 0, 0]),
-    ("N/A", [1, 1, -2, -1, 0]),
-    ("N/A2", [1, 1, -2, -2, 0]),
-    ("N.s/(m.A)", [1, 0, -1, -1, 0]),
-    ("Pa", [1, -1, -2, 0, 0]),
-    ("J", [1, 2, -2, 0, 0]),
-    ("J/(kg.K)", [0, 2, -2, 0, -1]),
-    ("V", [1, 2, -3, -1, 0]),
-    ("A/V", [-1, -2, 3, 2, 0]),
-    ("m2/V", [-1, 0, 3, 1, 0]),
-    ("kg/s", [1, 0, -1, 0, 0]),
-];
-
-pub fn unit_exponents(name: &str) -> Option<[i32; 5]> {
-    UNITS.iter().find(|(n, _)| *n == name).map(|(_, e)| *e)
-}
+use crate::units::unit_exponents;
+use crate::variables::{Causality, Start, VarType, Variable, Vr};
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -244,7 +214,7 @@ fn start_string(s: Start) -> Option<String> {
     }
 }
 
-fn indices(deps: &[crate::Vr]) -> String {
+fn indices(deps: &[Vr]) -> String {
     let mut idx: Vec<usize> = deps.iter().map(|d| d.index() + 1).collect();
     idx.sort_unstable();
     idx.iter()
@@ -268,7 +238,7 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
         variability: v.variability.xml_name(),
         initial: v
             .initial
-            .filter(|_| v.causality != crate::Causality::Input)
+            .filter(|_| v.causality != Causality::Input)
             .map(|i| i.xml_name()),
         ty: match v.ty {
             VarType::Real => TypeElement::Real(attrs),
@@ -291,7 +261,7 @@ fn used_units(vars: &[Variable]) -> Vec<Unit> {
         .into_iter()
         .map(|name| {
             let [kg, m, s, a, k] = unit_exponents(name)
-                .unwrap_or_else(|| panic!("unit {name} is not in fmu_src::xml::UNITS"));
+                .unwrap_or_else(|| panic!("unit {name} is not in fmu_src::units::UNITS"));
             Unit {
                 name,
                 base: BaseUnit { kg, m, s, a, k },
@@ -310,7 +280,7 @@ pub fn model_description<M: Model>() -> String {
     let info = M::INFO;
     let outputs = vars
         .iter()
-        .filter(|v| v.causality == crate::Causality::Output)
+        .filter(|v| v.causality == Causality::Output)
         .map(|v| UnknownXml {
             index: v.vr.index() + 1,
             dependencies: v.dependencies.map(indices),

@@ -1,13 +1,15 @@
 //! The generic API layer driven through its C functions with a small test model: every type of
 //! variable, tunable parameters, input derivatives, panics, and the FMU state buffers.
 
+mod common;
+
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
 use fmu_src::abi;
 use fmu_src::ffi::*;
-use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use fmu_src::{Model, ModelError, ModelInfo, Store, Variable};
 use serde::{Deserialize, Serialize};
 
 #[allow(non_upper_case_globals)]
@@ -32,19 +34,7 @@ struct Lag {
 }
 
 impl Model for Lag {
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "Lag",
-        model_name: "Lag",
-        description: "test model",
-        author: "tests",
-        version: "1",
-        documentation_html: "<p>test</p>",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.01,
-        },
-    };
+    const INFO: ModelInfo = common::info("Lag", "test model", 0.01);
     fn variables() -> &'static [Variable] {
         v::VARIABLES
     }
@@ -635,4 +625,32 @@ fn start_times_and_steps_beyond_the_models_bounds_fail_by_name() {
     let inst = Inst::new(18);
     inst.init();
     assert_eq!(inst.step(0.0, Lag::MAX_STEP), fmi2OK);
+}
+
+/// The GUID and the serialized state's bytes are interface: a change to either strands the
+/// committed modelDescription.xml files and every state a host saved. Pinned from the layer
+/// before its modules were split.
+#[test]
+fn guid_and_serialized_state_are_pinned() {
+    assert_eq!(
+        fmu_src::guid::<Lag>(),
+        "{1ade2e8d-d8bc-d369-9079-8c7e35c5c628}"
+    );
+    let inst = Inst::new(19);
+    inst.init();
+    assert_eq!(inst.set(v::u, 1.0), fmi2OK);
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    let (_, state) = fingerprint(&inst);
+    let hex: String = state.iter().map(|&b| format!("{:02x}", b as u8)).collect();
+    // Header (magic, GUID tag, length, checksum), then the postcard payload.
+    let pinned = concat!(
+        "464d55535243303269d3bcd88d2ede1ae60000000000000073735d3b221fab71e9a6f3c5ddd18bef",
+        "1a029a9999999999b93f00000000000000000000000800000000000000f03f006488e9e4543ae43f",
+        "009a9999999999b93f00000000000000000003036c616702010106000000000065cdcd4108000000",
+        "00000000000000000000000000000000000000000000000000000000000000000000000000000000",
+        "00000000000000000000000000000000000000000000000000000000000000000000000000000000",
+        "00000000000000000000000000000000000000000000000000000000000000000000000000000000",
+        "00000000000800000000000000006488e9e4543ae43f",
+    );
+    assert_eq!(hex, pinned);
 }

@@ -2,6 +2,8 @@
 //! for 64 later frees"), shown on a model whose every object records its own drop. The window
 //! is global to the library, so this file holds one test.
 
+mod common;
+
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -9,7 +11,7 @@ use std::sync::Mutex;
 
 use fmu_src::abi::{self, QUARANTINE};
 use fmu_src::ffi::*;
-use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use fmu_src::{Model, ModelError, ModelInfo, Store, Variable};
 use serde::{Deserialize, Serialize};
 
 #[allow(non_upper_case_globals)]
@@ -54,19 +56,7 @@ fn dropped(id: u64) -> bool {
 }
 
 impl Model for Tag {
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "Tag",
-        model_name: "Tag",
-        description: "test model",
-        author: "tests",
-        version: "1",
-        documentation_html: "<p>test</p>",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.01,
-        },
-    };
+    const INFO: ModelInfo = common::info("Tag", "test model", 0.01);
     fn variables() -> &'static [Variable] {
         vars::VARIABLES
     }

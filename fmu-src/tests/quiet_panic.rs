@@ -2,13 +2,15 @@
 //! (which prints to stderr); panics outside FMI calls still reach it. Its own test binary, so
 //! that no other test installs hooks in between.
 
+mod common;
+
 use std::ffi::{c_void, CString};
 use std::ptr::null;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use fmu_src::abi;
 use fmu_src::ffi::*;
-use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
+use fmu_src::{Model, ModelError, ModelInfo, Store, Variable};
 use serde::{Deserialize, Serialize};
 
 #[allow(non_upper_case_globals)]
@@ -23,19 +25,7 @@ mod vars {
 struct Panicky;
 
 impl Model for Panicky {
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "Panicky",
-        model_name: "Panicky",
-        description: "panics in every step",
-        author: "tests",
-        version: "1",
-        documentation_html: "<p>test</p>",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-    };
+    const INFO: ModelInfo = common::info("Panicky", "panics in every step", 0.1);
     fn variables() -> &'static [Variable] {
         vars::VARIABLES
     }

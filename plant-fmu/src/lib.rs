@@ -262,60 +262,9 @@ pub mod vars {
 
 use vars as v;
 
-const DOCUMENTATION: &str = "<p>The seated operator is the ISO 5982-type four-mass body of the \
-paper (eq. 2-5): pelvis and thighs on the cushion, viscera hung on the pelvis, upper torso on the \
-pelvis, head on the torso. Its default coefficients describe a 75 kg person of whom 55 kg rest on \
-the seat; <code>bodyMass</code> scales every mass, stiffness and damping. The seat mass \
-<code>m_1</code> rides on a scissor linkage whose air spring and damper act through the leverages \
-<code>delta_s</code> and <code>delta_d</code>.</p>\n<p>The closed air chamber holds a fixed air \
-mass (p V<sup>n</sup> constant); its static pressure <code>p_as0</code> is computed at \
-initialization so that the seat rests at ride height under the load, as a levelling valve does. \
-Friction is (F<sub>c</sub> + F<sub>st</sub> exp(-(r'/v<sub>st</sub>)<sup>2</sup>)) \
-tanh(r'/v<sub>eps</sub>) against r': docs/model.md's F<sub>c</sub> tanh(r'/v<sub>eps</sub>) with \
-<code>F_st</code> = 0 (the default), and with <code>F_st</code> &gt; 0 a Stribeck law whose \
-breakaway force F<sub>c</sub> + F<sub>st</sub> holds the linkage under small, fast floor motion \
-while the sliding seat feels only F<sub>c</sub>. The damper's coefficients may follow the load: \
-they act as c (m<sub>carried</sub>/<code>m_cd_ref</code>)<sup><code>n_cd</code></sup> \
-(<code>n_cd</code> = 0, the default, is docs/model.md's fixed damper; 0.5 gives every operator the \
-same damping ratio, as a damper valve set by the air-spring pressure does). The calibrated \
-passive system uses both. The calibrated active system uses the Stribeck friction and a \
-hydraulic damper of its own, whose load exponent its calibration drove to zero: docs/model.md 2.2 \
-keeps a hydraulic damper in the active seat, and docs/model.md 6 gives each seat kind one parameter \
-set of its own. calibration/README.md has the evidence. Rubber buffers \
-act beyond <code>r_free</code> and never pull.</p>\n<p>Displacements are measured from static equilibrium. \
-Inputs are the floor displacement and velocity. <b>Within a step</b> the floor follows the time \
-derivatives a master gives (fmi2SetRealInputDerivatives, order 1 and 2). Where it gives none \
-(most masters hold their inputs), the plant reconstructs the floor: the velocity is \
-extrapolated over the step along the line through its values at this and the previous \
-communication point, and the displacement is the given one plus the integral of that velocity, \
-so that the two stay consistent. This is second order in the step, like the derivatives \
-(measured: TFE_z within 0.5 % of the derivative-driven value at 1 ms; held as given, the \
-velocity's saw-tooth in friction and damper made it first order, 4-12 % low). The control \
-voltages are held: a digital controller's output is piecewise constant.</p>\n<p><b>Start.</b> The \
-seat starts at ride height (plus <code>r_0</code>) at rest relative to the floor. A master that \
-sets no inputs in initialization mode gives the floor first before the first step; the plant \
-then starts on the floor as it is at the start of that step.</p>\n<p><b>Internal step.</b> Each \
-communication step is split into equal RK4 substeps. With <code>internalStep</code> = 0 (the \
-default) the plant chooses them: at least enough that each substep is within 0.9 of \
-<code>stableStep</code>, the longest step for which RK4 is stable on every mode of the plant \
-linearized at its stiffest (the friction slope (F<sub>c</sub> + F<sub>st</sub>)/v<sub>eps</sub> and, for the \
-semi-active seat, the MR damper's slope at its largest current, both at zero velocity, added to \
-the seat's damping; the end-stop buffer engaged; the body links; the actuator lags; the valve \
-flow into the spring); and, within that, twice as many while the embedded third-order estimate \
-of any substep's local error exceeds its tolerance (1e-7 m, 1e-5 m/s, 1 Pa, 1e-5 A, \
-1e-10 m<sup>2</sup> per substep), half as many again once the error has fallen well below it. \
-The estimate reuses the stage the next substep starts with, so it costs nothing; it covers what \
-the linearization does not (stick-slip transitions, the spring's growing stiffness in deep \
-compression, the valves' unchoked flow near supply pressure). The output <code>substeps</code> \
-shows the choice. A step that would need more than 20 000 substeps fails with a message naming \
-the stiffest term and its parameters; parameters that would need substeps below 1e-7 s fail at \
-initialization. A positive <code>internalStep</code> fixes the longest substep instead (a \
-value beyond <code>stableStep</code> gives a warning). Outputs depend on the state only (no \
-direct feedthrough). <code>seatKind</code> reports the <code>suspension</code> in use: \
-connected to a controller's <code>seatKind</code>, it makes a system whose plant runs another \
-kind (a tool that skipped the system's parameter binding) say so in an fmi2Warning from the \
-controller, and every result that records it shows the kind.</p>\n<p>The model, its equations and parameters: <code>docs/model.md</code> in the \
-seat-vibration-fmu source repository.</p>";
+/// The paragraphs of documentation/index.html above its generated variable table (trimmed:
+/// the file ends with a newline, the page has none there).
+const DOCUMENTATION: &str = include_str!("../doc/index-intro.html").trim_ascii_end();
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SeatPlant {

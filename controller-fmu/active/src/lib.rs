@@ -133,30 +133,7 @@ impl Model for ActiveController {
         description: "Active seat controller: desired force (eq. 8), air-spring inverse model, valve PD predictors",
         author: "seat-vibration-fmu contributors",
         version: env!("CARGO_PKG_VERSION"),
-        documentation_html: "<p>F<sub>az</sub> = K<sub>a1</sub> r + K<sub>a2</sub> v<sub>1</sub> \
-            and its rate (eq. 8). The air spring must make F<sub>s</sub> = F<sub>az</sub> / \
-            delta<sub>s</sub>, i.e. hold p* = F<sub>az</sub> / (delta<sub>s</sub> A<sub>ef</sub>) + \
-            p<sub>as0</sub>; the net mass flow of eq. 17 (with the reservoir volume, if any) plus an \
-            optional pressure feedback K<sub>p</sub> (p* - p<sub>as</sub>) V / (R T<sub>0</sub>) \
-            against drift is passed by the inlet valve when positive and the exhaust valve when \
-            negative. The areas come from the Saint-Venant - Wantzel orifice flow at p* (choked or \
-            subcritical by the same test as the plant), clamped to [0, A<sub>max</sub>]; the PD \
-            predictors u = (t A' + A) / k (eq. 22-23) take A' from successive samples. Connect r, \
-            r_dot, v_1, a_1, p_as (and seatKind, which makes a plant of another kind a warning, once) \
-            from SeatPlant and u_I, u_E back to it.</p><p><b>Static pressure.</b> p<sub>as0</sub> \
-            is the parameter p_as0 or, for p_as0 = 0, the first sample of the p_as input that \
-            lies strictly between p<sub>0</sub> and p<sub>s</sub> (the plant is at ride height \
-            then). Until then the valves stay shut; a master may leave p_as at its start value \
-            or set it to 0 for the first samples, but if the third sample is still invalid the \
-            step fails, naming p_as. The value in use is the output p_ref.</p><p><b>Timing.</b> \
-            A digital controller with one sample of computation latency: at a communication \
-            point where a sample is due (every sampleTime, or every point for sampleTime = 0) \
-            it samples its inputs as the master set them for the step; the outputs computed \
-            from them appear one sample period later and are held in between (0 until the \
-            first result). No output depends on an input at the same instant, so the loop does \
-            not depend on how a master orders its transfers, nor on whether it propagates \
-            outputs in initialization mode.</p>\n<p>The model, its equations and parameters: <code>docs/model.md</code> in the \
-seat-vibration-fmu source repository.</p>",
+        documentation_html: include_str!("../doc/index-intro.html").trim_ascii_end(),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 1e-3 },
     };
 

@@ -95,23 +95,7 @@ impl Model for SemiActiveController {
         description: "Semi-active seat controller: desired force (eq. 8), MR damper inverse model, PD predictor",
         author: "seat-vibration-fmu contributors",
         version: env!("CARGO_PKG_VERSION"),
-        documentation_html: "<p>F<sub>az</sub> = K<sub>a1</sub> r + K<sub>a2</sub> v<sub>1</sub> \
-            (eq. 8). The damper can only resist: the element force wanted is F* = -F<sub>az</sub> / \
-            delta<sub>d</sub> against l<sub>d</sub>' = delta<sub>d</sub> r'. The MR model of eq. 9-11 \
-            (with sgn as tanh(v / v<sub>eps</sub>), as in SeatPlant) is solved for the current (eq. \
-            12-13) and clamped to [0, i<sub>max</sub>]; where F* has the wrong sign or is below the \
-            zero-current force the current is 0. The PD predictor u<sub>mr</sub> = (t<sub>mr</sub> i' \
-            + i) / k<sub>mr</sub> (eq. 14) takes i' from successive samples. Connect r, r_dot, v_1 \
-            from SeatPlant and u_mr back to it (and seatKind, which makes a plant of another kind a \
-            warning, once).</p><p><b>Timing.</b> A digital controller with one sample of computation \
-            latency: at a communication point where a sample is due (every sampleTime, or every \
-            point for sampleTime = 0) it samples its inputs as the master set them for the step; \
-            the outputs computed from them appear one sample period later (for sampleTime = 0: \
-            at the end of that step) and are held in between. Until the first result the outputs \
-            are 0 (zero current). No output depends on an input at the same instant, so the loop \
-            does not depend on how a master orders its transfers, nor on whether it propagates \
-            outputs in initialization mode.</p>\n<p>The model, its equations and parameters: <code>docs/model.md</code> in the \
-seat-vibration-fmu source repository.</p>",
+        documentation_html: include_str!("../doc/index-intro.html").trim_ascii_end(),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 1e-3 },
     };
 
