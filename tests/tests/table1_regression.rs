@@ -426,8 +426,9 @@ fn the_committed_cabin_study_is_a_fresh_one() {
     );
 }
 
-/// The accuracy target of the automatic internal step: every committed row within 0.1 % TFE_z
-/// and 0.2 mm s_tz of the same row with the plant's internalStep fixed at 1e-5 s.
+/// The automatic internal step: every committed row within 0.05 % TFE_z and 0.05 mm s_tz of
+/// the same row with the plant's internalStep fixed at 1e-5 s (measured at most 0.019 % and
+/// 0.005 mm; the step rule's target is 0.1 % and 0.2 mm).
 #[test]
 fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
     let run = full_run(
@@ -442,7 +443,7 @@ fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
         let dt = get(c, "tfe") / get(f, "tfe") - 1.0;
         let ds = get(c, "s_tz_mm") - get(f, "s_tz_mm");
         assert!(
-            dt.abs() <= 1e-3 && ds.abs() <= 0.2,
+            dt.abs() <= 5e-4 && ds.abs() <= 0.05,
             "{}: TFE_z {:+.4} %, s_tz {:+.3} mm against internalStep = 1e-5 s",
             name(c),
             100.0 * dt,
