@@ -98,7 +98,7 @@
       <Unknown index="6" dependencies="3 9 12 13"/>
       <Unknown index="7" dependencies="9 10 12 13"/>
       <Unknown index="8" dependencies="9 12 13"/>
-      <Unknown index="14" dependencies="9 10 11 12"/>
+      <Unknown index="14" dependencies="9 10 12"/>
       <Unknown index="15" dependencies="9 10 11 12"/>
       <Unknown index="16" dependencies="9 10 12 13"/>
     </InitialUnknowns>

@@ -385,7 +385,7 @@
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies="29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
-      <Unknown index="20" dependencies="2 29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
+      <Unknown index="20" dependencies="2 28 29 30 31 32 33 34 35 44 45 46 47 48 49 50 60 61 82"/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>

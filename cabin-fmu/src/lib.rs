@@ -12,7 +12,13 @@ pub mod vars {
 
     const D: super::Cab = super::Cab::DEFAULT;
     const NONE: &[Vr] = &[];
-    const MOUNT: &[Vr] = &[m_c, k_m, d_m, m_seat];
+    const MASSES: &[Vr] = &[m_c, m_seat];
+    // The undamped mode: the stiffness on cab and seat; the damping ratio adds d_m.
+    const MODE: &[Vr] = fmu_src::deps![MASSES, &[k_m]];
+    const DAMPED: &[Vr] = fmu_src::deps![MODE, &[d_m]];
+    // The weight the mounts carry, and the compression it makes.
+    const WEIGHT: &[Vr] = fmu_src::deps![MASSES, &[g]];
+    const STATIC: &[Vr] = fmu_src::deps![MODE, &[g]];
 
     fmu_src::variables! {
         // ---- inputs
@@ -23,9 +29,9 @@ pub mod vars {
         // ---- outputs: q_s and v_s are states (no feedthrough), a_s follows the inputs directly
         q_s = Variable::real_output("Floor displacement at the seat mounting, from the rest position under the cab's weight and g m_seat").unit("m").range(-1.0, 1.0).depends_on(NONE).initially_depends_on(&[q_f]);
         v_s = Variable::real_output("Floor velocity at the seat mounting").unit("m/s").range(-10.0, 10.0).depends_on(NONE).initially_depends_on(&[v_f]);
-        a_s = Variable::real_output("Floor acceleration at the seat mounting").unit("m/s2").range(-1000.0, 1000.0).depends_on(&[q_f, v_f, F_seat]).initially_depends_on(&[F_seat, m_c, m_seat, g]);
-        delta_m = Variable::real_output("Mount compression (positive: compressed), g (m_c + m_seat) / k_m at rest under the nominal load").unit("m").range(-1.0, 1.0).depends_on(&[q_f]).initially_depends_on(&[m_c, k_m, m_seat, g]);
-        F_mount = Variable::real_output("Force of the mounts on the cab, positive up (what the frame carries, reversed)").unit("N").range(-1e7, 1e7).depends_on(&[q_f, v_f]).initially_depends_on(&[m_c, m_seat, g]);
+        a_s = Variable::real_output("Floor acceleration at the seat mounting").unit("m/s2").range(-1000.0, 1000.0).depends_on(&[q_f, v_f, F_seat]).initially_depends_on(fmu_src::deps![WEIGHT, &[F_seat]]);
+        delta_m = Variable::real_output("Mount compression (positive: compressed), g (m_c + m_seat) / k_m at rest under the nominal load").unit("m").range(-1.0, 1.0).depends_on(&[q_f]).initially_depends_on(STATIC);
+        F_mount = Variable::real_output("Force of the mounts on the cab, positive up (what the frame carries, reversed)").unit("N").range(-1e7, 1e7).depends_on(&[q_f, v_f]).initially_depends_on(WEIGHT);
 
         // ---- parameters
         m_c = Variable::real_parameter(D.m_c, "Cab mass on the mounts: shell, floor, the seat's fixed base, the operator's legs").unit("kg").range(1.0, 1e5);
@@ -35,9 +41,9 @@ pub mod vars {
         g = Variable::real_parameter(D.g, "Gravitational acceleration").unit("m/s2").range(0.0, 100.0);
 
         // ---- calculated
-        f_n = Variable::real_calculated_parameter("Undamped natural frequency of the cab with m_seat rigidly on it").unit("Hz").initially_depends_on(MOUNT);
-        zeta = Variable::real_calculated_parameter("Damping ratio of the mounts with m_seat rigidly on it").initially_depends_on(MOUNT);
-        delta_0 = Variable::real_calculated_parameter("Static mount compression under the cab and m_seat").unit("m").initially_depends_on(&[m_c, k_m, m_seat, g]);
+        f_n = Variable::real_calculated_parameter("Undamped natural frequency of the cab with m_seat rigidly on it").unit("Hz").initially_depends_on(MODE);
+        zeta = Variable::real_calculated_parameter("Damping ratio of the mounts with m_seat rigidly on it").initially_depends_on(DAMPED);
+        delta_0 = Variable::real_calculated_parameter("Static mount compression under the cab and m_seat").unit("m").initially_depends_on(STATIC);
     }
 }
 

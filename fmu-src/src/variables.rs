@@ -363,6 +363,79 @@ macro_rules! variables {
     };
 }
 
+/// How many value references `parts` hold together (for [`crate::deps!`]).
+pub const fn joined_len(parts: &[&[Vr]]) -> usize {
+    let mut n = 0;
+    let mut i = 0;
+    while i < parts.len() {
+        n += parts[i].len();
+        i += 1;
+    }
+    n
+}
+
+/// `parts` one after the other (for [`crate::deps!`]); panics, so fails to compile in a
+/// constant, where a value reference comes twice: each is named in one part only.
+pub const fn join<const N: usize>(parts: &[&[Vr]]) -> [Vr; N] {
+    let mut out = [Vr(u32::MAX); N];
+    let mut n = 0;
+    let mut i = 0;
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            let vr = parts[i][j];
+            let mut k = 0;
+            while k < n {
+                assert!(out[k].0 != vr.0, "a value reference is in two parts");
+                k += 1;
+            }
+            out[n] = vr;
+            n += 1;
+            j += 1;
+        }
+        i += 1;
+    }
+    assert!(n == N, "N is not the joined length");
+    out
+}
+
+/// A dependency list made of parts, as a `&'static [Vr]` constant: other lists and value
+/// references, each named once (one in two parts does not compile). The order is free, as
+/// the XML sorts dependencies by index.
+///
+/// ```
+/// mod vars {
+///     use fmu_src::{Variable, Vr};
+///     const MASS: &[Vr] = &[m, g];
+///     const FORCE: &[Vr] = fmu_src::deps![MASS, &[r_0]];
+///     fmu_src::variables! {
+///         m = Variable::real_parameter(1.0, "mass").unit("kg");
+///         g = Variable::real_parameter(9.81, "gravity").unit("m/s2");
+///         r_0 = Variable::real_parameter(0.0, "initial deflection").unit("m");
+///         w = Variable::real_calculated_parameter("weight").unit("N").initially_depends_on(MASS);
+///         f = Variable::real_calculated_parameter("force").unit("N").initially_depends_on(FORCE);
+///     }
+///     pub const JOINED: &[Vr] = FORCE;
+/// }
+/// assert_eq!(vars::JOINED, &[vars::m, vars::g, vars::r_0]);
+/// ```
+///
+/// ```compile_fail
+/// use fmu_src::Vr;
+/// const A: &[Vr] = &[Vr(0), Vr(1)];
+/// const B: &[Vr] = fmu_src::deps![A, &[Vr(1)]];
+/// let _ = B;
+/// ```
+#[macro_export]
+macro_rules! deps {
+    ($($part:expr),+ $(,)?) => {{
+        const PARTS: &[&[$crate::Vr]] = &[$($part),+];
+        const JOINED: [$crate::Vr; $crate::variables::joined_len(PARTS)] =
+            $crate::variables::join(PARTS);
+        &JOINED
+    }};
+}
+
 /// One value of the store.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Value {

@@ -263,6 +263,22 @@ fn tunable_parameters_change_in_step_mode_fixed_ones_do_not() {
     assert!(inst.last().contains("state Error"));
 }
 
+#[test]
+fn a_tunable_parameter_acts_from_the_next_step_on() {
+    // y declares no dependency on T (none in Outputs): setting T between steps leaves y as it
+    // is until the next step, which then uses the new T.
+    let inst = Inst::new(20);
+    assert_eq!(inst.set(v::y0, 1.0), fmi2OK);
+    inst.init();
+    assert_eq!(inst.step(0.0, 0.1), fmi2OK);
+    let y = inst.get(v::y);
+    assert_eq!(y, (-0.1f64 / 0.1).exp());
+    assert_eq!(inst.set(v::T, 0.5), fmi2OK);
+    assert_eq!(inst.get(v::y), y);
+    assert_eq!(inst.step(0.1, 0.1), fmi2OK);
+    assert_eq!(inst.get(v::y), y * (-0.1f64 / 0.5).exp());
+}
+
 /// Every variable's value (Reals by their bits, Strings by their bytes) and the serialized
 /// FMU state of `inst`.
 fn fingerprint(inst: &Inst) -> (Vec<Vec<u8>>, Vec<c_char>) {

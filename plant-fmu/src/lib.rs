@@ -20,126 +20,61 @@ use serde::{Deserialize, Serialize};
 pub mod vars {
     use fmu_src::{Variable, Vr};
 
-    // Knowns the static pressure depends on.
-    const P0_DEPS: &[Vr] = &[
-        bodyMass,
-        bodyMassRef,
-        m_1,
-        m_2,
-        m_3,
-        m_4,
-        m_5,
-        g,
-        A_ef,
-        delta_s,
-        p_0,
-    ];
-    const P_DEPS: &[Vr] = &[
-        bodyMass,
-        bodyMassRef,
-        m_1,
-        m_2,
-        m_3,
-        m_4,
-        m_5,
-        g,
-        A_ef,
-        delta_s,
-        p_0,
-        l_s0,
-        V_res,
-        n_poly,
-        r_0,
-    ];
-    const F_DEPS: &[Vr] = &[
-        bodyMass,
-        bodyMassRef,
-        m_1,
-        m_2,
-        m_3,
-        m_4,
-        m_5,
-        g,
-        A_ef,
-        delta_s,
-        p_0,
-        l_s0,
-        V_res,
-        n_poly,
-        r_0,
-        r_free,
-        k_es,
-    ];
-    const E_DEPS: &[Vr] = &[
-        v_s,
-        bodyMass,
-        bodyMassRef,
-        m_1,
-        m_2,
-        m_3,
-        m_4,
-        m_5,
-        g,
-        A_ef,
-        delta_s,
-        p_0,
-        l_s0,
-        V_res,
-        n_poly,
-        r_0,
-        r_free,
-        k_es,
-    ];
+    // Each list is smaller ones plus what its unknown reads besides (fmu_src::deps! refuses
+    // a name twice).
+    // The supported body mass: the body masses at bodyMassRef, scaled.
+    const BODY_DEPS: &[Vr] = &[bodyMass, bodyMassRef, m_2, m_3, m_4, m_5];
+    const CARRIED_DEPS: &[Vr] = fmu_src::deps![BODY_DEPS, &[m_1]];
+    // The static pressure: the carried weight on the spring's area.
+    const P0_DEPS: &[Vr] = fmu_src::deps![CARRIED_DEPS, &[g, A_ef, delta_s, p_0]];
+    // The spring's stiffness at ride height: its volume and exponent too.
+    const F_N_DEPS: &[Vr] = fmu_src::deps![P0_DEPS, &[l_s0, V_res, n_poly]];
+    // The pressure at the initial deflection r_0.
+    const P_DEPS: &[Vr] = fmu_src::deps![F_N_DEPS, &[r_0]];
+    const END_STOPS: &[Vr] = &[r_free, k_es];
+    // The suspension force at r_0 (at rest: no damping, no friction).
+    const F_DEPS: &[Vr] = fmu_src::deps![P_DEPS, END_STOPS];
+    // The energy: the floor velocity moves the whole seat; the active seat's open spring
+    // counts its buffers only.
+    const E_DEPS: &[Vr] = fmu_src::deps![F_DEPS, &[v_s, suspension]];
     const NONE: &[Vr] = &[];
-    // Everything the step rule reads.
-    const STEP_DEPS: &[Vr] = &[
-        suspension,
-        bodyMass,
-        bodyMassRef,
-        m_1,
-        m_2,
-        m_3,
-        m_4,
-        m_5,
-        c_12,
-        c_23,
-        c_24,
-        c_45,
-        d_12,
-        d_23,
-        d_24,
-        d_45,
-        g,
-        A_ef,
-        delta_s,
-        l_s0,
-        V_res,
-        p_0,
-        n_poly,
-        c_d,
-        c_d_rebound,
-        n_cd,
-        m_cd_ref,
-        delta_d,
-        F_c,
-        v_eps,
-        F_st,
-        r_free,
-        k_es,
-        d_es,
-        a1_mr,
-        a0_mr,
-        b2_mr,
-        b1_mr,
-        b0_mr,
-        i_max,
-        t_mr,
-        R,
-        T_0,
-        kappa,
-        A_max,
-        t_I,
-        t_E,
+    // Everything the step rule reads: the stiffest linearization of the whole plant.
+    const STEP_DEPS: &[Vr] = fmu_src::deps![
+        F_N_DEPS,
+        END_STOPS,
+        &[
+            suspension,
+            c_12,
+            c_23,
+            c_24,
+            c_45,
+            d_12,
+            d_23,
+            d_24,
+            d_45,
+            c_d,
+            c_d_rebound,
+            n_cd,
+            m_cd_ref,
+            delta_d,
+            F_c,
+            v_eps,
+            F_st,
+            d_es,
+            a1_mr,
+            a0_mr,
+            b2_mr,
+            b1_mr,
+            b0_mr,
+            i_max,
+            t_mr,
+            R,
+            T_0,
+            kappa,
+            A_max,
+            t_I,
+            t_E,
+        ]
     ];
 
     const D: [f64; 4] = super::BodyCoefficients::DEFAULT.d;
@@ -253,10 +188,10 @@ pub mod vars {
 
         // ---- calculated
         p_as0 = Variable::real_calculated_parameter("Static air spring pressure carrying seat and operator at ride height").unit("Pa").initially_depends_on(P0_DEPS);
-        m_carried = Variable::real_calculated_parameter("Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5]);
-        m_supported = Variable::real_calculated_parameter("Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)").unit("kg").initially_depends_on(&[bodyMass, bodyMassRef, m_2, m_3, m_4, m_5]);
+        m_carried = Variable::real_calculated_parameter("Mass the seat suspension carries, m_1 + m_supported: the floor carries its weight through F_base (a cab model's static load from the seat)").unit("kg").initially_depends_on(CARRIED_DEPS);
+        m_supported = Variable::real_calculated_parameter("Body mass supported by the seat (m_2 + m_3 + m_4 + m_5, scaled)").unit("kg").initially_depends_on(BODY_DEPS);
         stableStep = Variable::real_calculated_parameter("Longest RK4 step that is stable on every mode of the plant linearized at its stiffest (friction slope (F_c + F_st) / v_eps and MR damper at zero velocity, end-stops engaged); internalStep = 0 uses 0.9 of it at most").unit("s").initially_depends_on(STEP_DEPS);
-        f_n = Variable::real_calculated_parameter("Linearized natural frequency of the seat with the body as a rigid load").unit("Hz").initially_depends_on(&[bodyMass, bodyMassRef, m_1, m_2, m_3, m_4, m_5, g, A_ef, delta_s, p_0, l_s0, V_res, n_poly]);
+        f_n = Variable::real_calculated_parameter("Linearized natural frequency of the seat with the body as a rigid load").unit("Hz").initially_depends_on(F_N_DEPS);
     }
 }
 
