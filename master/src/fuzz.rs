@@ -34,8 +34,11 @@ pub const CALLS: usize = 40;
 pub const SLOW: Duration = Duration::from_secs(1);
 
 const OK: c_int = 0;
+const WARNING: c_int = 1;
 const DISCARD: c_int = 2;
 const ERROR: c_int = 3;
+/// fmi2True, for noSetFMUStatePriorCurrentPoint.
+const TRUE: c_int = 1;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum St {
@@ -186,7 +189,7 @@ impl Seq<'_> {
         }
         match status {
             ERROR => self.st = Error,
-            OK | DISCARD | 1 => {
+            OK | WARNING | DISCARD => {
                 if let Some(to) = ok_to {
                     self.st = to;
                 }
@@ -367,7 +370,7 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 };
                 let status = s.call("fmi2DoStep", &[Step], Some(Step), || unsafe {
                     // SAFETY: a live component.
-                    (api.do_step)(c, t, h, 1)
+                    (api.do_step)(c, t, h, TRUE)
                 });
                 if status == OK {
                     s.time = t + h;

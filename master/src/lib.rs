@@ -5,6 +5,7 @@
 pub mod archive;
 pub mod description;
 pub mod fmu;
+#[cfg(feature = "fuzz")]
 pub mod fuzz;
 pub mod sim;
 pub mod ssp;

@@ -2,7 +2,7 @@
 //! with hostile arguments, corrupted FMU states and double frees, judged by the FMI 2.0 state
 //! machine and the error policy of `fmu-src`; and the fuzzer's negative controls (FuzzProbe,
 //! one fault each). More: `cargo run -p fmi-master --release --bin
-//! fmi-fuzz -- fuzz 100000 target/fmu/*.fmu`.
+//! fmi-fuzz --features fuzz -- fuzz 100000 target/fmu/*.fmu`.
 
 use std::time::Duration;
 

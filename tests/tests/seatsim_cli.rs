@@ -58,7 +58,7 @@ fn table1_writes_csv_json_and_markdown_for_all_18_rows() {
         // criteria from 2 s): the same numbers.
         let kind = r["suspension"].as_str().unwrap();
         let class: i32 = r["input"].as_str().unwrap()[2..].parse().unwrap();
-        let mut ssp = fmi_master::SspSystem::open(&fmu_dir().join(format!("{kind}.ssp"))).unwrap();
+        let mut ssp = fmi_master::SspSystem::open(fmu_dir().join(format!("{kind}.ssp"))).unwrap();
         ssp.system
             .parameter("floor", "spectralClass", fmi_master::Value::Integer(class))
             .unwrap();
@@ -424,8 +424,9 @@ fn bound_prints_the_linear_best_point_and_checks_it_through_the_fmus() {
             let (linear, fmu) = (find("linear"), find("FMUs, no friction"));
             find("with the kept friction");
             let (a, b) = (tfe(linear), tfe(fmu));
-            // 120 s records: a few per cent of random error.
-            assert!((a / b - 1.0).abs() < 0.05, "{mass} kg {class}: {a} vs {b}");
+            // 120 s records of target spectra vs the generator's: measured at most 1.0 %
+            // (EM5 55 kg), the printed figures rounded to 3 digits.
+            assert!((a / b - 1.0).abs() < 0.025, "{mass} kg {class}: {a} vs {b}");
             if class == "EM6" {
                 assert!(linear.contains("outside"), "{linear}");
             } else {
