@@ -8,6 +8,7 @@ pub mod fmu;
 pub mod fuzz;
 pub mod sim;
 pub mod ssp;
+pub mod ssv;
 pub mod system;
 pub mod validate;
 

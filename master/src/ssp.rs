@@ -18,6 +18,7 @@ use serde::Deserialize;
 
 use crate::archive::Unpacked;
 use crate::fmu::{Fmu, Instance, OpenOptions, Value};
+use crate::ssv::{strip_prefixes, Invalid, RawSet};
 use crate::system::System;
 use crate::Error;
 
@@ -159,39 +160,7 @@ struct ParameterBinding {
 #[derive(Deserialize)]
 struct ParameterValues {
     #[serde(rename = "ParameterSet")]
-    set: ParameterSet,
-}
-
-#[derive(Deserialize)]
-struct ParameterSet {
-    #[serde(rename = "Parameters")]
-    parameters: Parameters,
-}
-
-#[derive(Deserialize)]
-struct Parameters {
-    #[serde(rename = "Parameter", default)]
-    parameters: Vec<Parameter>,
-}
-
-#[derive(Deserialize)]
-struct Parameter {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "Real")]
-    real: Option<Typed>,
-    #[serde(rename = "Integer")]
-    integer: Option<Typed>,
-    #[serde(rename = "Boolean")]
-    boolean: Option<Typed>,
-    #[serde(rename = "String")]
-    string: Option<Typed>,
-}
-
-#[derive(Deserialize)]
-struct Typed {
-    #[serde(rename = "@value")]
-    value: String,
+    set: RawSet,
 }
 
 #[derive(Deserialize)]
@@ -242,63 +211,6 @@ fn read_xml(dir: &Unpacked, path: &Path, file: &str, what: &str) -> Result<Strin
     Ok(xml)
 }
 
-fn parameter_value(path: &Path, file: &str, p: &Parameter) -> Result<Value, Error> {
-    let parse_err = |t: &str, v: &str| {
-        bad_in(
-            path,
-            file,
-            format!(
-                "parameter {}: {:?} is not a {t}",
-                p.name,
-                crate::archive::short_text(v)
-            ),
-        )
-    };
-    if let Some(t) = &p.real {
-        t.value
-            .trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|x| x.is_finite())
-            .map(Value::Real)
-            .ok_or_else(|| parse_err("finite Real", &t.value))
-    } else if let Some(t) = &p.integer {
-        t.value
-            .trim()
-            .parse()
-            .map(Value::Integer)
-            .map_err(|_| parse_err("Integer", &t.value))
-    } else if let Some(t) = &p.boolean {
-        match t.value.trim() {
-            "true" | "1" => Ok(Value::Boolean(true)),
-            "false" | "0" => Ok(Value::Boolean(false)),
-            v => Err(parse_err("Boolean", v)),
-        }
-    } else if let Some(t) = &p.string {
-        Ok(Value::String(t.value.clone()))
-    } else {
-        Err(bad_in(
-            path,
-            file,
-            format!(
-                "parameter {} has no Real, Integer, Boolean or String value",
-                p.name
-            ),
-        ))
-    }
-}
-
-/// Removes the `ssd:`, `ssc:`, `ssv:` prefixes, which the serde mapping does not see.
-fn strip_prefixes(xml: &str) -> String {
-    let mut out = xml.to_owned();
-    for p in ["ssd:", "ssc:", "ssv:"] {
-        out = out
-            .replace(&format!("<{p}"), "<")
-            .replace(&format!("</{p}"), "</");
-    }
-    out
-}
-
 /// The (name, value) pairs of a binding: its inline set, or the `.ssv` its `source` names
 /// (relative to the archive's root, where the SSD sits). A name given twice is an error.
 fn binding_parameters(
@@ -323,28 +235,17 @@ fn binding_parameters(
         }
         (Some(source), None) => {
             let xml = read_xml(dir, path, source, &format!("{owner}: the parameter file"))?;
-            from_file = quick_xml::de::from_str::<ParameterSet>(&strip_prefixes(&xml))
+            from_file = quick_xml::de::from_str::<RawSet>(&strip_prefixes(&xml))
                 .map_err(|e| bad_in(path, source, e))?;
             (&from_file, source.as_str())
         }
         (None, Some(values)) => (&values.set, SSD),
         (None, None) => return Ok(Vec::new()),
     };
-    let mut seen = std::collections::HashSet::new();
-    set.parameters
-        .parameters
-        .iter()
-        .map(|p| {
-            if !seen.insert(p.name.as_str()) {
-                return Err(bad_in(
-                    path,
-                    file,
-                    format!("{owner}: parameter {} is given twice", p.name),
-                ));
-            }
-            Ok((p.name.clone(), parameter_value(path, file, p)?))
-        })
-        .collect()
+    set.typed().map_err(|e| match e {
+        Invalid::Twice(_) => bad_in(path, file, format!("{owner}: {e}")),
+        Invalid::Value(_) => bad_in(path, file, e),
+    })
 }
 
 impl SspSystem {

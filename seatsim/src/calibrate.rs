@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use fmi_master::Value;
-use serde::{Deserialize, Serialize};
+use xtask::calibration::ReadError;
 
 use crate::experiments::{
     kind_cases, paper, run_case, run_parallel, s_tz_tolerance_mm, Case, Settings, TFE_TOLERANCE,
@@ -256,31 +256,8 @@ pub fn assignments(free: &[FreeParameter], values: &[f64]) -> Vec<(String, Strin
     out
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct CalibratedParameter {
-    pub name: String,
-    pub value: f64,
-    pub unit: String,
-    pub lower: f64,
-    pub upper: f64,
-    pub default: f64,
-    pub meaning: String,
-    /// `component.variable` and factor of every FMU variable it sets.
-    pub sets: Vec<(String, f64)>,
-}
-
-/// `calibration/<kind>.json`.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct CalibrationFile {
-    pub format: u32,
-    pub kind: String,
-    pub objective: String,
-    pub simulated_seconds: f64,
-    pub seed: i32,
-    pub evaluations: usize,
-    pub cost: f64,
-    pub parameters: Vec<CalibratedParameter>,
-}
+// The file's types are shared with packaging, which writes the values into the systems.
+pub use xtask::calibration::{CalibratedParameter, CalibrationFile};
 
 /// What the search minimizes, over the kind's six rows against the paper's simulated values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -564,14 +541,10 @@ pub fn sensitivity_path(kind: Kind, dir: &Path) -> PathBuf {
 /// The calibration file of `kind` in `dir`, or `None` if there is none.
 pub fn read_file(kind: Kind, dir: &Path) -> Result<Option<CalibrationFile>> {
     let path = file_path(kind, dir);
-    let text = match std::fs::read_to_string(&path) {
-        Ok(text) => text,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(Error::io(path, e)),
-    };
-    serde_json::from_str(&text)
-        .map(Some)
-        .map_err(|e| Error::json(path, e))
+    CalibrationFile::read(&path).map_err(|e| match e {
+        ReadError::Io(e) => Error::io(path, e),
+        ReadError::Json(e) => Error::json(path, e),
+    })
 }
 
 /// The values of `free` in an earlier `dir/<kind>.json`, by name; a parameter it lacks takes

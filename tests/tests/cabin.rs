@@ -19,18 +19,7 @@ const RECORD: [&str; 5] = ["floor.a_s", "cab.a_s", "seat.a_1", "seat.r", "cab.q_
 
 /// The packaged system's parameters (its calibrated parameter set), `component.name` -> value.
 fn parameters(system: &str) -> Vec<(String, Value)> {
-    let ssv = xtask::calibrated_parameters(system).unwrap();
-    ssv.lines()
-        .filter_map(|l| {
-            let name = l.split("name=\"").nth(1)?.split('"').next()?.to_string();
-            let value = l.split("value=\"").nth(1)?.split('"').next()?;
-            Some(if l.contains("<ssv:Integer") {
-                (name, Value::Integer(value.parse().ok()?))
-            } else {
-                (name, Value::Real(value.parse().ok()?))
-            })
-        })
-        .collect()
+    xtask::calibrated_parameters(system).unwrap().parameters
 }
 
 /// A cab of `m_c` tuned to 10 Hz and 0.15 with `m_seat`, as parameter overrides.

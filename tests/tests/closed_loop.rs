@@ -303,7 +303,10 @@ fn an_ssp_file_that_asks_for_unsupported_features_is_refused() {
         let mut entries = vec![("SystemStructure.ssd".to_owned(), ssd.as_bytes().to_vec())];
         if ssv {
             let set = xtask::calibrated_parameters("passive").unwrap();
-            entries.push((xtask::PARAMETER_SET.to_owned(), set.into_bytes()));
+            entries.push((
+                xtask::PARAMETER_SET.to_owned(),
+                set.to_document().into_bytes(),
+            ));
         }
         for fmu in ["SeatExcitation", "SeatPlant"] {
             entries.push((

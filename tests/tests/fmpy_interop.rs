@@ -3,7 +3,8 @@
 
 use std::process::Command;
 
-use fmi_master::Experiment;
+use fmi_master::ssv::ParameterSet;
+use fmi_master::{Experiment, Value};
 use integration_tests::{
     fmu_path, open, python, python_script, run_command, scratch_dir, SineFloor,
 };
@@ -117,10 +118,10 @@ fn fmpy_simulate_fmu_of_the_passive_seat_on_an_excitation_csv_matches_the_system
     let dir = scratch_dir("fmpy_csv_floor");
     let floor = em5_floor(&dir);
     let parameters = xtask::calibrated_parameters("passive").unwrap();
-    let mut start_values: Vec<String> = ssv_parameters(&parameters, "seat.")
+    let mut start_values: Vec<String> = with_prefix(parameters, "seat.")
         .into_iter()
         .filter(|(name, _)| name != "bodyMass")
-        .map(|(name, value)| format!("{name}={value}"))
+        .map(|(name, value)| format!("{name}={}", value.as_f64()))
         .collect();
     assert!(
         start_values.iter().any(|s| s.starts_with("c_d=")),
@@ -189,16 +190,16 @@ fn em5_floor(dir: &std::path::Path) -> std::path::PathBuf {
     floor
 }
 
-/// The `name="..."` parameters (those starting with `prefix`, which is stripped) and their
-/// values of an .ssv text.
-fn ssv_parameters(text: &str, prefix: &str) -> Vec<(String, String)> {
-    text.lines()
-        .filter_map(|l| {
-            let rest = l.trim().strip_prefix("<ssv:Parameter name=\"")?;
-            let (name, rest) = rest.split_once('"')?;
-            let value = rest.split("value=\"").nth(1)?.split('"').next()?;
-            Some((name.strip_prefix(prefix)?.to_owned(), value.to_owned()))
-        })
+/// The parameters of an .ssv text whose names start with `prefix`, named without it.
+fn ssv_parameters(text: &str, prefix: &str) -> Vec<(String, Value)> {
+    with_prefix(ParameterSet::parse(text).unwrap(), prefix)
+}
+
+/// The parameters of `set` whose names start with `prefix`, named without it.
+fn with_prefix(set: ParameterSet, prefix: &str) -> Vec<(String, Value)> {
+    set.parameters
+        .into_iter()
+        .filter_map(|(name, value)| Some((name.strip_prefix(prefix)?.to_owned(), value)))
         .collect()
 }
 

@@ -6,7 +6,13 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use fmi_master::ssv::ParameterSet;
+use fmi_master::Value;
 use seat_physics::plant::Suspension;
+
+pub mod calibration;
+
+use calibration::CalibrationFile;
 
 /// An FMU of the workspace: its cargo package, library name and modelIdentifier.
 #[derive(Debug, Clone, Copy)]
@@ -192,7 +198,7 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
             .map(|k| {
                 Ok((
                     format!("resources/{k}.ssv"),
-                    plant_parameter_set(k)?.into_bytes(),
+                    plant_parameter_set(k)?.to_document().into_bytes(),
                 ))
             })
             .collect::<Result<Vec<_>, String>>()?
@@ -230,21 +236,24 @@ pub const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
 /// SeatPlant's own parameter set of seat kind `kind`: the `seat.*` entries of that kind's
 /// calibrated system (`calibrated_parameters`), named as SeatPlant's variables, for
 /// `resources/<kind>.ssv` inside the FMU (fmpy's `simulate_fmu(start_values=...)` takes it).
-pub fn plant_parameter_set(kind: &str) -> Result<String, String> {
+pub fn plant_parameter_set(kind: &str) -> Result<ParameterSet, String> {
     let system = calibrated_parameters(kind)?;
-    let mut out = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet \
-         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
-         version=\"1.0\" name=\"{}_seat\">\n  <ssv:Parameters>\n",
-        kind.replace('-', "_")
-    );
-    for line in system.lines() {
-        if let Some(rest) = line.trim().strip_prefix("<ssv:Parameter name=\"seat.") {
-            out.push_str(&format!("    <ssv:Parameter name=\"{rest}\n"));
-        }
-    }
-    out.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
-    Ok(out)
+    Ok(ParameterSet {
+        version: Some("1.0".into()),
+        name: Some(format!("{}_seat", kind.replace('-', "_"))),
+        parameters: component_parameters(&system, "seat"),
+    })
+}
+
+/// The parameters of `component` in a system's set (`component.variable`), by variable name.
+fn component_parameters(set: &ParameterSet, component: &str) -> Vec<(String, Value)> {
+    set.parameters
+        .iter()
+        .filter_map(|(name, value)| {
+            let variable = name.strip_prefix(component)?.strip_prefix('.')?;
+            Some((variable.to_owned(), value.clone()))
+        })
+        .collect()
 }
 
 /// The seat systems, `ssp/<name>.ssd`, packaged as `<out_dir>/<name>.ssp`: each seat kind on
@@ -266,132 +275,220 @@ pub fn seat_kind(system: &str) -> &str {
 /// Where a system's parameter set sits inside its `.ssp` (the SSD binds it at system level).
 pub const PARAMETER_SET: &str = "resources/parameters.ssv";
 
-/// Sets the Real parameter `name` (`component.variable`) in the parameter set `ssv`,
-/// replacing a parameter of that name or adding one.
-pub fn set_parameter(ssv: &str, name: &str, value: f64) -> Result<String, String> {
-    let line =
-        format!("<ssv:Parameter name=\"{name}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>");
-    let open = format!("<ssv:Parameter name=\"{name}\">");
-    if let Some(i) = ssv.find(&open) {
-        let j = i
-            + ssv[i..]
-                .find("</ssv:Parameter>")
-                .ok_or("unterminated parameter")?
-            + "</ssv:Parameter>".len();
-        Ok(format!("{}{line}{}", &ssv[..i], &ssv[j..]))
-    } else {
-        let i = ssv
-            .find("  </ssv:Parameters>")
-            .ok_or("the parameter set has no </ssv:Parameters>")?;
-        Ok(format!("{}    {line}\n{}", &ssv[..i], &ssv[i..]))
-    }
-}
-
 /// The parameter set of a seat system, `ssp/<name>.ssv`, with the calibrated parameters of
 /// its seat kind's `calibration/<kind>.json` (if that file exists) written into it. Each kind
 /// has one set of its own (docs/model.md 6); the active seat's hydraulic damper is its own too.
-pub fn calibrated_parameters(name: &str) -> Result<String, String> {
+pub fn calibrated_parameters(name: &str) -> Result<ParameterSet, String> {
     let ssv_path = workspace_root().join("ssp").join(format!("{name}.ssv"));
     let ssv =
         std::fs::read_to_string(&ssv_path).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
-    bind_specification(write_calibration(ssv, seat_kind(name))?)
+    let mut set = ParameterSet::parse(&ssv).map_err(|e| format!("{}: {e}", ssv_path.display()))?;
+    write_calibration(&mut set, seat_kind(name))?;
+    bind_specification(&mut set)?;
+    Ok(set)
 }
 
-/// `ssv` with every seat parameter that it leaves unbound and whose SeatPlant default (the
-/// calibrated passive seat) differs from the specification bound to the specification's
-/// value: the semi-active and active seats were calibrated on those, so no kind's system
-/// depends on which seat the FMU's defaults are. (The passive set binds them all itself.)
-fn bind_specification(mut ssv: String) -> Result<String, String> {
+/// Binds every seat parameter that `set` leaves unbound and whose SeatPlant default (the
+/// calibrated passive seat) differs from the specification to the specification's value: the
+/// semi-active and active seats were calibrated on those, so no kind's system depends on
+/// which seat the FMU's defaults are. (The passive set binds them all itself.)
+fn bind_specification(set: &mut ParameterSet) -> Result<(), String> {
     let (spec, default) = (Suspension::SPECIFICATION, Suspension::CALIBRATED_PASSIVE);
     for name in Suspension::PARAMETERS {
         let path = format!("seat.{name}");
         let value = spec.parameter(name).ok_or("unknown suspension parameter")?;
-        if Some(value) != default.parameter(name)
-            && !ssv.contains(&format!("<ssv:Parameter name=\"{path}\">"))
-        {
-            ssv = set_parameter(&ssv, &path, value)?;
+        if Some(value) != default.parameter(name) && set.get(&path).is_none() {
+            set.set(&path, Value::Real(value));
         }
     }
-    Ok(ssv)
+    Ok(())
 }
 
-/// `ssv` with the values of `calibration/<name>.json` written into it.
-fn write_calibration(mut ssv: String, name: &str) -> Result<String, String> {
-    let cal_path = workspace_root()
+/// `calibration/<kind>.json`.
+pub fn calibration_path(kind: &str) -> PathBuf {
+    workspace_root()
         .join("calibration")
-        .join(format!("{name}.json"));
-    let Ok(text) = std::fs::read_to_string(&cal_path) else {
-        return Ok(ssv);
-    };
-    let cal: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", cal_path.display()))?;
-    let bad = |what: &str| format!("{}: {what}", cal_path.display());
-    for p in cal["parameters"]
-        .as_array()
-        .ok_or_else(|| bad("no parameters"))?
-    {
-        let value = p["value"]
-            .as_f64()
-            .ok_or_else(|| bad("a parameter has no value"))?;
-        for target in p["sets"]
-            .as_array()
-            .ok_or_else(|| bad("a parameter sets nothing"))?
-        {
-            let path = target[0].as_str().ok_or_else(|| bad("bad target"))?;
-            let factor = target[1].as_f64().ok_or_else(|| bad("bad factor"))?;
-            if !path.contains('.') {
-                return Err(bad("target is not component.variable"));
-            }
-            ssv = set_parameter(&ssv, path, value * factor).map_err(|e| bad(&e))?;
-        }
-    }
-    Ok(ssv)
+        .join(format!("{kind}.json"))
 }
 
-/// The SSD with each component's parameters from `ssv` also bound inline at the component:
+/// Writes the values of `calibration/<kind>.json`, if there is one, into `set`.
+fn write_calibration(set: &mut ParameterSet, kind: &str) -> Result<(), String> {
+    let cal_path = calibration_path(kind);
+    let bad = |what: &dyn std::fmt::Display| format!("{}: {what}", cal_path.display());
+    let Some(cal) = CalibrationFile::read(&cal_path).map_err(|e| bad(&e))? else {
+        return Ok(());
+    };
+    for p in &cal.parameters {
+        for (path, factor) in &p.sets {
+            if !path.contains('.') {
+                return Err(bad(&"target is not component.variable"));
+            }
+            set.set(path, Value::Real(p.value * factor));
+        }
+    }
+    Ok(())
+}
+
+/// The SSD with each component's parameters from `set` also bound inline at the component:
 /// tools that read only component bindings (libcosim) and tools that read the system's
 /// parameter file (OMSimulator, this project) then set the same values; fmpy takes the file.
-pub fn with_inline_bindings(ssd: &str, ssv: &str) -> Result<String, String> {
-    let mut out = String::with_capacity(ssd.len() + ssv.len());
-    let mut rest = ssd;
-    while let Some(i) = rest.find("<ssd:Component name=\"") {
-        let name_start = i + "<ssd:Component name=\"".len();
-        let name = rest[name_start..]
-            .split('"')
-            .next()
-            .ok_or("unterminated component name")?;
-        let end = i + rest[i..]
-            .find("</ssd:Component>")
-            .ok_or("unterminated component")?;
-        let prefix = format!("<ssv:Parameter name=\"{name}.");
-        let lines: Vec<String> = ssv
-            .lines()
-            .filter_map(|l| l.trim().strip_prefix(&prefix))
-            .map(|l| format!("                  <ssv:Parameter name=\"{l}"))
-            .collect();
-        out.push_str(&rest[..end]);
-        if !lines.is_empty() {
-            out.push_str(&format!(
-                "  <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            \
-                 <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" \
-                 name=\"{name}\">\n                <ssv:Parameters>\n{}\n                \
-                 </ssv:Parameters>\n              </ssv:ParameterSet>\n            \
-                 </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        \
-                 </ssd:ParameterBindings>\n      ",
-                lines.join("\n")
-            ));
-        }
-        rest = &rest[end..];
-    }
-    out.push_str(rest);
-    if !out.contains("xmlns:ssv=") {
-        out = out.replacen(
-            "<ssd:SystemStructureDescription ",
-            "<ssd:SystemStructureDescription xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" ",
-            1,
+pub fn with_inline_bindings(ssd: &str, set: &ParameterSet) -> Result<String, String> {
+    let outline = SsdOutline::read(ssd)?;
+    let mut out = String::with_capacity(2 * ssd.len());
+    let mut copied = 0;
+    let mut insert = |at: usize, text: &str| {
+        out.push_str(&ssd[copied..at]);
+        out.push_str(text);
+        copied = at;
+    };
+    if let Some(at) = outline.namespace_at {
+        insert(
+            at,
+            &format!(" xmlns:ssv=\"{}\"", fmi_master::ssv::NAMESPACE),
         );
     }
+    for c in &outline.components {
+        let parameters = component_parameters(set, &c.name);
+        if parameters.is_empty() {
+            continue;
+        }
+        let Some(end) = c.end else {
+            return Err(format!(
+                "component {}: an empty element takes no bindings",
+                c.name
+            ));
+        };
+        if c.has_bindings {
+            return Err(format!(
+                "component {} has parameter bindings already",
+                c.name
+            ));
+        }
+        let inline = ParameterSet {
+            version: Some("1.0".into()),
+            name: Some(c.name.clone()),
+            parameters,
+        };
+        // Nested in the component's own indentation (that of its end tag), two spaces a level.
+        let (i, p) = (&c.indent, &c.prefix);
+        insert(
+            end,
+            &format!(
+                "  <{p}ParameterBindings>\n{i}    <{p}ParameterBinding>\n{i}      \
+                 <{p}ParameterValues>\n{i}        {}\n{i}      </{p}ParameterValues>\n{i}    \
+                 </{p}ParameterBinding>\n{i}  </{p}ParameterBindings>\n{i}",
+                inline.to_element(i.len() + 8)
+            ),
+        );
+    }
+    out.push_str(&ssd[copied..]);
     Ok(out)
+}
+
+/// What packaging reads of an SSD, and where it edits it, as an XML reader finds them.
+#[derive(Debug, Default)]
+struct SsdOutline {
+    /// Just after the root element's name, if the root declares no `xmlns:ssv`.
+    namespace_at: Option<usize>,
+    /// The `source` of every parameter binding of the top-level system.
+    parameter_files: Vec<String>,
+    components: Vec<SsdComponent>,
+}
+
+/// A component of the top-level system.
+#[derive(Debug)]
+struct SsdComponent {
+    name: String,
+    source: String,
+    /// Where its end tag starts; `None` for an empty element.
+    end: Option<usize>,
+    /// The whitespace that starts the end tag's line.
+    indent: String,
+    /// The SSD namespace's prefix with its colon, as the component is written (`ssd:`).
+    prefix: String,
+    has_bindings: bool,
+}
+
+impl SsdOutline {
+    fn read(ssd: &str) -> Result<SsdOutline, String> {
+        use quick_xml::events::Event;
+        const ROOT: &str = "SystemStructureDescription";
+        let mut reader = quick_xml::Reader::from_str(ssd);
+        let mut outline = SsdOutline::default();
+        // The local names of the open elements.
+        let mut open: Vec<String> = Vec::new();
+        loop {
+            let at = reader.buffer_position() as usize;
+            let bad = |e: &dyn std::fmt::Display| format!("the SSD at byte {at}: {e}");
+            let (e, empty) = match reader.read_event().map_err(|e| bad(&e))? {
+                Event::Start(e) => (e, false),
+                Event::Empty(e) => (e, true),
+                Event::End(e) => {
+                    let path: Vec<&str> = open.iter().map(String::as_str).collect();
+                    if path == [ROOT, "System", "Elements", "Component"] {
+                        let c = outline.components.last_mut().expect("an open component");
+                        let line = &ssd[ssd[..at].rfind('\n').map_or(0, |i| i + 1)..at];
+                        c.end = Some(at);
+                        c.indent = line[..line.len() - line.trim_start().len()].to_owned();
+                        c.prefix = e
+                            .name()
+                            .prefix()
+                            .map(|p| format!("{}:", p.as_ref()))
+                            .unwrap_or_default();
+                    }
+                    open.pop();
+                    continue;
+                }
+                Event::Eof => break,
+                _ => continue,
+            };
+            let attribute = |key: &str| -> Result<Option<String>, String> {
+                for a in e.attributes() {
+                    let a = a.map_err(|e| bad(&e))?;
+                    if a.key.as_ref() == key {
+                        // SSP files are XML 1.0.
+                        let value = a.normalized_value(quick_xml::XmlVersion::Implicit1_0);
+                        return Ok(Some(value.map_err(|e| bad(&e))?.into_owned()));
+                    }
+                }
+                Ok(None)
+            };
+            let local = e.local_name().as_ref().to_owned();
+            let path: Vec<&str> = open.iter().map(String::as_str).collect();
+            match (path.as_slice(), local.as_str()) {
+                ([], ROOT) => {
+                    let declared = attribute("xmlns:ssv")?.is_some();
+                    outline.namespace_at = (!declared).then(|| at + 1 + e.name().as_ref().len());
+                }
+                ([], _) => return Err(format!("the root element {local} is not {ROOT}")),
+                ([ROOT, "System", "ParameterBindings"], "ParameterBinding") => {
+                    outline.parameter_files.extend(attribute("source")?);
+                }
+                ([ROOT, "System", "Elements"], "Component") => {
+                    let need = |key: &str| {
+                        attribute(key)?.ok_or_else(|| bad(&format!("a component without {key}")))
+                    };
+                    outline.components.push(SsdComponent {
+                        name: need("name")?,
+                        source: need("source")?,
+                        end: None,
+                        indent: String::new(),
+                        prefix: String::new(),
+                        has_bindings: false,
+                    });
+                }
+                ([ROOT, "System", "Elements", "Component"], "ParameterBindings") => {
+                    let c = outline.components.last_mut().expect("an open component");
+                    c.has_bindings = true;
+                }
+                _ => {}
+            }
+            if !empty {
+                open.push(local);
+            }
+        }
+        Ok(outline)
+    }
 }
 
 /// Zips `ssp/<name>.ssd` as `SystemStructure.ssd`, its calibrated parameter set as
@@ -400,28 +497,33 @@ pub fn package_system(out_dir: &Path, name: &str) -> Result<PathBuf, String> {
     let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
     let ssd =
         std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
-    if !ssd.contains(&format!("source=\"{PARAMETER_SET}\"")) {
+    let outline = SsdOutline::read(&ssd).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    if !outline.parameter_files.iter().any(|f| f == PARAMETER_SET) {
         return Err(format!(
             "{}: does not bind {PARAMETER_SET}",
             ssd_path.display()
         ));
     }
     let ssv = calibrated_parameters(name)?;
-    let ssd = with_inline_bindings(&ssd, &ssv)?;
+    let ssd =
+        with_inline_bindings(&ssd, &ssv).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
     let path = out_dir.join(format!("{name}.ssp"));
     let tmp = out_dir.join(format!(".{name}.ssp.{}", std::process::id()));
     let file = std::fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts =
         zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
-    for (entry, text) in [("SystemStructure.ssd", &ssd), (PARAMETER_SET, &ssv)] {
+    for (entry, text) in [
+        ("SystemStructure.ssd", ssd),
+        (PARAMETER_SET, ssv.to_document()),
+    ] {
         zip.start_file(entry, opts).map_err(|e| e.to_string())?;
         zip.write_all(text.as_bytes()).map_err(|e| e.to_string())?;
     }
-    for source in ssd
-        .split("source=\"")
-        .skip(1)
-        .filter_map(|s| s.split('"').next())
+    for source in outline
+        .components
+        .iter()
+        .map(|c| c.source.as_str())
         .filter(|s| s.ends_with(".fmu"))
     {
         let fmu = source.strip_prefix("resources/").ok_or_else(|| {
@@ -470,64 +572,152 @@ pub fn update_descriptions(build_dir: &Path) -> Result<Vec<PathBuf>, String> {
 mod tests {
     use super::*;
 
+    fn calibration(kind: &str) -> CalibrationFile {
+        CalibrationFile::read(&calibration_path(kind))
+            .unwrap()
+            .unwrap()
+    }
+
+    /// `component.variable` and value of everything a calibration file sets.
+    fn calibrated_values(kind: &str) -> Vec<(String, f64)> {
+        let mut out = Vec::new();
+        for p in calibration(kind).parameters {
+            for (path, factor) in p.sets {
+                out.push((path, p.value * factor));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_committed_parameter_sets_read_and_write_back_byte_for_byte() {
+        for name in SYSTEMS {
+            let text =
+                std::fs::read_to_string(workspace_root().join("ssp").join(format!("{name}.ssv")))
+                    .unwrap();
+            assert_eq!(
+                ParameterSet::parse(&text).unwrap().to_document(),
+                text,
+                "{name}"
+            );
+        }
+    }
+
     #[test]
     fn a_calibrated_value_replaces_or_extends_a_parameter() {
         let ssv =
             std::fs::read_to_string(workspace_root().join("ssp").join("semi-active.ssv")).unwrap();
-        let replaced = set_parameter(&ssv, "control.K_a2", -1234.5).unwrap();
-        assert!(replaced.contains(
-            "<ssv:Parameter name=\"control.K_a2\"><ssv:Real value=\"-1234.5\"/></ssv:Parameter>"
+        let mut set = ParameterSet::parse(&ssv).unwrap();
+        let n = set.parameters.len();
+        set.set("control.K_a2", Value::Real(-1234.5));
+        set.set("seat.F_c", Value::Real(55.0));
+        let text = set.to_document();
+        assert!(text.contains(
+            "\n    <ssv:Parameter name=\"control.K_a2\"><ssv:Real value=\"-1234.5\"/></ssv:Parameter>\n    <ssv:Parameter name=\"control.sampleTime\">"
         ));
-        assert_eq!(replaced.matches("name=\"control.K_a2\"").count(), 1);
-        let added = set_parameter(&replaced, "seat.F_c", 55.0).unwrap();
-        assert!(added.contains(
+        assert_eq!(text.matches("name=\"control.K_a2\"").count(), 1);
+        assert!(text.contains(
             "    <ssv:Parameter name=\"seat.F_c\"><ssv:Real value=\"55\"/></ssv:Parameter>\n  </ssv:Parameters>"
         ));
-        assert!(set_parameter("<ssv:ParameterSet/>", "seat.x", 1.0).is_err());
+        assert_eq!(set.parameters.len(), n + 1);
+    }
+
+    #[test]
+    fn inline_bindings_go_into_each_component_that_has_parameters() {
+        let ssd = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="s">
+  <ssd:System name="root">
+    <ssd:Elements>
+      <ssd:Component name="a" source="resources/A.fmu">
+      </ssd:Component>
+      <ssd:Component name="b" source="resources/B.fmu"/>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#;
+        let set = ParameterSet {
+            parameters: vec![
+                ("a.x".into(), Value::Real(0.5)),
+                ("a.n".into(), Value::Integer(3)),
+                ("ab.y".into(), Value::Real(1.0)),
+            ],
+            ..ParameterSet::default()
+        };
+        let out = with_inline_bindings(ssd, &set).unwrap();
+        let expected = ssd
+            .replacen(
+                "<ssd:SystemStructureDescription ",
+                "<ssd:SystemStructureDescription xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" ",
+                1,
+            )
+            .replace(
+                "source=\"resources/A.fmu\">\n      </ssd:Component>",
+                "source=\"resources/A.fmu\">
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version=\"1.0\" name=\"a\">
+                <ssv:Parameters>
+                  <ssv:Parameter name=\"x\"><ssv:Real value=\"0.5\"/></ssv:Parameter>
+                  <ssv:Parameter name=\"n\"><ssv:Integer value=\"3\"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>",
+            );
+        assert_eq!(out, expected);
+        // An empty component cannot take them; one with bindings of its own is not changed.
+        let b = ParameterSet {
+            parameters: vec![("b.x".into(), Value::Real(1.0))],
+            ..ParameterSet::default()
+        };
+        assert!(with_inline_bindings(ssd, &b)
+            .unwrap_err()
+            .contains("component b"));
+        let own = ssd.replace(
+            "\">\n      </ssd:Component>",
+            "\"><ssd:ParameterBindings/></ssd:Component>",
+        );
+        assert!(with_inline_bindings(&own, &set)
+            .unwrap_err()
+            .contains("component a"));
     }
 
     #[test]
     fn each_seat_system_takes_its_own_kind_s_calibration_only() {
-        let values = |kind: &str| -> Vec<(String, f64)> {
-            let path = workspace_root()
-                .join("calibration")
-                .join(format!("{kind}.json"));
-            let file: serde_json::Value =
-                serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-            let mut out = Vec::new();
-            for p in file["parameters"].as_array().unwrap() {
-                for t in p["sets"].as_array().unwrap() {
-                    let v = p["value"].as_f64().unwrap() * t[1].as_f64().unwrap();
-                    out.push((t[0].as_str().unwrap().to_owned(), v));
-                }
-            }
-            out
-        };
-        let line = |path: &str, v: f64| {
-            format!("<ssv:Parameter name=\"{path}\"><ssv:Real value=\"{v}\"/></ssv:Parameter>")
-        };
+        let real = |v: f64| Some(Value::Real(v));
         let active = calibrated_parameters("active").unwrap();
         let passive = calibrated_parameters("passive").unwrap();
-        for (path, v) in values("active") {
-            assert!(active.contains(&line(&path, v)), "active lacks {path}");
+        for (path, v) in calibrated_values("active") {
+            assert_eq!(active.get(&path), real(v).as_ref(), "active lacks {path}");
         }
-        for (path, v) in values("passive") {
-            assert!(passive.contains(&line(&path, v)), "passive lacks {path}");
+        for (path, v) in calibrated_values("passive") {
+            assert_eq!(passive.get(&path), real(v).as_ref(), "passive lacks {path}");
         }
         // The active seat's damper is its own calibration's, not the passive seat's.
-        let own: Vec<String> = values("active").into_iter().map(|(p, _)| p).collect();
+        let own: Vec<String> = calibrated_values("active")
+            .into_iter()
+            .map(|(p, _)| p)
+            .collect();
         for path in ["seat.c_d", "seat.c_d_rebound", "seat.n_cd"] {
             assert!(own.iter().any(|p| p == path), "active.json sets no {path}");
         }
-        for (path, v) in values("passive") {
+        for (path, v) in calibrated_values("passive") {
             if !own.contains(&path) {
                 // The specification's value, which the active seat was calibrated on.
                 let name = path.strip_prefix("seat.").unwrap();
                 let spec = Suspension::SPECIFICATION.parameter(name).unwrap();
-                assert!(active.contains(&line(&path, spec)), "active lacks {path}");
+                assert_eq!(
+                    active.get(&path),
+                    real(spec).as_ref(),
+                    "active lacks {path}"
+                );
             } else {
-                assert!(
-                    !active.contains(&line(&path, v)),
+                assert_ne!(
+                    active.get(&path),
+                    real(v).as_ref(),
                     "active has passive {path}"
                 );
             }
@@ -536,29 +726,22 @@ mod tests {
 
     #[test]
     fn seat_plant_s_defaults_are_the_calibrated_passive_seat() {
-        let path = workspace_root().join("calibration/passive.json");
-        let file: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
         let xml = std::fs::read_to_string(workspace_root().join("modelDescription/SeatPlant.xml"))
             .unwrap();
         let mut names = 0;
-        for p in file["parameters"].as_array().unwrap() {
-            let value = p["value"].as_f64().unwrap();
-            for t in p["sets"].as_array().unwrap() {
-                let name = t[0].as_str().unwrap().strip_prefix("seat.").unwrap();
-                let v = value * t[1].as_f64().unwrap();
-                assert_eq!(
-                    Suspension::CALIBRATED_PASSIVE.parameter(name),
-                    Some(v),
-                    "{name}"
-                );
-                // And the shipped description says so.
-                let at = xml.find(&format!("name=\"{name}\"")).unwrap();
-                let start = &xml[at..][xml[at..].find("start=\"").unwrap() + 7..];
-                let shipped: f64 = start[..start.find('"').unwrap()].parse().unwrap();
-                assert_eq!(shipped, v, "{name} in SeatPlant.xml");
-                names += 1;
-            }
+        for (path, v) in calibrated_values("passive") {
+            let name = path.strip_prefix("seat.").unwrap();
+            assert_eq!(
+                Suspension::CALIBRATED_PASSIVE.parameter(name),
+                Some(v),
+                "{name}"
+            );
+            // And the shipped description says so.
+            let at = xml.find(&format!("name=\"{name}\"")).unwrap();
+            let start = &xml[at..][xml[at..].find("start=\"").unwrap() + 7..];
+            let shipped: f64 = start[..start.find('"').unwrap()].parse().unwrap();
+            assert_eq!(shipped, v, "{name} in SeatPlant.xml");
+            names += 1;
         }
         assert_eq!(names, 9);
         // Nothing else differs from the specification.
@@ -580,7 +763,7 @@ mod tests {
                 let default = Suspension::CALIBRATED_PASSIVE.parameter(name);
                 if default != Suspension::SPECIFICATION.parameter(name) {
                     assert!(
-                        set.contains(&format!("<ssv:Parameter name=\"seat.{name}\">")),
+                        set.get(&format!("seat.{name}")).is_some(),
                         "{system} leaves seat.{name} to the FMU default"
                     );
                 }
@@ -593,27 +776,27 @@ mod tests {
         for kind in ["passive", "semi-active", "active"] {
             let seat = calibrated_parameters(kind).unwrap();
             let cabin = calibrated_parameters(&format!("cabin-{kind}")).unwrap();
-            let lines = |ssv: &str| -> Vec<String> {
-                ssv.lines()
-                    .map(str::trim)
-                    .filter(|l| l.contains("\"seat.") || l.contains("\"control."))
-                    .map(String::from)
-                    .collect()
-            };
-            assert!(!lines(&seat).is_empty());
-            assert_eq!(lines(&seat), lines(&cabin), "{kind}");
-            assert!(cabin.contains("\"cab.m_seat\"") && !seat.contains("\"cab."));
+            let of = |set: &ParameterSet, component: &str| component_parameters(set, component);
+            assert!(!of(&seat, "seat").is_empty());
+            for component in ["seat", "control"] {
+                assert_eq!(of(&seat, component), of(&cabin, component), "{kind}");
+            }
+            assert!(cabin.get("cab.m_seat").is_some() && of(&seat, "cab").is_empty());
         }
     }
 
     #[test]
     fn every_system_binds_its_parameter_set_and_every_calibrated_target_exists() {
         for name in SYSTEMS {
-            let ssv = calibrated_parameters(name).unwrap();
+            let set = calibrated_parameters(name).unwrap();
             let ssd =
                 std::fs::read_to_string(workspace_root().join("ssp").join(format!("{name}.ssd")))
                     .unwrap();
-            assert!(ssd.contains(PARAMETER_SET), "{name}");
+            let outline = SsdOutline::read(&ssd).unwrap();
+            assert!(
+                outline.parameter_files.iter().any(|f| f == PARAMETER_SET),
+                "{name}"
+            );
             // Identifiers every SSP tool accepts: letters, digits and underscores.
             for attr in [
                 "name=\"",
@@ -629,13 +812,10 @@ mod tests {
                     );
                 }
             }
-            for comp in ssv
-                .split("name=\"")
-                .skip(2)
-                .filter_map(|s| s.split('.').next())
-            {
+            for (path, _) in &set.parameters {
+                let (comp, _) = path.split_once('.').unwrap();
                 assert!(
-                    ssd.contains(&format!("<ssd:Component name=\"{comp}\"")),
+                    outline.components.iter().any(|c| c.name == comp),
                     "{name}: the parameter set names a component {comp} the system lacks"
                 );
             }
