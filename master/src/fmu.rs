@@ -120,6 +120,22 @@ api! {
     get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut Str) -> Status;
 }
 
+/// The first problems of a description, joined, with how many more there are: a hostile
+/// description can have thousands, and a message must stay readable.
+fn first(problems: &[String]) -> String {
+    const SHOWN: usize = 8;
+    let mut text = problems
+        .iter()
+        .take(SHOWN)
+        .map(|p| crate::archive::clip(p, 200))
+        .collect::<Vec<_>>()
+        .join("; ");
+    if problems.len() > SHOWN {
+        text.push_str(&format!("; and {} more", problems.len() - SHOWN));
+    }
+    text
+}
+
 /// An unpacked FMU with its binary loaded.
 pub struct Fmu {
     pub description: ModelDescription,
@@ -211,20 +227,16 @@ impl Fmu {
         };
         if !problems.is_empty() {
             if o.validation == crate::Validation::Refuse {
-                return Err(Error::Description(format!(
-                    "{label}: {}",
-                    problems.join("; ")
-                )));
+                return Err(Error::Description(format!("{label}: {}", first(&problems))));
             }
             for p in &problems {
                 log::warn!("{label}: {p}");
             }
         }
         let description = ModelDescription::parse(&xml).map_err(|e| match e {
-            Error::Description(m) if !problems.is_empty() => Error::Description(format!(
-                "{label}: {m} (its problems: {})",
-                problems.join("; ")
-            )),
+            Error::Description(m) if !problems.is_empty() => {
+                Error::Description(format!("{label}: {m} (its problems: {})", first(&problems)))
+            }
             Error::Description(m) => Error::Description(format!("{label}: {m}")),
             e => e,
         })?;
@@ -1069,4 +1081,24 @@ fn cstring(s: &str) -> Result<CString, Error> {
         expected: "a string without NUL".into(),
         got: "NUL byte".into(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_description_s_problems_are_listed_briefly() {
+        let many: Vec<String> = (0..5000)
+            .map(|i| format!("index {i} is not a variable"))
+            .collect();
+        let text = super::first(&many);
+        assert!(
+            text.starts_with("index 0 is not a variable; index 1"),
+            "{text}"
+        );
+        assert!(text.ends_with("; and 4992 more"), "{text}");
+        assert!(text.len() < 400, "{}", text.len());
+        let long = vec!["x".repeat(10_000)];
+        assert!(super::first(&long).len() <= 200);
+        assert_eq!(super::first(&["one".into(), "two".into()]), "one; two");
+    }
 }

@@ -422,3 +422,21 @@ pub fn write_zip<N: AsRef<str>>(path: &Path, entries: impl IntoIterator<Item = (
     }
     zip.finish().unwrap();
 }
+
+/// The cells of the Markdown table that starts with the line `header` in `text`.
+pub fn markdown_table(text: &str, header: &str) -> Vec<Vec<String>> {
+    let start = text
+        .find(&format!("\n{header}\n"))
+        .unwrap_or_else(|| panic!("no table {header:?}"));
+    text[start + 1..]
+        .lines()
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            l.trim_matches('|')
+                .split('|')
+                .map(|c| c.trim().to_owned())
+                .collect()
+        })
+        .collect()
+}

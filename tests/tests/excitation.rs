@@ -222,14 +222,16 @@ fn seat_excitation_drives_seat_plant_for_60_s_of_em5() {
         .unwrap();
     sys.connect("floor.q_s", "seat.q_s").unwrap();
     sys.connect("floor.v_s", "seat.v_s").unwrap();
-    let rec = sys
-        .run(
+    let run = |sys: &mut System| {
+        sys.run(
             0.0,
             60.0,
             1e-3,
             &["floor.a_s", "seat.a_1", "seat.r", "seat.p_as"],
         )
-        .unwrap();
+        .unwrap()
+    };
+    let rec = run(&mut sys);
     let path = scratch_dir("excitation").join("passive_em5_55kg.csv");
     rec.write_csv(&path).unwrap();
     assert!(std::fs::metadata(&path).unwrap().len() > 1_000_000);
@@ -253,15 +255,7 @@ fn seat_excitation_drives_seat_plant_for_60_s_of_em5() {
     ssp.system
         .parameter("seat", "bodyMass", Value::Real(55.0))
         .unwrap();
-    let packaged = ssp
-        .system
-        .run(
-            0.0,
-            60.0,
-            1e-3,
-            &["floor.a_s", "seat.a_1", "seat.r", "seat.p_as"],
-        )
-        .unwrap();
+    let packaged = run(&mut ssp.system);
     assert_eq!(packaged.time, rec.time);
     assert!(
         packaged.columns == rec.columns,

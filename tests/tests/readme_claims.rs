@@ -81,17 +81,7 @@ fn table1_in_every_coupling_and_at_an_eighth_of_the_step_keeps_the_readme_s_boun
     let docs =
         std::fs::read_to_string(xtask::workspace_root().join("docs").join("masters.md")).unwrap();
     let header = "| suspension | input | kg | TFE_z default | plain | plain-step-first | 0.125 ms | s_tz default | plain | 0.125 ms |";
-    let rows: Vec<Vec<String>> = docs[docs.find(header).expect("the table")..]
-        .lines()
-        .skip(2)
-        .take_while(|l| l.starts_with('|'))
-        .map(|l| {
-            l.trim_matches('|')
-                .split('|')
-                .map(|c| c.trim().to_owned())
-                .collect()
-        })
-        .collect();
+    let rows = integration_tests::markdown_table(&docs, header);
     assert_eq!(rows.len(), 18);
     let change = |x: &serde_json::Value, y: &serde_json::Value| {
         format!(

@@ -8,7 +8,7 @@ use std::process::Command;
 use std::sync::OnceLock;
 
 use integration_tests::claims::{self, prose};
-use integration_tests::{fmu_path, run_command, scratch_dir, seatsim};
+use integration_tests::{fmu_path, markdown_table, run_command, scratch_dir, seatsim};
 
 /// Relative tolerance of a fresh figure against the committed one. Run to run the figures are
 /// bit-identical (measured: two runs and the committed results/table1.json, equal to the bit);
@@ -452,24 +452,6 @@ fn every_committed_row_is_within_the_accuracy_target_of_a_fine_internal_step() {
     }
 }
 
-/// The cells of the Markdown table that starts with the line `header` in `text`.
-fn table(text: &str, header: &str) -> Vec<Vec<String>> {
-    let start = text
-        .find(&format!("\n{header}\n"))
-        .unwrap_or_else(|| panic!("no table {header:?}"));
-    text[start + 1..]
-        .lines()
-        .skip(2)
-        .take_while(|l| l.starts_with('|'))
-        .map(|l| {
-            l.trim_matches('|')
-                .split('|')
-                .map(|c| c.trim().to_owned())
-                .collect()
-        })
-        .collect()
-}
-
 /// "a" when both are the same, else "a-b" (as the README writes ranges).
 fn range(values: &[f64], digits: usize) -> String {
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
@@ -576,8 +558,8 @@ fn the_readme_and_docs_quote_the_committed_results() {
     let readme = read(xtask::workspace_root().join("README.md"));
     let header = "| suspension | input | mass [kg] | TFE_z | paper sim | dev | paper meas | s_tz [mm] | paper sim | dev | paper meas | SEAT | VDV seat |";
     let committed = read(results("table1.md"));
-    let ours = table(&format!("\n{committed}"), header);
-    let theirs = table(&readme, header);
+    let ours = markdown_table(&format!("\n{committed}"), header);
+    let theirs = markdown_table(&readme, header);
     assert_eq!((ours.len(), theirs.len()), (18, 18));
     for (a, b) in theirs.iter().zip(&ours) {
         assert_eq!(a, b, "README's Table 1 vs results/table1.md");
@@ -587,7 +569,7 @@ fn the_readme_and_docs_quote_the_committed_results() {
     let curves = summaries();
     let report = read(results("report.md"));
     let fine = fine_peaks();
-    let rows = table(
+    let rows = markdown_table(
         &report,
         "| curve | peak | at | peak, 0.05 Hz bins | isolates from | mean 0.5-4 Hz | mean 4-20 Hz |",
     );
@@ -677,9 +659,9 @@ fn the_readme_and_docs_quote_the_committed_results() {
 
     // docs/fmus.md's cab table: results/cabin.md's rows, 55 / 98 kg in one cell.
     let cab_md = read(results("cabin.md"));
-    let ours = table(&format!("\n{cab_md}"), cab_md.lines().next().unwrap());
+    let ours = markdown_table(&format!("\n{cab_md}"), cab_md.lines().next().unwrap());
     let docs = read(xtask::workspace_root().join("docs").join("fmus.md"));
-    let theirs = table(
+    let theirs = markdown_table(
         &docs,
         "| seat | cab [kg] | TFE_z frame, two-way | one-way | effect | TFE_z floor, two-way | one-way | effect | s_tz two-way [mm] | one-way |",
     );
