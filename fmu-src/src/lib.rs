@@ -337,6 +337,42 @@ macro_rules! export_fmi2 {
                 unsafe { abi::get_string_status::<M>(c) }
             }
 
+            // Each export has the signature the importer calls.
+            const _: fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;
+            const _: fmi2GetVersionTYPE = fmi2GetVersion;
+            const _: fmi2SetDebugLoggingTYPE = fmi2SetDebugLogging;
+            const _: fmi2InstantiateTYPE = fmi2Instantiate;
+            const _: fmi2FreeInstanceTYPE = fmi2FreeInstance;
+            const _: fmi2SetupExperimentTYPE = fmi2SetupExperiment;
+            const _: fmi2EnterInitializationModeTYPE = fmi2EnterInitializationMode;
+            const _: fmi2ExitInitializationModeTYPE = fmi2ExitInitializationMode;
+            const _: fmi2TerminateTYPE = fmi2Terminate;
+            const _: fmi2ResetTYPE = fmi2Reset;
+            const _: fmi2GetRealTYPE = fmi2GetReal;
+            const _: fmi2GetIntegerTYPE = fmi2GetInteger;
+            const _: fmi2GetBooleanTYPE = fmi2GetBoolean;
+            const _: fmi2GetStringTYPE = fmi2GetString;
+            const _: fmi2SetRealTYPE = fmi2SetReal;
+            const _: fmi2SetIntegerTYPE = fmi2SetInteger;
+            const _: fmi2SetBooleanTYPE = fmi2SetBoolean;
+            const _: fmi2SetStringTYPE = fmi2SetString;
+            const _: fmi2GetFMUstateTYPE = fmi2GetFMUstate;
+            const _: fmi2SetFMUstateTYPE = fmi2SetFMUstate;
+            const _: fmi2FreeFMUstateTYPE = fmi2FreeFMUstate;
+            const _: fmi2SerializedFMUstateSizeTYPE = fmi2SerializedFMUstateSize;
+            const _: fmi2SerializeFMUstateTYPE = fmi2SerializeFMUstate;
+            const _: fmi2DeSerializeFMUstateTYPE = fmi2DeSerializeFMUstate;
+            const _: fmi2GetDirectionalDerivativeTYPE = fmi2GetDirectionalDerivative;
+            const _: fmi2SetRealInputDerivativesTYPE = fmi2SetRealInputDerivatives;
+            const _: fmi2GetRealOutputDerivativesTYPE = fmi2GetRealOutputDerivatives;
+            const _: fmi2DoStepTYPE = fmi2DoStep;
+            const _: fmi2CancelStepTYPE = fmi2CancelStep;
+            const _: fmi2GetStatusTYPE = fmi2GetStatus;
+            const _: fmi2GetRealStatusTYPE = fmi2GetRealStatus;
+            const _: fmi2GetIntegerStatusTYPE = fmi2GetIntegerStatus;
+            const _: fmi2GetBooleanStatusTYPE = fmi2GetBooleanStatus;
+            const _: fmi2GetStringStatusTYPE = fmi2GetStringStatus;
+
             static MODEL_DESCRIPTION: std::sync::OnceLock<std::ffi::CString> =
                 std::sync::OnceLock::new();
             static DOCUMENTATION: std::sync::OnceLock<std::ffi::CString> =

@@ -1,59 +1,37 @@
 //! Loading an FMU and calling it: the unpacked archive, the resolved FMI 2.0 functions, and a
 //! safe instance type whose calls return `Result`.
 
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::ffi::{c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 use crate::description::ModelDescription;
 use crate::Error;
 
-pub type Component = *mut c_void;
-pub type FmuStatePtr = *mut c_void;
-type Vr = c_uint;
-type Bool = c_int;
-type Str = *const c_char;
-type Status = c_int;
+use fmi2::*;
 
-pub const OK: Status = 0;
-pub const WARNING: Status = 1;
-pub const DISCARD: Status = 2;
-pub const ERROR: Status = 3;
-pub const FATAL: Status = 4;
-pub const PENDING: Status = 5;
-
-pub fn status_name(s: Status) -> &'static str {
-    match s {
-        OK => "fmi2OK",
-        WARNING => "fmi2Warning",
-        DISCARD => "fmi2Discard",
-        ERROR => "fmi2Error",
-        FATAL => "fmi2Fatal",
-        PENDING => "fmi2Pending",
-        _ => "unknown status",
-    }
-}
-
-#[repr(C)]
-pub struct CallbackFunctions {
-    pub logger: unsafe extern "C" fn(*mut c_void, Str, Status, Str, Str, ...),
-    pub allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    pub free_memory: unsafe extern "C" fn(*mut c_void),
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
-    pub component_environment: *mut c_void,
-}
+pub use fmi2::status_name;
+pub type FmuStatePtr = fmi2FMUstate;
+type Str = fmi2String;
 
 extern "C" {
     /// The variadic logger, in logger.c.
-    fn fmi_master_logger(env: *mut c_void, instance: Str, status: Status, cat: Str, msg: Str, ...);
+    fn fmi_master_logger(
+        env: fmi2ComponentEnvironment,
+        instance: Str,
+        status: fmi2Status,
+        cat: Str,
+        msg: Str,
+        ...
+    );
 }
 
 macro_rules! api {
-    ($( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ; )*) => {
+    ($( $field:ident : $sym:literal => $ty:ty ; )*) => {
         /// Every FMI 2.0 common and co-simulation function, resolved from the binary.
         #[allow(non_snake_case)]
         pub struct Api {
-            $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )*
+            $( pub $field: $ty, )*
             _lib: libloading::Library,
         }
 
@@ -66,13 +44,11 @@ macro_rules! api {
                     .map_err(|e| Error::Library(format!("{label}: {}", chain(&e))))?;
                 let mut missing = Vec::new();
                 $(
-                    // SAFETY: the symbol has the FMI 2.0 signature declared here.
-                    let $field = unsafe {
-                        lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($sym.as_bytes())
-                    }
-                    .map(|s| *s)
-                    .map_err(|_| missing.push($sym.to_string()))
-                    .ok();
+                    // SAFETY: the symbol has the FMI 2.0 signature declared in fmi2.
+                    let $field = unsafe { lib.get::<$ty>($sym.as_bytes()) }
+                        .map(|s| *s)
+                        .map_err(|_| missing.push($sym.to_string()))
+                        .ok();
                 )*
                 if !missing.is_empty() {
                     return Err(Error::MissingFunctions(missing));
@@ -84,40 +60,40 @@ macro_rules! api {
 }
 
 api! {
-    get_types_platform: "fmi2GetTypesPlatform" => fn() -> Str;
-    get_version: "fmi2GetVersion" => fn() -> Str;
-    set_debug_logging: "fmi2SetDebugLogging" => fn(Component, Bool, usize, *const Str) -> Status;
-    instantiate: "fmi2Instantiate" => fn(Str, c_int, Str, Str, *const CallbackFunctions, Bool, Bool) -> Component;
-    free_instance: "fmi2FreeInstance" => fn(Component);
-    setup_experiment: "fmi2SetupExperiment" => fn(Component, Bool, f64, f64, Bool, f64) -> Status;
-    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Component) -> Status;
-    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Component) -> Status;
-    terminate: "fmi2Terminate" => fn(Component) -> Status;
-    reset: "fmi2Reset" => fn(Component) -> Status;
-    get_real: "fmi2GetReal" => fn(Component, *const Vr, usize, *mut f64) -> Status;
-    get_integer: "fmi2GetInteger" => fn(Component, *const Vr, usize, *mut c_int) -> Status;
-    get_boolean: "fmi2GetBoolean" => fn(Component, *const Vr, usize, *mut Bool) -> Status;
-    get_string: "fmi2GetString" => fn(Component, *const Vr, usize, *mut Str) -> Status;
-    set_real: "fmi2SetReal" => fn(Component, *const Vr, usize, *const f64) -> Status;
-    set_integer: "fmi2SetInteger" => fn(Component, *const Vr, usize, *const c_int) -> Status;
-    set_boolean: "fmi2SetBoolean" => fn(Component, *const Vr, usize, *const Bool) -> Status;
-    set_string: "fmi2SetString" => fn(Component, *const Vr, usize, *const Str) -> Status;
-    get_fmu_state: "fmi2GetFMUstate" => fn(Component, *mut FmuStatePtr) -> Status;
-    set_fmu_state: "fmi2SetFMUstate" => fn(Component, FmuStatePtr) -> Status;
-    free_fmu_state: "fmi2FreeFMUstate" => fn(Component, *mut FmuStatePtr) -> Status;
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Component, FmuStatePtr, *mut usize) -> Status;
-    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Component, FmuStatePtr, *mut c_char, usize) -> Status;
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Component, *const c_char, usize, *mut FmuStatePtr) -> Status;
-    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Component, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> Status;
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status;
-    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status;
-    do_step: "fmi2DoStep" => fn(Component, f64, f64, Bool) -> Status;
-    cancel_step: "fmi2CancelStep" => fn(Component) -> Status;
-    get_status: "fmi2GetStatus" => fn(Component, c_int, *mut Status) -> Status;
-    get_real_status: "fmi2GetRealStatus" => fn(Component, c_int, *mut f64) -> Status;
-    get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> Status;
-    get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut Bool) -> Status;
-    get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut Str) -> Status;
+    get_types_platform: "fmi2GetTypesPlatform" => fmi2GetTypesPlatformTYPE;
+    get_version: "fmi2GetVersion" => fmi2GetVersionTYPE;
+    set_debug_logging: "fmi2SetDebugLogging" => fmi2SetDebugLoggingTYPE;
+    instantiate: "fmi2Instantiate" => fmi2InstantiateTYPE;
+    free_instance: "fmi2FreeInstance" => fmi2FreeInstanceTYPE;
+    setup_experiment: "fmi2SetupExperiment" => fmi2SetupExperimentTYPE;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fmi2EnterInitializationModeTYPE;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fmi2ExitInitializationModeTYPE;
+    terminate: "fmi2Terminate" => fmi2TerminateTYPE;
+    reset: "fmi2Reset" => fmi2ResetTYPE;
+    get_real: "fmi2GetReal" => fmi2GetRealTYPE;
+    get_integer: "fmi2GetInteger" => fmi2GetIntegerTYPE;
+    get_boolean: "fmi2GetBoolean" => fmi2GetBooleanTYPE;
+    get_string: "fmi2GetString" => fmi2GetStringTYPE;
+    set_real: "fmi2SetReal" => fmi2SetRealTYPE;
+    set_integer: "fmi2SetInteger" => fmi2SetIntegerTYPE;
+    set_boolean: "fmi2SetBoolean" => fmi2SetBooleanTYPE;
+    set_string: "fmi2SetString" => fmi2SetStringTYPE;
+    get_fmu_state: "fmi2GetFMUstate" => fmi2GetFMUstateTYPE;
+    set_fmu_state: "fmi2SetFMUstate" => fmi2SetFMUstateTYPE;
+    free_fmu_state: "fmi2FreeFMUstate" => fmi2FreeFMUstateTYPE;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fmi2SerializedFMUstateSizeTYPE;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fmi2SerializeFMUstateTYPE;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fmi2DeSerializeFMUstateTYPE;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivativeTYPE;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivativesTYPE;
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fmi2GetRealOutputDerivativesTYPE;
+    do_step: "fmi2DoStep" => fmi2DoStepTYPE;
+    cancel_step: "fmi2CancelStep" => fmi2CancelStepTYPE;
+    get_status: "fmi2GetStatus" => fmi2GetStatusTYPE;
+    get_real_status: "fmi2GetRealStatus" => fmi2GetRealStatusTYPE;
+    get_integer_status: "fmi2GetIntegerStatus" => fmi2GetIntegerStatusTYPE;
+    get_boolean_status: "fmi2GetBooleanStatus" => fmi2GetBooleanStatusTYPE;
+    get_string_status: "fmi2GetStringStatus" => fmi2GetStringStatusTYPE;
 }
 
 /// The first problems of a description, joined, with how many more there are: a hostile
@@ -379,10 +355,11 @@ struct LogSink {
 /// # Safety
 /// Called by logger.c with the environment pointer we registered and valid C strings.
 #[no_mangle]
+#[allow(non_upper_case_globals)] // the fmi2 status names in patterns
 unsafe extern "C" fn fmi_master_log(
     env: *mut c_void,
     instance: Str,
-    status: Status,
+    status: fmi2Status,
     cat: Str,
     msg: Str,
 ) {
@@ -402,8 +379,8 @@ unsafe extern "C" fn fmi_master_log(
             message: text(msg),
         };
         let level = match status {
-            OK => log::Level::Info,
-            WARNING | DISCARD => log::Level::Warn,
+            fmi2OK => log::Level::Info,
+            fmi2Warning | fmi2Discard => log::Level::Warn,
             _ => log::Level::Error,
         };
         log::log!(target: "fmu", level, "[{}] {} {}: {}", m.instance, status_name(status), m.category, m.message);
@@ -434,8 +411,8 @@ unsafe extern "C" fn release(p: *mut c_void) {
 pub struct FmuState(FmuStatePtr);
 
 /// fmi2StatusKind values.
-pub const LAST_SUCCESSFUL_TIME: i32 = 2;
-pub const TERMINATED: i32 = 3;
+pub const LAST_SUCCESSFUL_TIME: fmi2StatusKind = fmi2LastSuccessfulTime;
+pub const TERMINATED: fmi2StatusKind = fmi2Terminated;
 
 /// What became of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -511,9 +488,9 @@ impl Value {
 /// are `Ok`, anything else an [`Error::Call`] with the messages the FMU logged during the call.
 pub struct Instance {
     fmu: Arc<Fmu>,
-    c: Component,
+    c: fmi2Component,
     sink: Box<LogSink>,
-    _callbacks: Box<CallbackFunctions>,
+    _callbacks: Box<fmi2CallbackFunctions>,
     pub name: String,
 }
 
@@ -546,12 +523,12 @@ impl Instance {
         logging_on: bool,
     ) -> Result<Instance, Error> {
         let sink = Box::new(LogSink::default());
-        let callbacks = Box::new(CallbackFunctions {
-            logger: fmi_master_logger,
-            allocate_memory: allocate,
-            free_memory: release,
-            step_finished: None,
-            component_environment: &*sink as *const LogSink as *mut c_void,
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(fmi_master_logger),
+            allocateMemory: Some(allocate),
+            freeMemory: Some(release),
+            stepFinished: None,
+            componentEnvironment: &*sink as *const LogSink as fmi2ComponentEnvironment,
         });
         let cname = cstring(name)?;
         let cguid = cstring(guid)?;
@@ -566,7 +543,7 @@ impl Instance {
                 uri.as_ptr(),
                 &*callbacks,
                 0,
-                logging_on as Bool,
+                logging_on as fmi2Boolean,
             )
         };
         if c.is_null() {
@@ -595,7 +572,7 @@ impl Instance {
 
     /// The raw component and functions, for calls this type does not wrap (e.g. to test an FMU's
     /// handling of illegal calls).
-    pub fn raw(&self) -> (&Api, Component) {
+    pub fn raw(&self) -> (&Api, fmi2Component) {
         (&self.fmu.api, self.c)
     }
 
@@ -613,8 +590,8 @@ impl Instance {
     }
 
     /// Turns a status into a Result, with the messages logged since `mark`.
-    pub fn check(&self, function: &str, status: Status, mark: usize) -> Result<(), Error> {
-        if status == OK || status == WARNING {
+    pub fn check(&self, function: &str, status: fmi2Status, mark: usize) -> Result<(), Error> {
+        if status == fmi2OK || status == fmi2Warning {
             return Ok(());
         }
         let messages = self
@@ -631,7 +608,11 @@ impl Instance {
         })
     }
 
-    fn call(&self, function: &str, f: impl FnOnce(&Api, Component) -> Status) -> Result<(), Error> {
+    fn call(
+        &self,
+        function: &str,
+        f: impl FnOnce(&Api, fmi2Component) -> fmi2Status,
+    ) -> Result<(), Error> {
         let mark = self.message_count();
         let status = f(&self.fmu.api, self.c);
         self.check(function, status, mark)
@@ -645,7 +626,7 @@ impl Instance {
         let ptrs: Vec<Str> = cats.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: `ptrs` holds `len` valid strings for the duration of the call.
         self.call("fmi2SetDebugLogging", |a, c| unsafe {
-            (a.set_debug_logging)(c, on as Bool, ptrs.len(), ptrs.as_ptr())
+            (a.set_debug_logging)(c, on as fmi2Boolean, ptrs.len(), ptrs.as_ptr())
         })
     }
 
@@ -657,7 +638,7 @@ impl Instance {
                 0,
                 0.0,
                 start,
-                stop.is_some() as Bool,
+                stop.is_some() as fmi2Boolean,
                 stop.unwrap_or(0.0),
             )
         })
@@ -701,7 +682,7 @@ impl Instance {
         let mark = self.message_count();
         // SAFETY: a live component.
         let status = unsafe { (self.fmu.api.do_step)(self.c, t, h, 1) };
-        if status != DISCARD {
+        if status != fmi2Discard {
             return self.check("fmi2DoStep", status, mark).map(|_| Step::Done);
         }
         let messages = self
@@ -724,7 +705,7 @@ impl Instance {
 
     /// fmi2GetBooleanStatus of `kind` (fmi2StatusKind: 3 is fmi2Terminated).
     pub fn get_boolean_status(&mut self, kind: i32) -> Result<bool, Error> {
-        let mut v: Bool = 0;
+        let mut v: fmi2Boolean = 0;
         // SAFETY: a live component and a valid out pointer.
         self.call("fmi2GetBooleanStatus", |a, c| unsafe {
             (a.get_boolean_status)(c, kind, &mut v)
@@ -734,7 +715,7 @@ impl Instance {
 
     /// fmi2GetStatus of `kind` (0 is fmi2DoStepStatus, 1 fmi2PendingStatus): a status code.
     pub fn get_status(&mut self, kind: i32) -> Result<i32, Error> {
-        let mut v: Status = OK;
+        let mut v: fmi2Status = fmi2OK;
         // SAFETY: a live component and a valid out pointer.
         self.call("fmi2GetStatus", |a, c| unsafe {
             (a.get_status)(c, kind, &mut v)
@@ -895,7 +876,7 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), Error> {
-        let mut raw = vec![0 as Bool; vrs.len()];
+        let mut raw = vec![0 as fmi2Boolean; vrs.len()];
         // SAFETY: both buffers hold `len` elements.
         self.call("fmi2GetBoolean", |a, c| unsafe {
             (a.get_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
@@ -907,7 +888,7 @@ impl Instance {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
-        let raw: Vec<Bool> = values.iter().map(|&b| b as Bool).collect();
+        let raw: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         // SAFETY: both buffers hold `len` elements.
         self.call("fmi2SetBoolean", |a, c| unsafe {
             (a.set_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr())
@@ -1053,7 +1034,7 @@ impl Instance {
         let mut bytes = vec![0u8; size];
         // SAFETY: the buffer holds `size` bytes.
         self.call("fmi2SerializeFMUstate", |a, c| unsafe {
-            (a.serialize_fmu_state)(c, state.0, bytes.as_mut_ptr() as *mut c_char, size)
+            (a.serialize_fmu_state)(c, state.0, bytes.as_mut_ptr() as *mut fmi2Byte, size)
         })?;
         Ok(bytes)
     }
@@ -1062,7 +1043,7 @@ impl Instance {
         let mut s: FmuStatePtr = std::ptr::null_mut();
         // SAFETY: the buffer holds `len` bytes.
         self.call("fmi2DeSerializeFMUstate", |a, c| unsafe {
-            (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s)
+            (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
         })?;
         Ok(FmuState(s))
     }

@@ -33,12 +33,9 @@ pub const CALLS: usize = 40;
 /// packaged FMUs to it on 2 loaded cores (slowest measured: 425 ms).
 pub const SLOW: Duration = Duration::from_secs(1);
 
-const OK: c_int = 0;
-const WARNING: c_int = 1;
-const DISCARD: c_int = 2;
-const ERROR: c_int = 3;
+use fmi2::{fmi2Discard as DISCARD, fmi2Error as ERROR, fmi2OK as OK, fmi2Warning as WARNING};
 /// fmi2True, for noSetFMUStatePriorCurrentPoint.
-const TRUE: c_int = 1;
+const TRUE: fmi2::fmi2Boolean = fmi2::fmi2True;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum St {
@@ -162,8 +159,8 @@ impl Seq<'_> {
         name: &str,
         allowed: &[St],
         ok_to: Option<St>,
-        f: impl FnOnce() -> c_int,
-    ) -> c_int {
+        f: impl FnOnce() -> fmi2::fmi2Status,
+    ) -> fmi2::fmi2Status {
         let start = Instant::now();
         let status = f();
         let took = start.elapsed();
