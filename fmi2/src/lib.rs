@@ -1,7 +1,11 @@
 //! The FMI 2.0 C types and function signatures, as in `fmi2TypesPlatform.h` and
-//! `fmi2FunctionTypes.h`: one declaration for the exporter (`fmu-src`) and the importer
-//! (`fmi-master`).
+//! `fmi2FunctionTypes.h`, and the closed attribute sets of `modelDescription.xml` ([`schema`]):
+//! one declaration for the exporter (`fmu-src`) and the importer (`fmi-master`).
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
+
+pub mod schema;
+
+pub use schema::{Causality, Initial, Variability};
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
 

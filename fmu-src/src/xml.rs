@@ -6,7 +6,7 @@ use crate::identity::guid;
 use crate::logging::LOG_CATEGORIES;
 use crate::model::Model;
 use crate::units::unit_exponents;
-use crate::variables::{Causality, Start, VarType, Variable, Vr};
+use crate::variables::{Causality, Initial, Start, VarType, Variability, Variable, Vr};
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -140,11 +140,11 @@ struct ScalarVariable {
     #[serde(rename = "@description")]
     description: &'static str,
     #[serde(rename = "@causality")]
-    causality: &'static str,
+    causality: Causality,
     #[serde(rename = "@variability")]
-    variability: &'static str,
+    variability: Variability,
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
+    initial: Option<Initial>,
     #[serde(rename = "$value")]
     ty: TypeElement,
 }
@@ -234,12 +234,9 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
         name: v.name,
         vr: v.vr.0,
         description: v.description,
-        causality: v.causality.xml_name(),
-        variability: v.variability.xml_name(),
-        initial: v
-            .initial
-            .filter(|_| v.causality != Causality::Input)
-            .map(|i| i.xml_name()),
+        causality: v.causality,
+        variability: v.variability,
+        initial: v.initial.filter(|_| v.causality != Causality::Input),
         ty: match v.ty {
             VarType::Real => TypeElement::Real(attrs),
             VarType::Integer => TypeElement::Integer(attrs),

@@ -1,5 +1,6 @@
 //! What the master reads of a `modelDescription.xml`: enough to drive any FMI 2.0 CS FMU.
 
+use fmi2::{Causality, Initial, Variability};
 use serde::Deserialize;
 
 use crate::Error;
@@ -28,9 +29,9 @@ impl VarType {
 pub struct ScalarVariable {
     pub name: String,
     pub value_reference: u32,
-    pub causality: String,
-    pub variability: String,
-    pub initial: Option<String>,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
     pub ty: VarType,
     pub start: Option<String>,
     pub unit: Option<String>,
@@ -125,8 +126,8 @@ impl ModelDescription {
                     max: range(&t.max, |d| &d.max),
                     name: v.name,
                     value_reference: v.value_reference,
-                    causality: v.causality.unwrap_or_else(|| "local".into()),
-                    variability: v.variability.unwrap_or_else(|| "continuous".into()),
+                    causality: v.causality.unwrap_or_default(),
+                    variability: v.variability.unwrap_or_default(),
                     initial: v.initial,
                     ty,
                     start: t.start,
@@ -201,7 +202,9 @@ impl ModelDescription {
     }
 
     pub fn outputs(&self) -> impl Iterator<Item = &ScalarVariable> {
-        self.variables.iter().filter(|v| v.causality == "output")
+        self.variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
     }
 
     /// Whether output `vr` may depend directly on the input `input` (true where the model
@@ -341,11 +344,11 @@ pub(crate) struct RawVariable {
     #[serde(rename = "@description")]
     description: Option<String>,
     #[serde(rename = "@causality")]
-    pub(crate) causality: Option<String>,
+    pub(crate) causality: Option<Causality>,
     #[serde(rename = "@variability")]
-    pub(crate) variability: Option<String>,
+    pub(crate) variability: Option<Variability>,
     #[serde(rename = "@initial")]
-    pub(crate) initial: Option<String>,
+    pub(crate) initial: Option<Initial>,
     #[serde(rename = "Real")]
     pub(crate) real: Option<RawType>,
     #[serde(rename = "Integer")]

@@ -215,7 +215,7 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
     let inputs: Vec<u32> = md
         .variables
         .iter()
-        .filter(|v| v.causality == "input" && v.ty == crate::VarType::Real)
+        .filter(|v| v.causality == fmi2::Causality::Input && v.ty == crate::VarType::Real)
         .map(|v| v.value_reference)
         .collect();
     let integers: Vec<u32> = md

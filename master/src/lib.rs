@@ -14,6 +14,7 @@ pub mod system;
 pub mod validate;
 
 pub use description::{ModelDescription, ScalarVariable, VarType};
+pub use fmi2::{Causality, Initial, Variability};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, OpenOptions, Value};
 pub use sim::{Ended, Experiment, InputTable, Recording, RunLimits};
 pub use ssp::{SspArchive, SspExperiment, SspSystem};

@@ -276,11 +276,11 @@ impl Experiment {
         let mut groups: Vec<(VarType, Vec<u32>, Vec<usize>)> = Vec::new();
         for (k, name) in table.names.iter().enumerate() {
             let v = md.variable(name)?;
-            if v.causality != "input" && v.causality != "parameter" {
+            if v.causality != fmi2::Causality::Input && v.causality != fmi2::Causality::Parameter {
                 return Err(Error::Type {
                     name: name.clone(),
                     expected: "an input".into(),
-                    got: v.causality.clone(),
+                    got: v.causality.to_string(),
                 });
             }
             if v.ty.api() != table.types[k].api() {
@@ -291,7 +291,9 @@ impl Experiment {
                 });
             }
             // Tunable parameters may change in step mode; fixed ones only at the start.
-            if v.causality == "parameter" && v.variability != "tunable" {
+            if v.causality == fmi2::Causality::Parameter
+                && v.variability != fmi2::Variability::Tunable
+            {
                 continue;
             }
             match groups.iter_mut().find(|g| g.0 == v.ty.api()) {
@@ -519,15 +521,16 @@ impl InputTable {
                 table.ignored.push(name.clone());
                 continue;
             };
-            let settable = v.causality == "input"
-                || (v.causality == "parameter" && v.variability == "tunable");
+            let settable = v.causality == fmi2::Causality::Input
+                || (v.causality == fmi2::Causality::Parameter
+                    && v.variability == fmi2::Variability::Tunable);
             if !settable {
                 return Err(Error::Csv(format!(
                     "{}: a {} {} cannot be set during the run{}",
                     column(),
                     v.variability,
                     v.causality,
-                    if v.causality == "parameter" {
+                    if v.causality == fmi2::Causality::Parameter {
                         " (set it once, as a start value)"
                     } else {
                         ""

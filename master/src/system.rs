@@ -358,7 +358,7 @@ impl System {
     /// together: both are set with fmi2SetInteger).
     pub fn connect(&mut self, from: &str, to: &str) -> Result<(), Error> {
         let (f, t) = (self.resolve(from)?, self.resolve(to)?);
-        let check = |causality: &str, path: &str| -> Result<VarType, Error> {
+        let check = |causality: fmi2::Causality, path: &str| -> Result<VarType, Error> {
             let (_, v) = self.variable(path)?;
             if v.causality != causality {
                 return Err(Error::System(format!(
@@ -368,7 +368,10 @@ impl System {
             }
             Ok(v.ty)
         };
-        let (from_ty, to_ty) = (check("output", from)?, check("input", to)?);
+        let (from_ty, to_ty) = (
+            check(fmi2::Causality::Output, from)?,
+            check(fmi2::Causality::Input, to)?,
+        );
         if from_ty.api() != to_ty.api() {
             return Err(Error::System(format!(
                 "{from} ({from_ty:?}) and {to} ({to_ty:?}) have different types"

@@ -5,6 +5,8 @@
 
 use std::collections::HashSet;
 
+use fmi2::{Causality, Initial, Variability};
+
 use crate::description::{RawMd, RawType, RawUnknowns, RawVariable};
 use crate::Error;
 
@@ -94,27 +96,27 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
     };
     let (in_outputs, in_initial) = (listed(outputs), listed(initial));
     for (i, v) in vars.iter().enumerate() {
-        let causality = v.causality.as_deref().unwrap_or("local");
-        let initial = v.initial.as_deref().or(default_initial(v));
-        if causality == "output" && !in_outputs.contains(&(i + 1)) {
+        let causality = v.causality.unwrap_or_default();
+        let initial = v.initial.or(default_initial(v));
+        if causality == Causality::Output && !in_outputs.contains(&(i + 1)) {
             p.push(format!(
                 "output {:?} is missing from ModelStructure/Outputs",
                 v.name
             ));
         }
-        let needs_initial = (causality == "output" && initial != Some("exact"))
-            || causality == "calculatedParameter";
+        let needs_initial = (causality == Causality::Output && initial != Some(Initial::Exact))
+            || causality == Causality::CalculatedParameter;
         if needs_initial && !in_initial.contains(&(i + 1)) {
             p.push(format!(
                 "{causality} {:?} (initial {}) is missing from ModelStructure/InitialUnknowns",
                 v.name,
-                initial.unwrap_or("none")
+                initial.map_or("none", Initial::xml_name)
             ));
         }
     }
     for u in outputs.iter().flat_map(|u| &u.unknowns) {
         if let Some(v) = vars.get(u.index.wrapping_sub(1)) {
-            if v.causality.as_deref() != Some("output") {
+            if v.causality != Some(Causality::Output) {
                 p.push(format!(
                     "ModelStructure/Outputs lists {:?}, which is not an output",
                     v.name
@@ -139,16 +141,11 @@ fn type_of(v: &RawVariable) -> Option<(&'static str, &RawType)> {
 }
 
 /// `initial`'s default for the variable's causality and variability (FMI 2.0, 2.2.7).
-fn default_initial(v: &RawVariable) -> Option<&'static str> {
-    let causality = v.causality.as_deref().unwrap_or("local");
-    let variability = v.variability.as_deref().unwrap_or("continuous");
-    match (causality, variability) {
-        ("input" | "independent", _) => None,
-        (_, "constant") => Some("exact"),
-        ("parameter", _) => Some("exact"),
-        // calculatedParameter, and local or output of any other variability.
-        _ => Some("calculated"),
-    }
+fn default_initial(v: &RawVariable) -> Option<Initial> {
+    Initial::default_for(
+        v.causality.unwrap_or_default(),
+        v.variability.unwrap_or_default(),
+    )
 }
 
 fn check_variable(
@@ -158,8 +155,8 @@ fn check_variable(
     p: &mut Vec<String>,
 ) {
     let name = &v.name;
-    let causality = v.causality.as_deref().unwrap_or("local");
-    let variability = v.variability.as_deref().unwrap_or("continuous");
+    let causality = v.causality.unwrap_or_default();
+    let variability = v.variability.unwrap_or_default();
     if name.is_empty() || name.chars().any(char::is_control) {
         p.push(format!(
             "variable {name:?} has an empty name or a control character in it"
@@ -169,77 +166,44 @@ fn check_variable(
         p.push(format!("variable {name:?} has no type element"));
         return;
     };
-    const CAUSALITIES: [&str; 6] = [
-        "parameter",
-        "calculatedParameter",
-        "input",
-        "output",
-        "local",
-        "independent",
-    ];
-    const VARIABILITIES: [&str; 5] = ["constant", "fixed", "tunable", "discrete", "continuous"];
-    if !CAUSALITIES.contains(&causality) {
-        p.push(format!(
-            "{name:?}: causality {causality:?} is not an FMI 2.0 causality"
-        ));
-        return;
-    }
-    if !VARIABILITIES.contains(&variability) {
-        p.push(format!(
-            "{name:?}: variability {variability:?} is not an FMI 2.0 variability"
-        ));
-        return;
-    }
-    // Table of 2.2.7: which variabilities each causality allows.
-    let allowed: &[&str] = match causality {
-        "parameter" | "calculatedParameter" => &["fixed", "tunable"],
-        "input" => &["discrete", "continuous"],
-        "output" => &["constant", "discrete", "continuous"],
-        "independent" => &["continuous"],
-        _ => &VARIABILITIES,
-    };
+    // Unknown causalities and variabilities are refused when the XML is mapped.
+    let allowed = Variability::allowed(causality);
     if !allowed.contains(&variability) {
         p.push(format!(
             "{name:?}: causality {causality} does not allow variability {variability}"
         ));
     }
-    if variability == "continuous" && ty != "Real" {
+    if variability == Variability::Continuous && ty != "Real" {
         p.push(format!(
             "{name:?}: an {ty} variable cannot be continuous (only Reals are; use discrete)"
         ));
     }
-    if let Some(initial) = v.initial.as_deref() {
-        let allowed: &[&str] = match (causality, variability) {
-            ("input" | "independent", _) => &[],
-            (_, "constant") => &["exact"],
-            ("parameter", _) => &["exact"],
-            ("calculatedParameter", _) | ("local", "fixed" | "tunable") => {
-                &["calculated", "approx"]
-            }
-            _ => &["exact", "approx", "calculated"],
-        };
+    if let Some(initial) = v.initial {
+        let allowed = Initial::allowed(causality, variability);
         if !allowed.contains(&initial) {
             p.push(format!(
                 "{name:?}: initial=\"{initial}\" is not allowed for a {variability} {causality}{}",
                 if allowed.is_empty() {
                     " (it must have no initial attribute)".to_owned()
                 } else {
-                    format!(" (allowed: {})", allowed.join(", "))
+                    let names: Vec<_> = allowed.iter().map(|i| i.xml_name()).collect();
+                    format!(" (allowed: {})", names.join(", "))
                 }
             ));
         }
     }
-    let initial = v.initial.as_deref().or(default_initial(v));
-    let needs_start = matches!(initial, Some("exact" | "approx")) || causality == "input";
-    let forbids_start = initial == Some("calculated") || causality == "independent";
+    let initial = v.initial.or(default_initial(v));
+    let needs_start =
+        matches!(initial, Some(Initial::Exact | Initial::Approx)) || causality == Causality::Input;
+    let forbids_start = initial == Some(Initial::Calculated) || causality == Causality::Independent;
     match (&t.start, needs_start, forbids_start) {
         (None, true, _) => p.push(format!(
             "{name:?}: a {causality} with initial {} needs a start value",
-            initial.unwrap_or("none")
+            initial.map_or("none", Initial::xml_name)
         )),
         (Some(_), _, true) => p.push(format!(
             "{name:?}: a start value is not allowed with initial {} ({causality})",
-            initial.unwrap_or("none")
+            initial.map_or("none", Initial::xml_name)
         )),
         _ => {}
     }
@@ -323,12 +287,13 @@ fn check_unknowns(what: &str, u: Option<&RawUnknowns>, vars: &[RawVariable], p: 
             match d.parse::<usize>() {
                 Ok(i) if (1..=n).contains(&i) => {
                     let dep = &vars[i - 1];
-                    let c = dep.causality.as_deref().unwrap_or("local");
+                    let c = dep.causality.unwrap_or_default();
                     // Outputs depend on inputs (and states, which CS does not expose); initial
                     // unknowns also on parameters.
+                    use Causality::*;
                     let ok = match what {
-                        "Outputs" => matches!(c, "input" | "local" | "independent"),
-                        _ => matches!(c, "input" | "parameter" | "local" | "independent"),
+                        "Outputs" => matches!(c, Input | Local | Independent),
+                        _ => matches!(c, Input | Parameter | Local | Independent),
                     };
                     if !ok {
                         p.push(format!(
@@ -366,18 +331,17 @@ fn check_aliases(vars: &[RawVariable], p: &mut Vec<String>) {
             continue;
         };
         let at = type_of(a).map(|x| x.1);
-        let causality = |x: &RawVariable| x.causality.clone().unwrap_or_else(|| "local".into());
-        let variability =
-            |x: &RawVariable| x.variability.clone().unwrap_or_else(|| "continuous".into());
+        let causality = |x: &RawVariable| x.causality.unwrap_or_default();
+        let variability = |x: &RawVariable| x.variability.unwrap_or_default();
         let mut why = Vec::new();
-        if variability(v) != "constant"
+        if variability(v) != Variability::Constant
             && t.start.is_some()
             && at.is_some_and(|t| t.start.is_some())
         {
             why.push("both have a start value".to_owned());
         }
         for x in [a, v] {
-            if matches!(causality(x).as_str(), "input" | "parameter") {
+            if matches!(causality(x), Causality::Input | Causality::Parameter) {
                 why.push(format!("{:?} is a {}", x.name, causality(x)));
             }
         }

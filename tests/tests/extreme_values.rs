@@ -53,7 +53,7 @@ fn configurations(id: &str) -> Vec<Vec<(&'static str, Value)>> {
 struct Var {
     name: String,
     vr: u32,
-    causality: String,
+    causality: fmi_master::Causality,
     min: Option<f64>,
     max: Option<f64>,
 }
@@ -93,7 +93,7 @@ fn variables(fmu: &Fmu) -> Vec<Var> {
             Var {
                 name: v.name.clone(),
                 vr: v.value_reference,
-                causality: v.causality.clone(),
+                causality: v.causality,
                 min,
                 max,
             }
@@ -206,12 +206,15 @@ fn every_extreme_value_runs_in_range_or_fails_by_name() {
         let all = variables(&fmu);
         let outputs: Vec<Var> = all
             .iter()
-            .filter(|v| v.causality == "output")
+            .filter(|v| v.causality == fmi_master::Causality::Output)
             .cloned()
             .collect();
         let tried: Vec<&Var> = all
             .iter()
-            .filter(|v| v.causality == "parameter" || v.causality == "input")
+            .filter(|v| {
+                v.causality == fmi_master::Causality::Parameter
+                    || v.causality == fmi_master::Causality::Input
+            })
             .collect();
         vars_tried += tried.len();
         for config in configurations(id) {
@@ -221,7 +224,7 @@ fn every_extreme_value_runs_in_range_or_fails_by_name() {
                 other => panic!("{id} {config:?}: the configuration itself: {other:?}"),
             }
             for var in &tried {
-                let whens: &[When] = if var.causality == "input" {
+                let whens: &[When] = if var.causality == fmi_master::Causality::Input {
                     &[When::Init, When::Step]
                 } else {
                     &[When::Init]
@@ -310,12 +313,15 @@ fn the_controllers_refuse_inputs_beyond_the_plants_outputs() {
         let control = variables(&open(id));
         let outputs: Vec<Var> = control
             .iter()
-            .filter(|v| v.causality == "output")
+            .filter(|v| v.causality == fmi_master::Causality::Output)
             .cloned()
             .collect();
         for corner in [-1.0, 1.0] {
             let mut inst = started(id);
-            for v in control.iter().filter(|v| v.causality == "input") {
+            for v in control
+                .iter()
+                .filter(|v| v.causality == fmi_master::Causality::Input)
+            {
                 let Some(p) = plant.iter().find(|p| p.name == v.name) else {
                     continue;
                 };

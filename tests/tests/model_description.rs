@@ -146,7 +146,10 @@ fn direct_feedthrough_is_what_the_fmus_do() {
         let inputs: Vec<&fmi_master::ScalarVariable> = md
             .variables
             .iter()
-            .filter(|v| v.causality == "input" && v.variability == "continuous")
+            .filter(|v| {
+                v.causality == fmi_master::Causality::Input
+                    && v.variability == fmi_master::Variability::Continuous
+            })
             .collect();
         assert!(!inputs.is_empty() || *id == "SeatExcitation", "{id}");
         for input in inputs {
@@ -324,7 +327,10 @@ fn initial_dependencies_are_what_the_fmus_do() {
         let expected: Vec<&str> = md
             .variables
             .iter()
-            .filter(|v| v.causality == "output" || v.causality == "calculatedParameter")
+            .filter(|v| {
+                v.causality == fmi_master::Causality::Output
+                    || v.causality == fmi_master::Causality::CalculatedParameter
+            })
             .map(|v| v.name.as_str())
             .collect();
         let names: Vec<&str> = unknown.iter().map(|v| v.name.as_str()).collect();
@@ -335,7 +341,10 @@ fn initial_dependencies_are_what_the_fmus_do() {
             .variables
             .iter()
             .enumerate()
-            .filter(|(_, v)| v.causality == "input" || v.causality == "parameter")
+            .filter(|(_, v)| {
+                v.causality == fmi_master::Causality::Input
+                    || v.causality == fmi_master::Causality::Parameter
+            })
             .map(|(i, v)| (i + 1, v))
             .collect();
         // responded[k]: the knowns (by index) that moved unknown k, at any point.
@@ -422,7 +431,7 @@ fn parameters_set_in_step_mode_move_only_declared_outputs() {
             .variables
             .iter()
             .enumerate()
-            .filter(|(_, v)| v.causality == "parameter");
+            .filter(|(_, v)| v.causality == fmi_master::Causality::Parameter);
         for (i, p) in parameters {
             let mut inst = after_five_steps(&fmu, id);
             let before = read(&mut inst);
@@ -436,7 +445,7 @@ fn parameters_set_in_step_mode_move_only_declared_outputs() {
                 .filter(|(_, (a, b))| a.to_bits() != b.to_bits())
                 .map(|((o, _), _)| md.variables[o - 1].name.as_str())
                 .collect();
-            let declared: Vec<&str> = if p.variability == "tunable" {
+            let declared: Vec<&str> = if p.variability == fmi_master::Variability::Tunable {
                 assert!(set.is_ok(), "{id}.{}: tunable but refused: {set:?}", p.name);
                 outputs
                     .iter()
@@ -474,7 +483,9 @@ fn every_real_input_and_output_has_a_range() {
         let xml = std::fs::read_to_string(xtask::committed_description(id)).unwrap();
         let md = fmi_master::ModelDescription::parse(&xml).unwrap();
         let ranged = md.variables.iter().filter(|v| {
-            v.ty == fmi_master::VarType::Real && (v.causality == "input" || v.causality == "output")
+            v.ty == fmi_master::VarType::Real
+                && (v.causality == fmi_master::Causality::Input
+                    || v.causality == fmi_master::Causality::Output)
         });
         for v in ranged {
             match (v.min, v.max) {
