@@ -113,3 +113,21 @@ impl Variability {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_initial_is_an_allowed_one() {
+        for &c in Causality::ALL {
+            for &v in Variability::allowed(c) {
+                let allowed = Initial::allowed(c, v);
+                match Initial::default_for(c, v) {
+                    Some(i) => assert!(allowed.contains(&i), "{c} {v}: {i}"),
+                    None => assert!(allowed.is_empty(), "{c} {v}"),
+                }
+            }
+        }
+    }
+}

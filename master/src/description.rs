@@ -431,4 +431,40 @@ mod tests {
         assert_eq!(range("n"), (Some(0.0), None));
         assert_eq!(range("x"), (None, None), "not a number: no range");
     }
+
+    #[test]
+    fn causality_variability_and_initial_are_typed() {
+        let md = |attrs: &str| {
+            format!(
+                r#"<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g">
+  <CoSimulation modelIdentifier="m"/>
+  <ModelVariables>
+    <ScalarVariable name="a" valueReference="0" {attrs}><Real start="0"/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#
+            )
+        };
+        let v = ModelDescription::parse(&md(
+            r#"causality="parameter" variability="tunable" initial="exact""#,
+        ))
+        .unwrap()
+        .variables[0]
+            .clone();
+        assert_eq!(
+            (v.causality, v.variability, v.initial),
+            (
+                Causality::Parameter,
+                Variability::Tunable,
+                Some(Initial::Exact)
+            )
+        );
+        let v = ModelDescription::parse(&md("")).unwrap().variables[0].clone();
+        assert_eq!(
+            (v.causality, v.variability, v.initial),
+            (Causality::Local, Variability::Continuous, None)
+        );
+        let e = ModelDescription::parse(&md(r#"causality="Output""#)).unwrap_err();
+        assert!(e.to_string().contains("Output"), "{e}");
+        assert!(crate::validate(&md(r#"variability="steady""#)).is_err());
+    }
 }
