@@ -248,3 +248,62 @@ fn the_calibrated_seats_take_one_substep_per_step() {
         "docs/fmus.md lacks: {sentence}"
     );
 }
+
+/// The README's "In any FMI master" table (EM5, seed 1, 120 s at 1 ms, from 2 s): the Rust
+/// master's rows and the fmpy `simulate_ssp` and libcosim rows, which are plain-step-first's
+/// to the last bit (closed_loop.rs shows it at 20 s), from fresh runs.
+#[test]
+fn the_readme_s_master_table_is_a_fresh_run_s() {
+    let readme = std::fs::read_to_string(xtask::workspace_root().join("README.md")).unwrap();
+    let row = |start: &str| -> Vec<String> {
+        let line = readme
+            .lines()
+            .find(|l| l.starts_with(start))
+            .unwrap_or_else(|| panic!("the README has no row {start:?}"));
+        line.trim_matches('|')
+            .split('|')
+            .skip(1)
+            .map(|c| c.trim().to_owned())
+            .collect()
+    };
+    let cases = [
+        ("passive", 55.0),
+        ("passive", 98.0),
+        ("semi-active", 55.0),
+        ("semi-active", 98.0),
+        ("active", 55.0),
+        ("active", 98.0),
+    ];
+    let cells = |coupling: fmi_master::Coupling| -> Vec<String> {
+        std::thread::scope(|s| {
+            let runs: Vec<_> = cases
+                .iter()
+                .map(|&(kind, mass)| {
+                    s.spawn(move || {
+                        let mut ssp = open_ssp(kind);
+                        ssp.system.coupling = coupling;
+                        ssp.system
+                            .parameter("seat", "bodyMass", Value::Real(mass))
+                            .unwrap();
+                        let rec = ssp
+                            .system
+                            .run(0.0, 120.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
+                            .unwrap();
+                        let (tfe, s_tz) = integration_tests::settled_record_criteria(&rec);
+                        format!("{tfe:.4} / {:.1}", 1e3 * s_tz)
+                    })
+                })
+                .collect();
+            runs.into_iter().map(|r| r.join().unwrap()).collect()
+        })
+    };
+    use fmi_master::Coupling::{Plain, PlainStepFirst, Propagating};
+    let default = cells(Propagating);
+    println!("default: {default:?}");
+    assert_eq!(row("| Rust master, default |"), default);
+    assert_eq!(row("| fmpy, `examples/fmpy_seat.py`"), default);
+    assert_eq!(row("| Rust master, `--master plain` |"), cells(Plain));
+    let step_first = cells(PlainStepFirst);
+    assert_eq!(row("| fmpy 0.3.32 `simulate_ssp`"), step_first);
+    assert_eq!(row("| libcosim (libcosimpy 0.0.6"), step_first);
+}
