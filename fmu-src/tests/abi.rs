@@ -94,38 +94,8 @@ struct Inst {
 
 impl Inst {
     fn new(env: usize) -> Inst {
-        // SAFETY: on x86-64 and AArch64 Linux a non-variadic callee is ABI-compatible with a
-        // variadic call that passes no variadic arguments, which is all the layer ever does.
-        let logger: unsafe extern "C" fn(
-            *mut c_void,
-            fmi2String,
-            fmi2Status,
-            fmi2String,
-            fmi2String,
-            ...
-        ) = unsafe { std::mem::transmute(logger as unsafe extern "C" fn(_, _, _, _, _)) };
-        let functions = fmi2CallbackFunctions {
-            logger: Some(logger),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: env as *mut c_void,
-        };
-        let name = CString::new("lag").unwrap();
-        let guid = CString::new(fmu_src::guid::<Lag>()).unwrap();
-        // SAFETY: valid arguments.
-        let c = unsafe {
-            abi::instantiate::<Lag>(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &functions,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
+        let functions = common::callbacks(Some(logger), env as *mut c_void);
+        let c = common::instantiate::<Lag>("lag", &functions);
         Inst { c, env }
     }
     fn init(&self) {
@@ -158,6 +128,26 @@ impl Inst {
     }
     fn last(&self) -> String {
         messages(self.env).last().cloned().unwrap_or_default()
+    }
+    /// The instance's state, taken, serialized and freed again.
+    fn serialized(&self) -> Vec<c_char> {
+        let mut s: fmi2FMUstate = null_mut();
+        let mut size = 0usize;
+        // SAFETY: pointers valid; the size is what the layer reported.
+        unsafe {
+            assert_eq!(abi::get_fmu_state::<Lag>(self.c, &mut s), fmi2OK);
+            assert_eq!(
+                abi::serialized_fmu_state_size::<Lag>(self.c, s, &mut size),
+                fmi2OK
+            );
+            let mut buf = vec![0 as c_char; size];
+            assert_eq!(
+                abi::serialize_fmu_state::<Lag>(self.c, s, buf.as_mut_ptr(), size),
+                fmi2OK
+            );
+            assert_eq!(abi::free_fmu_state::<Lag>(self.c, &mut s), fmi2OK);
+            buf
+        }
     }
 }
 
@@ -313,24 +303,7 @@ fn fingerprint(inst: &Inst) -> (Vec<Vec<u8>>, Vec<c_char>) {
         assert_eq!(status, fmi2OK, "reading {}", var.name);
         values.push(bytes);
     }
-    let mut s: fmi2FMUstate = null_mut();
-    let mut size = 0usize;
-    // SAFETY: pointers valid; the size is what the layer reported.
-    let state = unsafe {
-        assert_eq!(abi::get_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
-        assert_eq!(
-            abi::serialized_fmu_state_size::<Lag>(inst.c, s, &mut size),
-            fmi2OK
-        );
-        let mut buf = vec![0 as c_char; size];
-        assert_eq!(
-            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size),
-            fmi2OK
-        );
-        assert_eq!(abi::free_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
-        buf
-    };
-    (values, state)
+    (values, inst.serialized())
 }
 
 #[test]
@@ -497,23 +470,7 @@ fn a_serialized_state_is_accepted_only_intact() {
     inst.init();
     assert_eq!(inst.set(v::u, 1.0), fmi2OK);
     assert_eq!(inst.step(0.0, 0.1), fmi2OK);
-    let mut s: fmi2FMUstate = null_mut();
-    let mut size = 0usize;
-    // SAFETY: pointers valid; sizes as reported.
-    let bytes = unsafe {
-        assert_eq!(abi::get_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
-        assert_eq!(
-            abi::serialized_fmu_state_size::<Lag>(inst.c, s, &mut size),
-            fmi2OK
-        );
-        let mut buf = vec![0 as c_char; size];
-        assert_eq!(
-            abi::serialize_fmu_state::<Lag>(inst.c, s, buf.as_mut_ptr(), size),
-            fmi2OK
-        );
-        assert_eq!(abi::free_fmu_state::<Lag>(inst.c, &mut s), fmi2OK);
-        buf
-    };
+    let bytes = inst.serialized();
     let try_state = |data: &[c_char]| {
         let fresh = Inst::new(11);
         fresh.init();

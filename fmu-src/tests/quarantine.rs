@@ -4,8 +4,7 @@
 
 mod common;
 
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
@@ -73,29 +72,9 @@ impl Model for Tag {
 
 /// A new instance and the id of its model.
 fn instantiate() -> (fmi2Component, u64) {
-    let functions = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
-    let name = CString::new("tag").unwrap();
-    let guid = CString::new(fmu_src::guid::<Tag>()).unwrap();
+    let functions = common::callbacks(None, null_mut());
     let id = NEXT.load(Ordering::SeqCst);
-    // SAFETY: valid arguments.
-    let c = unsafe {
-        abi::instantiate::<Tag>(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &functions,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
+    let c = common::instantiate::<Tag>("tag", &functions);
     assert_eq!(
         NEXT.load(Ordering::SeqCst),
         id + 1,

@@ -4,8 +4,8 @@
 
 mod common;
 
-use std::ffi::{c_void, CString};
-use std::ptr::null;
+use std::ffi::c_void;
+
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use fmu_src::abi;
@@ -61,36 +61,10 @@ fn panics_in_fmi_calls_go_to_the_logger_only() {
     std::panic::set_hook(Box::new(|_| {
         HOST_HOOK_CALLS.fetch_add(1, Ordering::SeqCst);
     }));
-    // SAFETY: see abi.rs's test: no variadic arguments are ever passed.
-    let logger: unsafe extern "C" fn(
-        *mut c_void,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ) = unsafe { std::mem::transmute(logger as unsafe extern "C" fn(_, _, _, _, _)) };
-    let functions = fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    let name = CString::new("p").unwrap();
-    let guid = CString::new(fmu_src::guid::<Panicky>()).unwrap();
-    // SAFETY: valid arguments; a live component afterwards.
+    let functions = common::callbacks(Some(logger), std::ptr::null_mut());
+    let c = common::instantiate::<Panicky>("p", &functions);
+    // SAFETY: a live component.
     unsafe {
-        let c = abi::instantiate::<Panicky>(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &functions,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
         assert_eq!(
             abi::setup_experiment::<Panicky>(c, 0, 0.0, 0.0, 0, 0.0),
             fmi2OK

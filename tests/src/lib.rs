@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use fmi_master::{Experiment, Fmu, Instance, Recording, SspSystem};
+use fmi_master::{Coupling, Experiment, Fmu, Instance, Recording, SspSystem, Value};
 
 /// Builds and packages every FMU once per process; returns `target/fmu/<id>.fmu`.
 pub fn fmu_path(model_identifier: &str) -> PathBuf {
@@ -439,4 +439,106 @@ pub fn markdown_table(text: &str, header: &str) -> Vec<Vec<String>> {
                 .collect()
         })
         .collect()
+}
+
+/// The seat kinds of the packaged systems, in the order of their `suspension` codes 1-3.
+pub const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
+
+/// TFE_z and s_tz [m] of the packaged system of `kind` on EM`class` with a `body_mass`
+/// operator, run to `stop` at `step` in `coupling`; checked on the way: every output finite,
+/// the plant running as `kind`, the MR damper energized on the semi-active seat.
+pub fn run_ssp(
+    kind: &str,
+    class: i32,
+    body_mass: f64,
+    stop: f64,
+    step: f64,
+    coupling: Coupling,
+) -> (f64, f64) {
+    let mut ssp = open_ssp(kind);
+    ssp.system.coupling = coupling;
+    ssp.system
+        .parameter("floor", "spectralClass", Value::Integer(class))
+        .unwrap();
+    ssp.system
+        .parameter("seat", "bodyMass", Value::Real(body_mass))
+        .unwrap();
+    let rec = ssp
+        .system
+        .run(
+            0.0,
+            stop,
+            step,
+            &[
+                "floor.a_s",
+                "seat.a_1",
+                "seat.r",
+                "seat.p_as",
+                "seat.i_mr",
+                "seat.seatKind",
+            ],
+        )
+        .unwrap_or_else(|e| panic!("{kind}, {body_mass} kg, {}: {e}", coupling.name()));
+    assert!(
+        rec.columns.iter().all(|c| c.iter().all(|x| x.is_finite())),
+        "{kind}: non-finite output"
+    );
+    let code = KINDS.iter().position(|k| *k == kind).unwrap() + 1;
+    assert!(
+        rec.column("seat.seatKind")
+            .unwrap()
+            .iter()
+            .all(|&k| k == code as f64),
+        "{kind}: the plant does not run as suspension {code}"
+    );
+    if kind == "semi-active" {
+        assert!(
+            rec.column("seat.i_mr").unwrap().iter().any(|&i| i > 0.1),
+            "the MR damper was never energized"
+        );
+    }
+    settled_record_criteria(&rec)
+}
+
+/// The text of `p`, naming it if it cannot be read.
+pub fn read(p: impl AsRef<std::path::Path>) -> String {
+    let p = p.as_ref();
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The JSON array in the file `p` (seatsim's results).
+pub fn json(p: impl AsRef<std::path::Path>) -> Vec<serde_json::Value> {
+    serde_json::from_str::<serde_json::Value>(&read(p))
+        .unwrap()
+        .as_array()
+        .unwrap()
+        .clone()
+}
+
+/// The number `key` of a JSON row.
+pub fn get(r: &serde_json::Value, key: &str) -> f64 {
+    r[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is no number: {r}"))
+}
+
+/// A `seatsim <command>` run on the packaged systems at full length, into a scratch directory.
+pub struct Run {
+    pub printed: String,
+    pub dir: PathBuf,
+}
+
+pub fn full_run(command: &str, name: &str, extra: &[&str]) -> Run {
+    fmu_path("SeatPlant");
+    let dir = scratch_dir(name);
+    let printed = run_command(
+        Command::new(seatsim())
+            .arg(command)
+            .arg("--fmu-dir")
+            .arg(xtask::default_out_dir())
+            .arg("--out")
+            .arg(&dir)
+            .args(extra),
+    );
+    Run { printed, dir }
 }

@@ -2,66 +2,11 @@
 //! its couplings, and in fmpy's own SSP master: the same answer everywhere; the controllable
 //! seats isolate better than the passive one, the active best, within the stroke.
 
-use fmi_master::{Coupling, SspSystem, Value};
+use fmi_master::{Coupling, SspSystem};
 use integration_tests::{
-    fmu_path, open_ssp, python, python_script, run_command, scratch_dir, settled_criteria,
-    settled_record_criteria, write_zip,
+    fmu_path, open_ssp, python, python_script, run_command, run_ssp, scratch_dir, settled_criteria,
+    write_zip, KINDS,
 };
-
-const KINDS: [&str; 3] = ["passive", "semi-active", "active"];
-
-fn run_ssp(
-    kind: &str,
-    class: i32,
-    body_mass: f64,
-    stop: f64,
-    step: f64,
-    coupling: Coupling,
-) -> (f64, f64) {
-    let mut ssp = open_ssp(kind);
-    ssp.system.coupling = coupling;
-    ssp.system
-        .parameter("floor", "spectralClass", Value::Integer(class))
-        .unwrap();
-    ssp.system
-        .parameter("seat", "bodyMass", Value::Real(body_mass))
-        .unwrap();
-    let rec = ssp
-        .system
-        .run(
-            0.0,
-            stop,
-            step,
-            &[
-                "floor.a_s",
-                "seat.a_1",
-                "seat.r",
-                "seat.p_as",
-                "seat.i_mr",
-                "seat.seatKind",
-            ],
-        )
-        .unwrap_or_else(|e| panic!("{kind}, {body_mass} kg, {}: {e}", coupling.name()));
-    assert!(
-        rec.columns.iter().all(|c| c.iter().all(|x| x.is_finite())),
-        "{kind}: non-finite output"
-    );
-    let code = KINDS.iter().position(|k| *k == kind).unwrap() + 1;
-    assert!(
-        rec.column("seat.seatKind")
-            .unwrap()
-            .iter()
-            .all(|&k| k == code as f64),
-        "{kind}: the plant does not run as suspension {code}"
-    );
-    if kind == "semi-active" {
-        assert!(
-            rec.column("seat.i_mr").unwrap().iter().any(|&i| i > 0.1),
-            "the MR damper was never energized"
-        );
-    }
-    settled_record_criteria(&rec)
-}
 
 /// The same run in two masters: TFE_z and s_tz equal to the last bits the CSV carries
 /// (repr, 17 digits).

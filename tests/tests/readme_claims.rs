@@ -3,37 +3,9 @@
 //! and in the plain couplings, and the calibrated seats' substeps. Thresholds:
 //! `integration_tests::claims`.
 
-use std::process::Command;
-
 use fmi_master::Value;
 use integration_tests::claims::{self, prose};
-use integration_tests::{fmu_path, open_ssp, run_command, scratch_dir, seatsim};
-
-/// `seatsim <command> --out <scratch>/<name> ARGS` on the packaged systems at full length; the
-/// JSON file `file` it writes.
-fn fresh(command: &str, name: &str, file: &str, extra: &[&str]) -> Vec<serde_json::Value> {
-    fmu_path("SeatPlant");
-    let dir = scratch_dir(name);
-    run_command(
-        Command::new(seatsim())
-            .arg(command)
-            .arg("--fmu-dir")
-            .arg(xtask::default_out_dir())
-            .arg("--out")
-            .arg(&dir)
-            .args(extra),
-    );
-    let text = std::fs::read_to_string(dir.join(file)).unwrap();
-    serde_json::from_str::<serde_json::Value>(&text)
-        .unwrap()
-        .as_array()
-        .unwrap()
-        .clone()
-}
-
-fn get(r: &serde_json::Value, key: &str) -> f64 {
-    r[key].as_f64().unwrap_or_else(|| panic!("{key}: {r}"))
-}
+use integration_tests::{full_run, get, json, open_ssp};
 
 /// The largest difference of `a` against `b` over the rows: TFE_z [%], s_tz [mm].
 fn largest(a: &[serde_json::Value], b: &[serde_json::Value]) -> (f64, f64) {
@@ -50,7 +22,8 @@ fn largest(a: &[serde_json::Value], b: &[serde_json::Value]) -> (f64, f64) {
 /// 0.125 ms too, and docs/masters.md's table and summary are these runs'.
 #[test]
 fn table1_in_every_coupling_and_at_an_eighth_of_the_step_keeps_the_readme_s_bounds() {
-    let run = |name: &str, extra: &[&str]| fresh("table1", name, "table1.json", extra);
+    let run =
+        |name: &str, extra: &[&str]| json(full_run("table1", name, extra).dir.join("table1.json"));
     let default = run("couplings_default", &[]);
     let plain = run("couplings_plain", &["--master", "plain"]);
     let step_first = run("couplings_step_first", &["--master", "plain-step-first"]);
@@ -135,7 +108,11 @@ fn passive_peak(statements: &[serde_json::Value], mass: f64) -> f64 {
 #[test]
 fn fig8_holds_over_seeds_1_to_5_and_in_the_plain_couplings() {
     let judged = |name: &str, extra: &[&str]| {
-        let statements = fresh("transmissibility", name, "fig8.json", extra);
+        let statements = json(
+            full_run("transmissibility", name, extra)
+                .dir
+                .join("fig8.json"),
+        );
         assert_eq!(statements.len(), 8, "{name}");
         for s in &statements {
             println!(
@@ -280,16 +257,8 @@ fn the_readme_s_master_table_is_a_fresh_run_s() {
                 .iter()
                 .map(|&(kind, mass)| {
                     s.spawn(move || {
-                        let mut ssp = open_ssp(kind);
-                        ssp.system.coupling = coupling;
-                        ssp.system
-                            .parameter("seat", "bodyMass", Value::Real(mass))
-                            .unwrap();
-                        let rec = ssp
-                            .system
-                            .run(0.0, 120.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
-                            .unwrap();
-                        let (tfe, s_tz) = integration_tests::settled_record_criteria(&rec);
+                        let (tfe, s_tz) =
+                            integration_tests::run_ssp(kind, 5, mass, 120.0, 1e-3, coupling);
                         format!("{tfe:.4} / {:.1}", 1e3 * s_tz)
                     })
                 })

@@ -58,22 +58,15 @@ fn table1_writes_csv_json_and_markdown_for_all_18_rows() {
         // criteria from 2 s): the same numbers.
         let kind = r["suspension"].as_str().unwrap();
         let class: i32 = r["input"].as_str().unwrap()[2..].parse().unwrap();
-        let mut ssp = fmi_master::SspSystem::open(fmu_dir().join(format!("{kind}.ssp"))).unwrap();
-        ssp.system
-            .parameter("floor", "spectralClass", fmi_master::Value::Integer(class))
-            .unwrap();
-        ssp.system
-            .parameter(
-                "seat",
-                "bodyMass",
-                fmi_master::Value::Real(r["body_mass_kg"].as_f64().unwrap()),
-            )
-            .unwrap();
-        let rec = ssp
-            .system
-            .run(0.0, 12.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
-            .unwrap();
-        let (tfe, s_tz) = integration_tests::settled_record_criteria(&rec);
+        let mass = r["body_mass_kg"].as_f64().unwrap();
+        let (tfe, s_tz) = integration_tests::run_ssp(
+            kind,
+            class,
+            mass,
+            12.0,
+            1e-3,
+            fmi_master::Coupling::Propagating,
+        );
         let (t, s) = (r["tfe"].as_f64().unwrap(), r["s_tz_mm"].as_f64().unwrap());
         assert!(
             (t / tfe - 1.0).abs() < 1e-12 && (s - 1e3 * s_tz).abs() < 1e-9,

@@ -4,11 +4,10 @@
 //! the README's and docs' tables against results/. The thresholds are `integration_tests::claims`.
 
 use std::path::PathBuf;
-use std::process::Command;
 use std::sync::OnceLock;
 
 use integration_tests::claims::{self, prose};
-use integration_tests::{fmu_path, markdown_table, run_command, scratch_dir, seatsim};
+use integration_tests::{fmu_path, full_run, get, json, markdown_table, read, Run};
 
 /// Relative tolerance of a fresh figure against the committed one. Run to run the figures are
 /// bit-identical (measured: two runs and the committed results/table1.json, equal to the bit);
@@ -20,25 +19,6 @@ fn results(name: &str) -> PathBuf {
     xtask::workspace_root().join("results").join(name)
 }
 
-fn read(p: impl AsRef<std::path::Path>) -> String {
-    let p = p.as_ref();
-    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
-fn json(p: impl AsRef<std::path::Path>) -> Vec<serde_json::Value> {
-    serde_json::from_str::<serde_json::Value>(&read(p))
-        .unwrap()
-        .as_array()
-        .unwrap()
-        .clone()
-}
-
-fn get(r: &serde_json::Value, key: &str) -> f64 {
-    r[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} is no number: {r}"))
-}
-
 fn name(r: &serde_json::Value) -> String {
     format!(
         "{} {} {} kg",
@@ -46,27 +26,6 @@ fn name(r: &serde_json::Value) -> String {
         r["input"].as_str().unwrap(),
         get(r, "body_mass_kg")
     )
-}
-
-/// A `seatsim <command>` run on the packaged systems at full length, into a scratch directory.
-struct Run {
-    printed: String,
-    dir: PathBuf,
-}
-
-fn full_run(command: &str, name: &str, extra: &[&str]) -> Run {
-    fmu_path("SeatPlant");
-    let dir = scratch_dir(name);
-    let printed = run_command(
-        Command::new(seatsim())
-            .arg(command)
-            .arg("--fmu-dir")
-            .arg(xtask::default_out_dir())
-            .arg("--out")
-            .arg(&dir)
-            .args(extra),
-    );
-    Run { printed, dir }
 }
 
 /// One fresh Table 1 (18 x 362 s) for every test of this file.
