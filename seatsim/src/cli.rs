@@ -115,6 +115,31 @@ impl Sim {
         Ok(s)
     }
 
+    /// The options that change a run's result, as command-line text (each with a space
+    /// before it): those not at their defaults, and every --set. No paths, no thread count.
+    pub fn command_text(&self) -> String {
+        let mut out = String::new();
+        for (flag, value, default) in [
+            ("--duration", self.duration, 362.0),
+            ("--settle", self.settle, 2.0),
+            ("--step", self.step, 0.001),
+        ] {
+            if value != default {
+                out += &format!(" {flag} {value}");
+            }
+        }
+        if self.seed != 1 {
+            out += &format!(" --seed {}", self.seed);
+        }
+        if self.master != fmi_master::Coupling::Propagating {
+            out += &format!(" --master {}", self.master.name());
+        }
+        for o in &self.overrides {
+            out += &format!(" --set {o}");
+        }
+        out
+    }
+
     pub fn threads(&self) -> usize {
         self.threads.unwrap_or_else(|| {
             std::thread::available_parallelism()

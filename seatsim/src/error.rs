@@ -82,6 +82,9 @@ pub enum Error {
     /// A parallel case that never ran (a worker thread ended early).
     #[error("case not run")]
     NotRun,
+    /// The optimizer's own failure (not a run's: those are [`Error::Run`]).
+    #[error("the search failed: {0}")]
+    Search(String),
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

@@ -81,6 +81,9 @@ enum Command {
     },
     /// Identify each seat kind's free parameters from the paper's simulated Table 1 values and
     /// write calibration/<kind>.json (then `cargo xtask fmu` puts them into the .ssp files).
+    /// An option given twice takes its last value, so that a file's recorded command can be
+    /// rerun with another budget or output directory appended.
+    #[command(args_override_self = true)]
     Calibrate {
         #[command(flatten)]
         sim: Sim,

@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-use integration_tests::{fmu_dir, python, run_command, scratch_dir, seatsim};
+use integration_tests::{fmu_dir, run_command, scratch_dir, seatsim};
 
 fn sim_args(duration: &str) -> Vec<String> {
     let dir = fmu_dir().display().to_string();
@@ -469,22 +469,143 @@ fn bound_forms_finds_no_linear_seat_that_carries_em6() {
     }
 }
 
-/// The calibration search scripts' own logic (bounds, costs, random starts, `--fixed`, rows set
-/// aside): calibration/scripts/test_scripts.py.
+/// Each committed calibration file records the `seatsim calibrate` command that made it and
+/// its first evaluations: the command rerun with a budget of 3 (on the full 360 s records)
+/// evaluates the same 3 points to the same costs, to the bit (the runs are deterministic and
+/// the file's floats read back exactly).
 #[test]
-fn the_calibration_scripts_pass_their_unit_tests() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../calibration/scripts");
-    let mut cmd = Command::new(python());
-    cmd.args(["-m", "unittest", "-v", "test_scripts"])
-        .current_dir(&dir)
-        .env("PYTHONDONTWRITEBYTECODE", "1");
-    let out = cmd.output().expect("python runs");
-    let text = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{text}");
-    assert!(
-        text.contains("Ran 5 tests") && text.contains("OK"),
-        "{text}"
+fn every_calibration_file_s_command_reproduces_its_first_evaluations() {
+    const BUDGET: usize = 3;
+    for kind in integration_tests::KINDS {
+        let path = xtask::workspace_root()
+            .join("calibration")
+            .join(format!("{kind}.json"));
+        let committed = xtask::calibration::CalibrationFile::read(&path)
+            .unwrap()
+            .unwrap();
+        let command = committed
+            .command
+            .as_deref()
+            .expect("the file records its command");
+        let args: Vec<&str> = command.split_whitespace().collect();
+        assert_eq!(
+            args[..4],
+            ["seatsim", "calibrate", "--kind", kind],
+            "{command}"
+        );
+        assert!(committed.first_evaluations.len() >= BUDGET, "{kind}");
+        let out = scratch_dir(&format!("calibrate_rerun_{kind}"));
+        run_command(
+            Command::new(seatsim())
+                .args(&args[1..])
+                .args(["--evaluations", &BUDGET.to_string(), "--out"])
+                .arg(&out)
+                .arg("--fmu-dir")
+                .arg(fmu_dir()),
+        );
+        let rerun = xtask::calibration::CalibrationFile::read(&out.join(format!("{kind}.json")))
+            .unwrap()
+            .unwrap();
+        assert_eq!(
+            rerun.first_evaluations[..],
+            committed.first_evaluations[..BUDGET],
+            "{kind}: `{command}` does not evaluate what made the committed file"
+        );
+        assert_eq!(rerun.objective, committed.objective, "{kind}");
+        assert_eq!(
+            rerun
+                .command
+                .unwrap()
+                .replace(&format!("--evaluations {BUDGET}"), ""),
+            command.replace(&format!("--evaluations {}", committed.evaluations), ""),
+            "{kind}: the file's budget is its evaluations"
+        );
+        // The committed set is the search's best: never worse than where it started.
+        assert!(
+            committed.cost <= committed.first_evaluations[0].cost,
+            "{kind}: {} > {}",
+            committed.cost,
+            committed.first_evaluations[0].cost
+        );
+    }
+}
+
+/// What a search moves and holds, and what it refuses, on one evaluation of 4 s records.
+#[test]
+fn calibrate_frees_fixes_starts_and_checks_its_options() {
+    let out = scratch_dir("calibrate_options");
+    let printed = run_command(
+        Command::new(seatsim())
+            .args(["calibrate", "--kind", "passive", "--evaluations", "1"])
+            .args([
+                "--free",
+                "c_d,F_c",
+                "--start",
+                "c_d=2000",
+                "--fix",
+                "v_eps=0.006",
+            ])
+            .args(["--peak-weight", "10", "--mass", "55"])
+            .args(sim_args("4"))
+            .arg("--out")
+            .arg(&out),
     );
+    assert!(printed.contains("wrote"), "{printed}");
+    let file = xtask::calibration::CalibrationFile::read(&out.join("passive-55kg.json"))
+        .unwrap()
+        .unwrap();
+    let names: Vec<(&str, bool)> = file
+        .parameters
+        .iter()
+        .map(|p| (p.name.as_str(), p.free))
+        .collect();
+    assert_eq!(names, [("c_d", true), ("F_c", true), ("v_eps", false)]);
+    assert_eq!(file.first_evaluations.len(), 1);
+    let start = &file.first_evaluations[0].values;
+    // The start passes through the search's unit cube: equal to rounding.
+    assert!(
+        (start[0] - 2000.0).abs() < 1e-9 && (start[1] - 40.0).abs() < 1e-9,
+        "{start:?}"
+    );
+    assert!(
+        file.objective.contains("55 kg") && file.objective.contains("peak"),
+        "{}",
+        file.objective
+    );
+    let command = file.command.unwrap();
+    assert!(
+        command.contains("--free c_d,F_c --start c_d=2000,F_c=40 --fix v_eps=0.006 --mass 55")
+            && command.contains("--duration 4"),
+        "{command}"
+    );
+    for (args, needle) in [
+        (
+            &["--free", "c_x"][..],
+            "c_x is not a free parameter of the passive seat",
+        ),
+        (
+            &["--start", "c_d=1"][..],
+            "--start c_d=1: outside c_d's bounds",
+        ),
+        (
+            &["--free", "c_d", "--start", "F_c=3"][..],
+            "--start F_c: not a free parameter of this search",
+        ),
+        (
+            &["--free", "c_d,F_c", "--fix", "c_d=1000"][..],
+            "--fix: c_d is given in --free too",
+        ),
+        (&["--mass", "70"][..], "--mass 70: Table 1 has 55 and 98 kg"),
+        (
+            &["--peak-floor", "1.7"][..],
+            "give --peak-floor < --peak-ceiling",
+        ),
+        (&["--starts", "0"][..], "give at least 1 start"),
+    ] {
+        let mut all = vec!["calibrate", "--kind", "passive"];
+        all.extend_from_slice(args);
+        refused(&all, needle);
+    }
 }
 
 #[test]

@@ -17,6 +17,24 @@ pub struct CalibratedParameter {
     pub meaning: String,
     /// `component.variable` and factor of every FMU variable it sets.
     pub sets: Vec<(String, f64)>,
+    /// Searched (true) or held at its value by `--fix`.
+    #[serde(default = "searched", skip_serializing_if = "is_searched")]
+    pub free: bool,
+}
+
+fn searched() -> bool {
+    true
+}
+
+fn is_searched(free: &bool) -> bool {
+    *free
+}
+
+/// One cost evaluation: the free parameters' values, in the file's order, and the cost.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    pub cost: f64,
+    pub values: Vec<f64>,
 }
 
 /// `calibration/<kind>.json`.
@@ -30,6 +48,12 @@ pub struct CalibrationFile {
     pub evaluations: usize,
     pub cost: f64,
     pub parameters: Vec<CalibratedParameter>,
+    /// The `seatsim calibrate` command that made this file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub command: Option<String>,
+    /// Its first evaluations (the initial simplex), to check a rerun against.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub first_evaluations: Vec<Evaluation>,
 }
 
 /// Why a calibration file could not be read.
