@@ -1,201 +1,12 @@
 //! `modelDescription.xml` and `documentation/index.html`, generated from the variable table.
 
-use serde::Serialize;
+use fmi2::description as md;
 
 use crate::identity::guid;
 use crate::logging::LOG_CATEGORIES;
 use crate::model::Model;
 use crate::units::unit_exponents;
-use crate::variables::{Causality, Initial, Start, VarType, Variability, Variable, Vr};
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Fmi {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: &'static str,
-    #[serde(rename = "@guid")]
-    guid: String,
-    #[serde(rename = "@description")]
-    description: &'static str,
-    #[serde(rename = "@author")]
-    author: &'static str,
-    #[serde(rename = "@version")]
-    version: &'static str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    event_indicators: u32,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSimulation,
-    #[serde(rename = "UnitDefinitions")]
-    units: UnitDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperimentXml,
-    #[serde(rename = "ModelVariables")]
-    variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    structure: ModelStructure,
-}
-
-#[derive(Serialize)]
-struct CoSimulation {
-    #[serde(rename = "@modelIdentifier")]
-    model_identifier: &'static str,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: bool,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    variable_step: bool,
-    #[serde(rename = "@canInterpolateInputs")]
-    interpolate_inputs: bool,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: u32,
-    #[serde(rename = "@canRunAsynchronuously")]
-    asynchronous: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    no_memory_functions: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    directional_derivative: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<Unit>,
-}
-
-#[derive(Serialize)]
-struct Unit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@A", skip_serializing_if = "is_zero")]
-    a: i32,
-    #[serde(rename = "@K", skip_serializing_if = "is_zero")]
-    k: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<Category>,
-}
-
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperimentXml {
-    #[serde(rename = "@startTime")]
-    start: f64,
-    #[serde(rename = "@stopTime")]
-    stop: f64,
-    #[serde(rename = "@stepSize")]
-    step: f64,
-}
-
-#[derive(Serialize)]
-struct ModelVariables {
-    #[serde(rename = "ScalarVariable")]
-    variables: Vec<ScalarVariable>,
-}
-
-#[derive(Serialize)]
-struct ScalarVariable {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@valueReference")]
-    vr: u32,
-    #[serde(rename = "@description")]
-    description: &'static str,
-    #[serde(rename = "@causality")]
-    causality: Causality,
-    #[serde(rename = "@variability")]
-    variability: Variability,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<Initial>,
-    #[serde(rename = "$value")]
-    ty: TypeElement,
-}
-
-#[derive(Serialize)]
-enum TypeElement {
-    Real(TypeAttrs),
-    Integer(TypeAttrs),
-    Boolean(TypeAttrs),
-    String(TypeAttrs),
-}
-
-#[derive(Serialize)]
-struct TypeAttrs {
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<String>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<String>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<String>,
-}
-
-#[derive(Serialize)]
-struct ModelStructure {
-    #[serde(rename = "Outputs", skip_serializing_if = "Unknowns::is_empty")]
-    outputs: Unknowns,
-    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Unknowns::is_empty")]
-    initial_unknowns: Unknowns,
-}
-
-#[derive(Serialize)]
-struct Unknowns {
-    #[serde(rename = "Unknown")]
-    unknowns: Vec<UnknownXml>,
-}
-
-impl Unknowns {
-    fn is_empty(&self) -> bool {
-        self.unknowns.is_empty()
-    }
-}
-
-#[derive(Serialize)]
-struct UnknownXml {
-    #[serde(rename = "@index")]
-    index: usize,
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
-    dependencies: Option<String>,
-}
+use crate::variables::{Causality, Start, VarType, Variable, Vr};
 
 fn number(x: f64, ty: VarType) -> String {
     match ty {
@@ -223,31 +34,34 @@ fn indices(deps: &[Vr]) -> String {
         .join(" ")
 }
 
-fn scalar_variable(v: &Variable) -> ScalarVariable {
-    let attrs = TypeAttrs {
-        unit: v.unit,
+fn scalar_variable(v: &Variable) -> md::ScalarVariable {
+    let attrs = Some(md::TypeAttributes {
+        unit: v.unit.map(str::to_owned),
         min: v.min.map(|x| number(x, v.ty)),
         max: v.max.map(|x| number(x, v.ty)),
         start: start_string(v.start),
-    };
-    ScalarVariable {
-        name: v.name,
-        vr: v.vr.0,
-        description: v.description,
-        causality: v.causality,
-        variability: v.variability,
+        ..Default::default()
+    });
+    let mut sv = md::ScalarVariable {
+        name: v.name.to_owned(),
+        value_reference: v.vr.0,
+        description: Some(v.description.to_owned()),
+        causality: Some(v.causality),
+        variability: Some(v.variability),
         initial: v.initial.filter(|_| v.causality != Causality::Input),
-        ty: match v.ty {
-            VarType::Real => TypeElement::Real(attrs),
-            VarType::Integer => TypeElement::Integer(attrs),
-            VarType::Boolean => TypeElement::Boolean(attrs),
-            VarType::String => TypeElement::String(attrs),
-        },
+        ..Default::default()
+    };
+    match v.ty {
+        VarType::Real => sv.real = attrs,
+        VarType::Integer => sv.integer = attrs,
+        VarType::Boolean => sv.boolean = attrs,
+        VarType::String => sv.string = attrs,
     }
+    sv
 }
 
 /// The units the model uses, in order of first use.
-fn used_units(vars: &[Variable]) -> Vec<Unit> {
+fn used_units(vars: &[Variable]) -> Vec<md::Unit> {
     let mut names: Vec<&'static str> = Vec::new();
     for u in vars.iter().filter_map(|v| v.unit) {
         if !names.contains(&u) {
@@ -259,9 +73,9 @@ fn used_units(vars: &[Variable]) -> Vec<Unit> {
         .map(|name| {
             let [kg, m, s, a, k] = unit_exponents(name)
                 .unwrap_or_else(|| panic!("unit {name} is not in fmu_src::units::UNITS"));
-            Unit {
-                name,
-                base: BaseUnit { kg, m, s, a, k },
+            md::Unit {
+                name: name.to_owned(),
+                base_unit: Some(md::BaseUnit { kg, m, s, a, k }),
             }
         })
         .collect()
@@ -275,75 +89,71 @@ pub fn generation_tool() -> String {
 pub fn model_description<M: Model>() -> String {
     let vars = M::variables();
     let info = M::INFO;
-    let outputs = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| UnknownXml {
-            index: v.vr.index() + 1,
-            dependencies: v.dependencies.map(indices),
-        })
-        .collect();
-    let initial_unknowns = vars
-        .iter()
-        .filter(|v| v.is_initial_unknown())
-        .map(|v| UnknownXml {
-            index: v.vr.index() + 1,
-            dependencies: v.initial_dependencies.map(indices),
-        })
-        .collect();
-    let doc = Fmi {
-        fmi_version: "2.0",
-        model_name: info.model_name,
+    // An empty list is not written.
+    let unknowns = |of: &dyn Fn(&Variable) -> Option<Option<&'static [Vr]>>| {
+        let unknowns: Vec<md::Unknown> = vars
+            .iter()
+            .filter_map(|v| {
+                of(v).map(|deps| md::Unknown {
+                    index: v.vr.index() + 1,
+                    dependencies: deps.map(indices),
+                })
+            })
+            .collect();
+        (!unknowns.is_empty()).then_some(md::Unknowns { unknowns })
+    };
+    let doc = md::FmiModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
         guid: guid::<M>(),
-        description: info.description,
-        author: info.author,
-        version: info.version,
-        generation_tool: generation_tool(),
-        naming: "flat",
-        event_indicators: 0,
-        co_simulation: CoSimulation {
-            model_identifier: info.model_identifier,
-            needs_execution_tool: false,
-            variable_step: true,
-            interpolate_inputs: true,
-            max_output_derivative_order: M::MAX_OUTPUT_DERIVATIVE_ORDER,
-            asynchronous: false,
-            once_per_process: false,
-            no_memory_functions: true,
-            get_set_state: true,
-            serialize_state: true,
-            directional_derivative: false,
-        },
-        units: UnitDefinitions {
+        description: Some(info.description.into()),
+        author: Some(info.author.into()),
+        version: Some(info.version.into()),
+        generation_tool: Some(generation_tool()),
+        variable_naming_convention: Some("flat".into()),
+        number_of_event_indicators: Some(0),
+        co_simulation: Some(md::CoSimulation {
+            model_identifier: info.model_identifier.into(),
+            needs_execution_tool: Some(false),
+            can_handle_variable_communication_step_size: Some(true),
+            can_interpolate_inputs: Some(true),
+            max_output_derivative_order: Some(M::MAX_OUTPUT_DERIVATIVE_ORDER),
+            can_run_asynchronuously: Some(false),
+            can_be_instantiated_only_once_per_process: Some(false),
+            can_not_use_memory_management_functions: Some(true),
+            can_get_and_set_fmu_state: Some(true),
+            can_serialize_fmu_state: Some(true),
+            provides_directional_derivative: Some(false),
+        }),
+        unit_definitions: Some(md::UnitDefinitions {
             units: used_units(vars),
-        },
-        log_categories: LogCategories {
+        }),
+        type_definitions: None,
+        log_categories: Some(md::LogCategories {
             categories: LOG_CATEGORIES
                 .iter()
-                .map(|&(name, description)| Category { name, description })
+                .map(|&(name, description)| md::Category {
+                    name: name.into(),
+                    description: Some(description.into()),
+                })
                 .collect(),
-        },
-        default_experiment: DefaultExperimentXml {
-            start: info.default_experiment.start_time,
-            stop: info.default_experiment.stop_time,
-            step: info.default_experiment.step_size,
-        },
-        variables: ModelVariables {
+        }),
+        default_experiment: Some(md::DefaultExperiment {
+            start_time: Some(info.default_experiment.start_time),
+            stop_time: Some(info.default_experiment.stop_time),
+            step_size: Some(info.default_experiment.step_size),
+        }),
+        model_variables: Some(md::ModelVariables {
             variables: vars.iter().map(scalar_variable).collect(),
-        },
-        structure: ModelStructure {
-            outputs: Unknowns { unknowns: outputs },
-            initial_unknowns: Unknowns {
-                unknowns: initial_unknowns,
-            },
-        },
+        }),
+        model_structure: Some(md::ModelStructure {
+            outputs: unknowns(&|v| (v.causality == Causality::Output).then_some(v.dependencies)),
+            initial_unknowns: unknowns(&|v| {
+                v.is_initial_unknown().then_some(v.initial_dependencies)
+            }),
+        }),
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    doc.serialize(ser)
-        .expect("the model description serializes");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    doc.to_xml()
 }
 
 fn html_escape(s: &str) -> String {

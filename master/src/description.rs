@@ -1,7 +1,7 @@
 //! What the master reads of a `modelDescription.xml`: enough to drive any FMI 2.0 CS FMU.
 
+use fmi2::description::{FmiModelDescription, TypeAttributes};
 use fmi2::{Causality, Initial, Variability};
-use serde::Deserialize;
 
 use crate::Error;
 
@@ -72,7 +72,7 @@ pub struct ModelDescription {
 impl ModelDescription {
     pub fn parse(xml: &str) -> Result<Self, Error> {
         check_xml(xml).map_err(Error::Description)?;
-        let raw: RawMd = quick_xml::de::from_str(xml)
+        let raw = FmiModelDescription::from_xml(xml)
             .map_err(|e| Error::Description(crate::archive::clip(&e.to_string(), 300)))?;
         if raw.fmi_version != "2.0" {
             return Err(Error::Description(format!(
@@ -98,27 +98,25 @@ impl ModelDescription {
             .unwrap_or_default()
             .into_iter()
             .map(|v| {
-                let (ty, t) = if let Some(t) = v.real {
-                    (VarType::Real, t)
-                } else if let Some(t) = v.integer {
-                    (VarType::Integer, t)
-                } else if let Some(t) = v.boolean {
-                    (VarType::Boolean, t)
-                } else if let Some(t) = v.string {
-                    (VarType::String, t)
-                } else if let Some(t) = v.enumeration {
-                    (VarType::Enumeration, t)
-                } else {
+                let Some((name, t)) = v.type_element() else {
                     return Err(Error::Description(format!(
                         "variable {} has no type",
                         v.name
                     )));
                 };
+                let ty = match name {
+                    "Real" => VarType::Real,
+                    "Integer" => VarType::Integer,
+                    "Boolean" => VarType::Boolean,
+                    "String" => VarType::String,
+                    _ => VarType::Enumeration,
+                };
+                let t = t.clone();
                 let declared = simple_types
                     .iter()
                     .find(|s| Some(&s.name) == t.declared_type.as_ref())
                     .and_then(|s| s.real.as_ref().or(s.integer.as_ref()));
-                let range = |own: &Option<String>, of: fn(&RawType) -> &Option<String>| {
+                let range = |own: &Option<String>, of: fn(&TypeAttributes) -> &Option<String>| {
                     bound(own).or_else(|| declared.and_then(|d| bound(of(d))))
                 };
                 Ok(ScalarVariable {
@@ -179,7 +177,9 @@ impl ModelDescription {
             can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),
             can_serialize_fmu_state: cs.can_serialize_fmu_state.unwrap_or(false),
             can_interpolate_inputs: cs.can_interpolate_inputs.unwrap_or(false),
-            can_handle_variable_step: cs.can_handle_variable_step.unwrap_or(false),
+            can_handle_variable_step: cs
+                .can_handle_variable_communication_step_size
+                .unwrap_or(false),
             max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
             variables,
             default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
@@ -215,164 +215,6 @@ impl ModelDescription {
             _ => true,
         }
     }
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawMd {
-    #[serde(rename = "@fmiVersion")]
-    pub(crate) fmi_version: String,
-    #[serde(rename = "@modelName")]
-    model_name: String,
-    #[serde(rename = "@guid")]
-    guid: String,
-    #[serde(rename = "CoSimulation")]
-    pub(crate) co_simulation: Option<RawCs>,
-    #[serde(rename = "DefaultExperiment")]
-    pub(crate) default_experiment: Option<RawDefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    pub(crate) model_variables: Option<RawVariables>,
-    #[serde(rename = "ModelStructure")]
-    pub(crate) model_structure: Option<RawStructure>,
-    #[serde(rename = "UnitDefinitions")]
-    pub(crate) unit_definitions: Option<RawUnits>,
-    #[serde(rename = "TypeDefinitions")]
-    pub(crate) type_definitions: Option<RawTypeDefinitions>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawUnits {
-    #[serde(rename = "Unit", default)]
-    pub(crate) items: Vec<RawUnit>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawUnit {
-    #[serde(rename = "@name")]
-    pub(crate) name: String,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawTypeDefinitions {
-    #[serde(rename = "SimpleType", default)]
-    pub(crate) types: Vec<RawSimpleType>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawSimpleType {
-    #[serde(rename = "@name")]
-    pub(crate) name: String,
-    #[serde(rename = "Enumeration")]
-    pub(crate) enumeration: Option<RawEnumerationType>,
-    #[serde(rename = "Real")]
-    pub(crate) real: Option<RawType>,
-    #[serde(rename = "Integer")]
-    pub(crate) integer: Option<RawType>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawEnumerationType {
-    #[serde(rename = "Item", default)]
-    pub(crate) items: Vec<RawItem>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawItem {
-    #[serde(rename = "@value")]
-    pub(crate) value: i64,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawStructure {
-    #[serde(rename = "Outputs")]
-    pub(crate) outputs: Option<RawUnknowns>,
-    #[serde(rename = "InitialUnknowns")]
-    pub(crate) initial_unknowns: Option<RawUnknowns>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawUnknowns {
-    #[serde(rename = "Unknown", default)]
-    pub(crate) unknowns: Vec<RawUnknown>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawUnknown {
-    #[serde(rename = "@index")]
-    pub(crate) index: usize,
-    #[serde(rename = "@dependencies")]
-    pub(crate) dependencies: Option<String>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawCs {
-    #[serde(rename = "@modelIdentifier")]
-    pub(crate) model_identifier: String,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    can_get_and_set_fmu_state: Option<bool>,
-    #[serde(rename = "@canSerializeFMUstate")]
-    can_serialize_fmu_state: Option<bool>,
-    #[serde(rename = "@canInterpolateInputs")]
-    can_interpolate_inputs: Option<bool>,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    can_handle_variable_step: Option<bool>,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: Option<u32>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawDefaultExperiment {
-    #[serde(rename = "@startTime")]
-    pub(crate) start_time: Option<f64>,
-    #[serde(rename = "@stopTime")]
-    pub(crate) stop_time: Option<f64>,
-    #[serde(rename = "@stepSize")]
-    pub(crate) step_size: Option<f64>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawVariables {
-    #[serde(rename = "ScalarVariable", default)]
-    pub(crate) variables: Vec<RawVariable>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawVariable {
-    #[serde(rename = "@name")]
-    pub(crate) name: String,
-    #[serde(rename = "@valueReference")]
-    pub(crate) value_reference: u32,
-    #[serde(rename = "@description")]
-    description: Option<String>,
-    #[serde(rename = "@causality")]
-    pub(crate) causality: Option<Causality>,
-    #[serde(rename = "@variability")]
-    pub(crate) variability: Option<Variability>,
-    #[serde(rename = "@initial")]
-    pub(crate) initial: Option<Initial>,
-    #[serde(rename = "Real")]
-    pub(crate) real: Option<RawType>,
-    #[serde(rename = "Integer")]
-    pub(crate) integer: Option<RawType>,
-    #[serde(rename = "Boolean")]
-    pub(crate) boolean: Option<RawType>,
-    #[serde(rename = "String")]
-    pub(crate) string: Option<RawType>,
-    #[serde(rename = "Enumeration")]
-    pub(crate) enumeration: Option<RawType>,
-}
-
-#[derive(Deserialize)]
-pub(crate) struct RawType {
-    #[serde(rename = "@start")]
-    pub(crate) start: Option<String>,
-    #[serde(rename = "@unit")]
-    pub(crate) unit: Option<String>,
-    #[serde(rename = "@declaredType")]
-    pub(crate) declared_type: Option<String>,
-    #[serde(rename = "@min")]
-    pub(crate) min: Option<String>,
-    #[serde(rename = "@max")]
-    pub(crate) max: Option<String>,
 }
 
 /// The deepest element nesting read (a model description nests 5 deep, an SSD about 8): the

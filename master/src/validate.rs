@@ -5,9 +5,9 @@
 
 use std::collections::HashSet;
 
+use fmi2::description::{FmiModelDescription, ScalarVariable, TypeDefinitions, Unknowns};
 use fmi2::{Causality, Initial, Variability};
 
-use crate::description::{RawMd, RawType, RawUnknowns, RawVariable};
 use crate::Error;
 
 /// What [`crate::Fmu::open_with`] does with the problems it finds.
@@ -26,7 +26,7 @@ pub enum Validation {
 /// The problems of `xml`; an error only if it is not a model description at all.
 pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
     crate::description::check_xml(xml).map_err(Error::Description)?;
-    let md: RawMd = quick_xml::de::from_str(xml)
+    let md = FmiModelDescription::from_xml(xml)
         .map_err(|e| Error::Description(crate::archive::clip(&e.to_string(), 300)))?;
     let mut p = Vec::new();
     if md.fmi_version != "2.0" {
@@ -72,10 +72,10 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
     let units: HashSet<&str> = md
         .unit_definitions
         .iter()
-        .flat_map(|u| u.items.iter().map(|u| u.name.as_str()))
+        .flat_map(|u| u.units.iter().map(|u| u.name.as_str()))
         .collect();
     let types = md.type_definitions.as_ref();
-    let vars: &[RawVariable] = md.model_variables.as_ref().map_or(&[], |v| &v.variables);
+    let vars: &[ScalarVariable] = md.model_variables.as_ref().map_or(&[], |v| &v.variables);
     let mut names = HashSet::new();
     for v in vars {
         if !names.insert(v.name.as_str()) {
@@ -89,7 +89,7 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
     let initial = structure.and_then(|s| s.initial_unknowns.as_ref());
     check_unknowns("Outputs", outputs, vars, &mut p);
     check_unknowns("InitialUnknowns", initial, vars, &mut p);
-    let listed = |u: Option<&RawUnknowns>| -> HashSet<usize> {
+    let listed = |u: Option<&Unknowns>| -> HashSet<usize> {
         u.iter()
             .flat_map(|u| u.unknowns.iter().map(|x| x.index))
             .collect()
@@ -127,21 +127,8 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
     Ok(p)
 }
 
-/// The variable's type element and its name.
-fn type_of(v: &RawVariable) -> Option<(&'static str, &RawType)> {
-    [
-        ("Real", v.real.as_ref()),
-        ("Integer", v.integer.as_ref()),
-        ("Boolean", v.boolean.as_ref()),
-        ("String", v.string.as_ref()),
-        ("Enumeration", v.enumeration.as_ref()),
-    ]
-    .into_iter()
-    .find_map(|(n, t)| t.map(|t| (n, t)))
-}
-
 /// `initial`'s default for the variable's causality and variability (FMI 2.0, 2.2.7).
-fn default_initial(v: &RawVariable) -> Option<Initial> {
+fn default_initial(v: &ScalarVariable) -> Option<Initial> {
     Initial::default_for(
         v.causality.unwrap_or_default(),
         v.variability.unwrap_or_default(),
@@ -149,9 +136,9 @@ fn default_initial(v: &RawVariable) -> Option<Initial> {
 }
 
 fn check_variable(
-    v: &RawVariable,
+    v: &ScalarVariable,
     units: &HashSet<&str>,
-    types: Option<&crate::description::RawTypeDefinitions>,
+    types: Option<&TypeDefinitions>,
     p: &mut Vec<String>,
 ) {
     let name = &v.name;
@@ -162,7 +149,7 @@ fn check_variable(
             "variable {name:?} has an empty name or a control character in it"
         ));
     }
-    let Some((ty, t)) = type_of(v) else {
+    let Some((ty, t)) = v.type_element() else {
         p.push(format!("variable {name:?} has no type element"));
         return;
     };
@@ -266,7 +253,7 @@ fn check_variable(
     }
 }
 
-fn check_unknowns(what: &str, u: Option<&RawUnknowns>, vars: &[RawVariable], p: &mut Vec<String>) {
+fn check_unknowns(what: &str, u: Option<&Unknowns>, vars: &[ScalarVariable], p: &mut Vec<String>) {
     let n = vars.len();
     let mut seen = HashSet::new();
     for x in u.iter().flat_map(|u| &u.unknowns) {
@@ -321,18 +308,20 @@ fn short(x: Option<f64>) -> String {
 /// neither is an input or a parameter (a value the master sets would change the other),
 /// and they have one variability and one unit. A hostile or broken file that shares a value
 /// reference between different quantities breaks one of these.
-fn check_aliases(vars: &[RawVariable], p: &mut Vec<String>) {
-    let mut first: std::collections::HashMap<(&str, u32), &RawVariable> = Default::default();
+fn check_aliases(vars: &[ScalarVariable], p: &mut Vec<String>) {
+    let mut first: std::collections::HashMap<(&str, u32), &ScalarVariable> = Default::default();
     for v in vars {
-        let Some((ty, t)) = type_of(v) else { continue };
+        let Some((ty, t)) = v.type_element() else {
+            continue;
+        };
         let base = if ty == "Enumeration" { "Integer" } else { ty };
         let Some(a) = first.get(&(base, v.value_reference)).copied() else {
             first.insert((base, v.value_reference), v);
             continue;
         };
-        let at = type_of(a).map(|x| x.1);
-        let causality = |x: &RawVariable| x.causality.unwrap_or_default();
-        let variability = |x: &RawVariable| x.variability.unwrap_or_default();
+        let at = a.type_element().map(|x| x.1);
+        let causality = |x: &ScalarVariable| x.causality.unwrap_or_default();
+        let variability = |x: &ScalarVariable| x.variability.unwrap_or_default();
         let mut why = Vec::new();
         if variability(v) != Variability::Constant
             && t.start.is_some()
