@@ -9,6 +9,7 @@ pub mod fmu;
 pub mod fuzz;
 pub mod sim;
 pub mod ssp;
+pub mod ssp_xml;
 pub mod ssv;
 pub mod system;
 pub mod validate;

@@ -18,7 +18,7 @@ use serde::Deserialize;
 
 use crate::archive::Unpacked;
 use crate::fmu::{Fmu, Instance, OpenOptions, Value};
-use crate::ssv::{strip_prefixes, Invalid, RawSet};
+use crate::ssv::{Invalid, RawSet};
 use crate::system::System;
 use crate::Error;
 
@@ -91,7 +91,9 @@ pub struct SspArchive {
     connections: Vec<(String, String)>,
 }
 
-#[derive(Deserialize)]
+// The serde shapes of an SSD as `ssp_xml::resolve` gives it (the mapping matches names
+// without their prefix).
+#[derive(Debug, PartialEq, Deserialize)]
 struct Ssd {
     #[serde(rename = "@name")]
     name: String,
@@ -103,7 +105,7 @@ struct Ssd {
     default_experiment: Option<SsdExperiment>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct SsdExperiment {
     #[serde(rename = "@startTime")]
     start_time: Option<f64>,
@@ -111,7 +113,7 @@ struct SsdExperiment {
     stop_time: Option<f64>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct SsdSystem {
     #[serde(rename = "ParameterBindings")]
     bindings: Option<ParameterBindings>,
@@ -121,7 +123,7 @@ struct SsdSystem {
     connections: Option<Connections>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct Elements {
     #[serde(rename = "Component", default)]
     components: Vec<Component>,
@@ -129,7 +131,7 @@ struct Elements {
     systems: Vec<serde::de::IgnoredAny>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct Component {
     #[serde(rename = "@name")]
     name: String,
@@ -141,13 +143,13 @@ struct Component {
     bindings: Option<ParameterBindings>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct ParameterBindings {
     #[serde(rename = "ParameterBinding", default)]
     bindings: Vec<ParameterBinding>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct ParameterBinding {
     #[serde(rename = "@source")]
     source: Option<String>,
@@ -157,19 +159,19 @@ struct ParameterBinding {
     mapping: Option<serde::de::IgnoredAny>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct ParameterValues {
     #[serde(rename = "ParameterSet")]
     set: RawSet,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct Connections {
     #[serde(rename = "Connection", default)]
     connections: Vec<Connection>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct Connection {
     #[serde(rename = "@startElement")]
     start_element: Option<String>,
@@ -179,6 +181,14 @@ struct Connection {
     end_element: Option<String>,
     #[serde(rename = "@endConnector")]
     end_connector: String,
+}
+
+impl Ssd {
+    /// Reads an SSD: its root an `ssd:SystemStructureDescription`, any prefixes.
+    fn parse(xml: &str) -> Result<Ssd, String> {
+        let xml = crate::ssp_xml::resolve(xml, "SystemStructureDescription", crate::ssp_xml::SSD)?;
+        quick_xml::de::from_str(&xml).map_err(|e| e.to_string())
+    }
 }
 
 /// An error in `file` (SystemStructure.ssd, or a .ssv) of the archive `path`.
@@ -235,8 +245,7 @@ fn binding_parameters(
         }
         (Some(source), None) => {
             let xml = read_xml(dir, path, source, &format!("{owner}: the parameter file"))?;
-            from_file = quick_xml::de::from_str::<RawSet>(&strip_prefixes(&xml))
-                .map_err(|e| bad_in(path, source, e))?;
+            from_file = RawSet::from_document(&xml).map_err(|e| bad_in(path, source, e))?;
             (&from_file, source.as_str())
         }
         (None, Some(values)) => (&values.set, SSD),
@@ -285,7 +294,7 @@ impl SspArchive {
         let path = path.as_ref();
         let dir = crate::archive::unpack(path, &o.parent, &o.limits)?;
         let xml = read_xml(&dir, path, SSD, "the system structure")?;
-        let ssd: Ssd = quick_xml::de::from_str(&strip_prefixes(&xml)).map_err(|e| bad(path, e))?;
+        let ssd = Ssd::parse(&xml).map_err(|e| bad(path, e))?;
         if !ssd.version.starts_with("1.") {
             return Err(bad(
                 path,
@@ -399,5 +408,194 @@ impl SspArchive {
             parameters,
             connections,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shipped SSD sources, `ssp/<name>.ssd`, with their names.
+    fn shipped(ext: &str) -> Vec<(String, String)> {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../ssp");
+        let mut files: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == ext))
+            .map(|p| {
+                let text = std::fs::read_to_string(&p).unwrap();
+                (p.file_name().unwrap().to_string_lossy().into_owned(), text)
+            })
+            .collect();
+        files.sort();
+        assert_eq!(files.len(), 6, "{}", dir.display());
+        files
+    }
+
+    /// How an SSD was read before namespaces were resolved: its SSP prefixes cut out as text.
+    fn read_as_before(xml: &str) -> Result<Ssd, quick_xml::DeError> {
+        let mut out = xml.to_owned();
+        for p in ["ssd:", "ssc:", "ssv:"] {
+            out = out
+                .replace(&format!("<{p}"), "<")
+                .replace(&format!("</{p}"), "</");
+        }
+        quick_xml::de::from_str(&out)
+    }
+
+    /// `xml` with the SSD namespace bound to `ssd` (a prefix with its colon, or "" for the
+    /// default namespace) and the SSC one to `ssc`.
+    fn with_prefixes(xml: &str, ssd: &str, ssc: &str) -> String {
+        let decl = |p: &str| match p.strip_suffix(':') {
+            Some(p) => format!("xmlns:{p}="),
+            None => "xmlns=".to_owned(),
+        };
+        xml.replace("xmlns:ssd=", &decl(ssd))
+            .replace("xmlns:ssc=", &decl(ssc))
+            .replace("<ssd:", &format!("<{ssd}"))
+            .replace("</ssd:", &format!("</{ssd}"))
+            .replace("<ssc:", &format!("<{ssc}"))
+            .replace("</ssc:", &format!("</{ssc}"))
+    }
+
+    #[test]
+    fn the_shipped_systems_read_as_before_under_any_prefixes() {
+        for (name, xml) in shipped("ssd") {
+            let ssd = Ssd::parse(&xml).unwrap();
+            assert_eq!(ssd, read_as_before(&xml).unwrap(), "{name}");
+            // What the systems are: their components and connections, as counted in the files.
+            let elements = ssd.system.elements.as_ref().unwrap();
+            let counts = (
+                elements.components.len(),
+                ssd.system.connections.as_ref().unwrap().connections.len(),
+            );
+            let expected = match name.as_str() {
+                "passive.ssd" => (2, 2),
+                "semi-active.ssd" => (3, 8),
+                "active.ssd" => (3, 10),
+                "cabin-passive.ssd" => (3, 5),
+                "cabin-semi-active.ssd" => (4, 11),
+                "cabin-active.ssd" => (4, 13),
+                _ => panic!("{name}: a system this test does not know"),
+            };
+            assert_eq!(counts, expected, "{name}");
+            assert!(elements
+                .components
+                .iter()
+                .all(|c| c.source.ends_with(".fmu")));
+            let bindings = &ssd.system.bindings.as_ref().unwrap().bindings;
+            assert_eq!(
+                bindings[0].source.as_deref(),
+                Some("resources/parameters.ssv")
+            );
+            let stop = ssd.default_experiment.as_ref().and_then(|d| d.stop_time);
+            assert!(stop.is_some_and(|t| t > 0.0), "{name}");
+            for (ssd_prefix, ssc_prefix) in [("s:", "c:"), ("", "ssc:"), ("x:", "")] {
+                let other = with_prefixes(&xml, ssd_prefix, ssc_prefix);
+                assert_ne!(other, xml);
+                assert_eq!(
+                    Ssd::parse(&other).unwrap(),
+                    ssd,
+                    "{name} with {ssd_prefix:?} {ssc_prefix:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_shipped_parameter_sets_read_the_same_under_any_prefix() {
+        for (name, xml) in shipped("ssv") {
+            let set = crate::ssv::ParameterSet::parse(&xml).unwrap();
+            assert!(set.parameters.len() >= 5, "{name}");
+            for (prefix, decl) in [("p:", "xmlns:p="), ("", "xmlns=")] {
+                let other = xml
+                    .replace("xmlns:ssv=", decl)
+                    .replace("<ssv:", &format!("<{prefix}"))
+                    .replace("</ssv:", &format!("</{prefix}"));
+                assert_eq!(
+                    crate::ssv::ParameterSet::parse(&other).unwrap(),
+                    set,
+                    "{name} with {prefix:?}"
+                );
+                assert_eq!(
+                    RawSet::from_document(&other).unwrap(),
+                    RawSet::from_document(&xml).unwrap()
+                );
+            }
+        }
+    }
+
+    /// A vendor's elements, even ones named like SSP elements, are not read as SSP.
+    #[test]
+    fn vendor_elements_in_the_system_and_default_experiment_are_ignored() {
+        let (_, xml) = &shipped("ssd")[0];
+        let plain = Ssd::parse(xml).unwrap();
+        let vendor = xml
+            .replace(
+                "<ssd:Elements>",
+                r#"<oms:Elements><ssd:Component name="ghost" source="x"/></oms:Elements>
+    <ssd:Elements>"#,
+            )
+            .replace(
+                "</ssd:Elements>",
+                r#"  <oms:Component name="ghost" source="resources/Ghost.fmu"/>
+    </ssd:Elements>"#,
+            )
+            .replace(
+                "<ssd:Connections>",
+                r#"<ssd:Connections><oms:Connection startConnector="x" endConnector="y"/>"#,
+            )
+            .replace(
+                r#"<ssd:DefaultExperiment startTime="0" stopTime="180"/>"#,
+                r#"<ssd:DefaultExperiment startTime="0" stopTime="180">
+    <oms:DefaultExperiment stopTime="1e9"/>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica"><oms:SimulationInformation/></ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>"#,
+            );
+        assert_eq!(
+            vendor.matches("ghost").count(),
+            2,
+            "the test edits the file"
+        );
+        assert_eq!(Ssd::parse(&vendor).unwrap(), plain);
+        // Prefixes cut as text took them for SSP elements (and refused the file).
+        let e = read_as_before(&vendor).unwrap_err();
+        assert_eq!(e.to_string(), "duplicate field `Elements`");
+    }
+
+    #[test]
+    fn a_root_outside_the_ssd_namespace_is_refused_with_the_reason() {
+        let (_, xml) = &shipped("ssd")[0];
+        let foreign = xml.replace(ssp_xml_ssd(), "http://example.com/not-ssp");
+        let e = Ssd::parse(&foreign).unwrap_err();
+        assert_eq!(
+            e,
+            "the root element <ssd:SystemStructureDescription> (in namespace \
+             http://example.com/not-ssp) is not SystemStructureDescription of \
+             http://ssp-standard.org/SSP1/SystemStructureDescription"
+        );
+        // Through the archive reader, named as the SSD's problem.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("foreign.ssp");
+        let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+        zip.start_file(SSD, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        std::io::Write::write_all(&mut zip, foreign.as_bytes()).unwrap();
+        zip.finish().unwrap();
+        let e = SspArchive::open(&path).err().unwrap().to_string();
+        assert!(
+            e.starts_with("bad SSP file: ")
+                && e.contains("foreign.ssp: SystemStructure.ssd: the root element"),
+            "{e}"
+        );
+        // A parameter file is an ssv:ParameterSet.
+        let e = RawSet::from_document(xml).unwrap_err();
+        assert!(e.contains("is not ParameterSet of"), "{e}");
+    }
+
+    fn ssp_xml_ssd() -> &'static str {
+        crate::ssp_xml::SSD
     }
 }

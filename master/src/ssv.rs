@@ -3,12 +3,12 @@
 //! edits and writes them with the same types.
 
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::fmu::Value;
 
 /// The SSV namespace, which a `.ssv` document declares as `xmlns:ssv`.
-pub const NAMESPACE: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+pub const NAMESPACE: &str = crate::ssp_xml::SSV;
 
 /// A parameter set: its `(name, value)` pairs in the order given, each name once.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -36,9 +36,11 @@ impl std::fmt::Display for Invalid {
     }
 }
 
-// The serde shapes, on prefix-free XML (`strip_prefixes`). The SSP reader reads no attribute
-// of the set (a malformed one would refuse a set it runs); `parse` reads them in `Header`.
-#[derive(Deserialize)]
+// The serde shapes, read from the document as `ssp_xml::resolve` gives it and written with
+// the `ssv:` prefix (the mapping matches names without their prefix). The SSP reader reads no
+// attribute of the set (a malformed one would refuse a set it runs); `parse` reads them in
+// `Header`.
+#[derive(Debug, PartialEq, Deserialize)]
 pub(crate) struct RawSet {
     #[serde(rename = "Parameters")]
     parameters: RawParameters,
@@ -52,41 +54,60 @@ struct Header {
     name: Option<String>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Deserialize)]
 struct RawParameters {
     #[serde(rename = "Parameter", default)]
     parameters: Vec<RawParameter>,
 }
 
-#[derive(Deserialize)]
+/// One `ssv:Parameter`, as read and as [`ParameterSet`] writes it.
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 struct RawParameter {
     #[serde(rename = "@name")]
     name: String,
-    #[serde(rename = "Real")]
+    #[serde(
+        rename(serialize = "ssv:Real", deserialize = "Real"),
+        skip_serializing_if = "Option::is_none"
+    )]
     real: Option<Typed>,
-    #[serde(rename = "Integer")]
+    #[serde(
+        rename(serialize = "ssv:Integer", deserialize = "Integer"),
+        skip_serializing_if = "Option::is_none"
+    )]
     integer: Option<Typed>,
-    #[serde(rename = "Boolean")]
+    #[serde(
+        rename(serialize = "ssv:Boolean", deserialize = "Boolean"),
+        skip_serializing_if = "Option::is_none"
+    )]
     boolean: Option<Typed>,
-    #[serde(rename = "String")]
+    #[serde(
+        rename(serialize = "ssv:String", deserialize = "String"),
+        skip_serializing_if = "Option::is_none"
+    )]
     string: Option<Typed>,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 struct Typed {
     #[serde(rename = "@value")]
     value: String,
 }
 
-/// Removes the `ssd:`, `ssc:`, `ssv:` prefixes, which the serde mapping does not see.
-pub(crate) fn strip_prefixes(xml: &str) -> String {
-    let mut out = xml.to_owned();
-    for p in ["ssd:", "ssc:", "ssv:"] {
-        out = out
-            .replace(&format!("<{p}"), "<")
-            .replace(&format!("</{p}"), "</");
+impl RawParameter {
+    fn of(name: &str, value: &Value) -> RawParameter {
+        let typed = |value: String| Some(Typed { value });
+        let mut p = RawParameter {
+            name: name.to_owned(),
+            ..RawParameter::default()
+        };
+        match value {
+            Value::Real(x) => p.real = typed(x.to_string()),
+            Value::Integer(i) => p.integer = typed(i.to_string()),
+            Value::Boolean(b) => p.boolean = typed(b.to_string()),
+            Value::String(s) => p.string = typed(s.clone()),
+        }
+        p
     }
-    out
 }
 
 impl RawParameter {
@@ -130,6 +151,12 @@ impl RawParameter {
 }
 
 impl RawSet {
+    /// Reads a `.ssv` document (its root an `ssv:ParameterSet`).
+    pub(crate) fn from_document(xml: &str) -> Result<RawSet, String> {
+        let xml = crate::ssp_xml::resolve(xml, "ParameterSet", NAMESPACE)?;
+        quick_xml::de::from_str(&xml).map_err(|e| e.to_string())
+    }
+
     /// The typed parameters; the first problem in document order otherwise.
     pub(crate) fn typed(&self) -> Result<Vec<(String, Value)>, Invalid> {
         let mut seen = std::collections::HashSet::new();
@@ -150,7 +177,7 @@ impl ParameterSet {
     /// Reads a `.ssv` document.
     pub fn parse(xml: &str) -> Result<ParameterSet, String> {
         crate::description::check_xml(xml)?;
-        let xml = strip_prefixes(xml);
+        let xml = crate::ssp_xml::resolve(xml, "ParameterSet", NAMESPACE)?;
         let header: Header = quick_xml::de::from_str(&xml).map_err(|e| e.to_string())?;
         let raw: RawSet = quick_xml::de::from_str(&xml).map_err(|e| e.to_string())?;
         Ok(ParameterSet {
@@ -188,14 +215,15 @@ impl ParameterSet {
 
     /// One parameter a line, its value on the same line; two spaces a level.
     fn write(&self, indent: usize, document: bool) -> String {
-        let mut w = quick_xml::Writer::new(Vec::new());
         // Writing to a Vec cannot fail.
-        let mut put = |e: Event| w.write_event(e).expect("writing to memory");
+        const MEMORY: &str = "writing to memory";
+        let mut w = quick_xml::Writer::new(Vec::new());
         let line =
             |n: usize| Event::Text(BytesText::new(&format!("\n{}", " ".repeat(n))).into_owned());
+        let mut events = Vec::new();
         if document {
-            put(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
-            put(line(0));
+            events.push(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
+            events.push(line(0));
         }
         let mut set = BytesStart::new("ssv:ParameterSet");
         if document {
@@ -206,31 +234,30 @@ impl ParameterSet {
                 set.push_attribute((key, v.as_str()));
             }
         }
-        put(Event::Start(set));
-        put(line(indent + 2));
-        put(Event::Start(BytesStart::new("ssv:Parameters")));
-        for (name, value) in &self.parameters {
-            let (kind, text) = match value {
-                Value::Real(x) => ("ssv:Real", x.to_string()),
-                Value::Integer(i) => ("ssv:Integer", i.to_string()),
-                Value::Boolean(b) => ("ssv:Boolean", b.to_string()),
-                Value::String(s) => ("ssv:String", s.clone()),
-            };
-            put(line(indent + 4));
-            put(Event::Start(
-                BytesStart::new("ssv:Parameter").with_attributes([("name", name.as_str())]),
-            ));
-            put(Event::Empty(
-                BytesStart::new(kind).with_attributes([("value", text.as_str())]),
-            ));
-            put(Event::End(BytesEnd::new("ssv:Parameter")));
+        events.extend([
+            Event::Start(set),
+            line(indent + 2),
+            Event::Start(BytesStart::new("ssv:Parameters")),
+        ]);
+        for e in events {
+            w.write_event(e).expect(MEMORY);
         }
-        put(line(indent + 2));
-        put(Event::End(BytesEnd::new("ssv:Parameters")));
-        put(line(indent));
-        put(Event::End(BytesEnd::new("ssv:ParameterSet")));
+        for (name, value) in &self.parameters {
+            w.write_event(line(indent + 4)).expect(MEMORY);
+            w.write_serializable("ssv:Parameter", &RawParameter::of(name, value))
+                .expect(MEMORY);
+        }
+        let mut end = vec![
+            line(indent + 2),
+            Event::End(BytesEnd::new("ssv:Parameters")),
+            line(indent),
+            Event::End(BytesEnd::new("ssv:ParameterSet")),
+        ];
         if document {
-            put(line(0));
+            end.push(line(0));
+        }
+        for e in end {
+            w.write_event(e).expect(MEMORY);
         }
         String::from_utf8(w.into_inner()).expect("the writer writes UTF-8")
     }
