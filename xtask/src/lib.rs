@@ -726,8 +726,8 @@ mod tests {
 
     #[test]
     fn seat_plant_s_defaults_are_the_calibrated_passive_seat() {
-        let xml = std::fs::read_to_string(workspace_root().join("modelDescription/SeatPlant.xml"))
-            .unwrap();
+        let xml = std::fs::read_to_string(committed_description("SeatPlant")).unwrap();
+        let md = fmi_master::ModelDescription::parse(&xml).unwrap();
         let mut names = 0;
         for (path, v) in calibrated_values("passive") {
             let name = path.strip_prefix("seat.").unwrap();
@@ -737,9 +737,8 @@ mod tests {
                 "{name}"
             );
             // And the shipped description says so.
-            let at = xml.find(&format!("name=\"{name}\"")).unwrap();
-            let start = &xml[at..][xml[at..].find("start=\"").unwrap() + 7..];
-            let shipped: f64 = start[..start.find('"').unwrap()].parse().unwrap();
+            let start = md.variable(name).unwrap().start.as_deref();
+            let shipped: f64 = start.expect("a start value").parse().unwrap();
             assert_eq!(shipped, v, "{name} in SeatPlant.xml");
             names += 1;
         }
