@@ -18,7 +18,7 @@ pub use description::{ModelDescription, ScalarVariable, VarType};
 pub use fmi2::{Causality, Initial, Variability};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, OpenOptions, Value};
 pub use sim::{Ended, Experiment, InputTable, Recording, RunLimits};
-pub use ssp::{SspArchive, SspExperiment, SspSystem};
+pub use ssp::{SspArchive, SspExperiment, SspSystem, SystemStructure};
 pub use system::{Coupling, Stepping, System};
 pub use validate::{validate, Validation};
 

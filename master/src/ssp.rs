@@ -5,8 +5,9 @@
 //! the system and of its components (an inline `ssv:ParameterSet`, or a `.ssv` file inside the
 //! archive named by the binding's `source`, with Real, Integer, Boolean or String values; at
 //! system level the names are `component.variable`), the connections between variables of any
-//! one type (Real, Integer or Enumeration, Boolean, String) and the `DefaultExperiment`. Vendor
-//! annotations are skipped, as SSP asks. Not read: nested systems, signal dictionaries,
+//! one type (Real, Integer or Enumeration, Boolean, String) and the `DefaultExperiment`. Names
+//! are read by namespace, not by prefix ([`crate::ssp_xml`]); vendor annotations and any other
+//! namespace's elements are skipped, as SSP asks. Not read: nested systems, signal dictionaries,
 //! parameter mappings, units and unit conversions on connections, and `ssv:Enumeration` values
 //! given by item name (give the Integer); a file that needs them is refused with the element
 //! named, rather than run differently from what it says.
@@ -188,6 +189,69 @@ impl Ssd {
     fn parse(xml: &str) -> Result<Ssd, String> {
         let xml = crate::ssp_xml::resolve(xml, "SystemStructureDescription", crate::ssp_xml::SSD)?;
         quick_xml::de::from_str(&xml).map_err(|e| e.to_string())
+    }
+}
+
+/// What an SSD says of its top-level system, read as the archive reader reads it but without
+/// opening anything it names: for tools that write SSDs (the project's packaging) and check
+/// what they wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemStructure {
+    pub name: String,
+    /// The `source` of each of the system's own parameter bindings, in order.
+    pub parameter_files: Vec<String>,
+    pub components: Vec<SsdComponent>,
+}
+
+/// A component of the top-level system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SsdComponent {
+    pub name: String,
+    pub source: String,
+    /// Whether it has a `ParameterBindings` element (even an empty one).
+    pub has_bindings: bool,
+    /// The parameters of its inline sets, in order (a `.ssv` it names is not read).
+    pub inline_parameters: Vec<(String, Value)>,
+}
+
+impl SystemStructure {
+    pub fn parse(xml: &str) -> Result<SystemStructure, String> {
+        crate::description::check_xml(xml)?;
+        let ssd = Ssd::parse(xml)?;
+        let inline = |b: &Option<ParameterBindings>| -> Result<Vec<(String, Value)>, String> {
+            let sets = b.iter().flat_map(|b| &b.bindings).flat_map(|b| &b.values);
+            let mut out = Vec::new();
+            for v in sets {
+                out.extend(v.set.typed().map_err(|e| e.to_string())?);
+            }
+            Ok(out)
+        };
+        let components = ssd
+            .system
+            .elements
+            .iter()
+            .flat_map(|e| &e.components)
+            .map(|c| {
+                Ok(SsdComponent {
+                    name: c.name.clone(),
+                    source: c.source.clone(),
+                    has_bindings: c.bindings.is_some(),
+                    inline_parameters: inline(&c.bindings)
+                        .map_err(|e| format!("component {}: {e}", c.name))?,
+                })
+            })
+            .collect::<Result<_, String>>()?;
+        Ok(SystemStructure {
+            name: ssd.name,
+            parameter_files: ssd
+                .system
+                .bindings
+                .iter()
+                .flat_map(|b| &b.bindings)
+                .filter_map(|b| b.source.clone())
+                .collect(),
+            components,
+        })
     }
 }
 

@@ -6,8 +6,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use fmi_master::ssp_xml::{SSD, SSV};
 use fmi_master::ssv::ParameterSet;
-use fmi_master::Value;
+use fmi_master::{SystemStructure, Value};
 use seat_physics::plant::Suspension;
 
 pub mod calibration;
@@ -333,7 +334,10 @@ fn write_calibration(set: &mut ParameterSet, kind: &str) -> Result<(), String> {
 /// tools that read only component bindings (libcosim) and tools that read the system's
 /// parameter file (OMSimulator, this project) then set the same values; fmpy takes the file.
 pub fn with_inline_bindings(ssd: &str, set: &ParameterSet) -> Result<String, String> {
-    let outline = SsdOutline::read(ssd)?;
+    let system = SystemStructure::parse(ssd)?;
+    let points = EditPoints::find(ssd)?;
+    // Both list the SSD namespace's components of the top-level system in document order.
+    assert_eq!(points.components.len(), system.components.len());
     let mut out = String::with_capacity(2 * ssd.len());
     let mut copied = 0;
     let mut insert = |at: usize, text: &str| {
@@ -341,18 +345,18 @@ pub fn with_inline_bindings(ssd: &str, set: &ParameterSet) -> Result<String, Str
         out.push_str(text);
         copied = at;
     };
-    if let Some(at) = outline.namespace_at {
+    if let Some(at) = points.namespace_at {
         insert(
             at,
             &format!(" xmlns:ssv=\"{}\"", fmi_master::ssv::NAMESPACE),
         );
     }
-    for c in &outline.components {
+    for (c, end) in system.components.iter().zip(&points.components) {
         let parameters = component_parameters(set, &c.name);
         if parameters.is_empty() {
             continue;
         }
-        let Some(end) = c.end else {
+        let Some(end) = end else {
             return Err(format!(
                 "component {}: an empty element takes no bindings",
                 c.name
@@ -370,9 +374,9 @@ pub fn with_inline_bindings(ssd: &str, set: &ParameterSet) -> Result<String, Str
             parameters,
         };
         // Nested in the component's own indentation (that of its end tag), two spaces a level.
-        let (i, p) = (&c.indent, &c.prefix);
+        let (i, p) = (&end.indent, &end.prefix);
         insert(
-            end,
+            end.at,
             &format!(
                 "  <{p}ParameterBindings>\n{i}    <{p}ParameterBinding>\n{i}      \
                  <{p}ParameterValues>\n{i}        {}\n{i}      </{p}ParameterValues>\n{i}    \
@@ -385,56 +389,65 @@ pub fn with_inline_bindings(ssd: &str, set: &ParameterSet) -> Result<String, Str
     Ok(out)
 }
 
-/// What packaging reads of an SSD, and where it edits it, as an XML reader finds them.
+/// Where packaging edits an SSD, as a namespace-aware reader finds them. What the SSD says is
+/// read by the master's reader ([`SystemStructure`]); the edits keep the file's own text (its
+/// comments, layout and vendor annotations) around them, so they go in by position.
 #[derive(Debug, Default)]
-struct SsdOutline {
-    /// Just after the root element's name, if the root declares no `xmlns:ssv`.
+struct EditPoints {
+    /// Just after the root element's name, if the root binds no `ssv` prefix.
     namespace_at: Option<usize>,
-    /// The `source` of every parameter binding of the top-level system.
-    parameter_files: Vec<String>,
-    components: Vec<SsdComponent>,
+    /// Each SSD component of the top-level system, in document order: where its end tag is
+    /// (`None` for an empty element).
+    components: Vec<Option<ComponentEnd>>,
 }
 
-/// A component of the top-level system.
 #[derive(Debug)]
-struct SsdComponent {
-    name: String,
-    source: String,
-    /// Where its end tag starts; `None` for an empty element.
-    end: Option<usize>,
+struct ComponentEnd {
+    /// Where the end tag starts.
+    at: usize,
     /// The whitespace that starts the end tag's line.
     indent: String,
-    /// The SSD namespace's prefix with its colon, as the component is written (`ssd:`).
+    /// The end tag's prefix with its colon (`ssd:`; empty in the default namespace).
     prefix: String,
-    has_bindings: bool,
 }
 
-impl SsdOutline {
-    fn read(ssd: &str) -> Result<SsdOutline, String> {
+impl EditPoints {
+    fn find(ssd: &str) -> Result<EditPoints, String> {
         use quick_xml::events::Event;
-        const ROOT: &str = "SystemStructureDescription";
-        let mut reader = quick_xml::Reader::from_str(ssd);
-        let mut outline = SsdOutline::default();
-        // The local names of the open elements.
-        let mut open: Vec<String> = Vec::new();
+        use quick_xml::name::{Namespace, ResolveResult};
+        const PATH: [&str; 4] = [
+            "SystemStructureDescription",
+            "System",
+            "Elements",
+            "Component",
+        ];
+        let mut reader = quick_xml::NsReader::from_str(ssd);
+        let mut points = EditPoints::default();
+        // Of each open element: its local name if it is in the SSD namespace.
+        let mut open: Vec<Option<String>> = Vec::new();
+        let in_ssd = |ns: &ResolveResult| *ns == ResolveResult::Bound(Namespace(SSD));
         loop {
             let at = reader.buffer_position() as usize;
             let bad = |e: &dyn std::fmt::Display| format!("the SSD at byte {at}: {e}");
-            let (e, empty) = match reader.read_event().map_err(|e| bad(&e))? {
+            let (ns, event) = reader.read_resolved_event().map_err(|e| bad(&e))?;
+            let ours = in_ssd(&ns);
+            let (e, empty) = match event {
                 Event::Start(e) => (e, false),
                 Event::Empty(e) => (e, true),
                 Event::End(e) => {
-                    let path: Vec<&str> = open.iter().map(String::as_str).collect();
-                    if path == [ROOT, "System", "Elements", "Component"] {
-                        let c = outline.components.last_mut().expect("an open component");
+                    let path: Vec<Option<&str>> = open.iter().map(|n| n.as_deref()).collect();
+                    if path == PATH.map(Some) {
                         let line = &ssd[ssd[..at].rfind('\n').map_or(0, |i| i + 1)..at];
-                        c.end = Some(at);
-                        c.indent = line[..line.len() - line.trim_start().len()].to_owned();
-                        c.prefix = e
-                            .name()
-                            .prefix()
-                            .map(|p| format!("{}:", p.as_ref()))
-                            .unwrap_or_default();
+                        let end = ComponentEnd {
+                            at,
+                            indent: line[..line.len() - line.trim_start().len()].to_owned(),
+                            prefix: e
+                                .name()
+                                .prefix()
+                                .map(|p| format!("{}:", p.as_ref()))
+                                .unwrap_or_default(),
+                        };
+                        *points.components.last_mut().expect("an open component") = Some(end);
                     }
                     open.pop();
                     continue;
@@ -442,52 +455,33 @@ impl SsdOutline {
                 Event::Eof => break,
                 _ => continue,
             };
-            let attribute = |key: &str| -> Result<Option<String>, String> {
+            let local = ours.then(|| e.local_name().as_ref().to_owned());
+            if open.is_empty() {
+                let mut ssv = None;
                 for a in e.attributes() {
                     let a = a.map_err(|e| bad(&e))?;
-                    if a.key.as_ref() == key {
+                    if a.key.as_ref() == "xmlns:ssv" {
                         // SSP files are XML 1.0.
                         let value = a.normalized_value(quick_xml::XmlVersion::Implicit1_0);
-                        return Ok(Some(value.map_err(|e| bad(&e))?.into_owned()));
+                        ssv = Some(value.map_err(|e| bad(&e))?.into_owned());
                     }
                 }
-                Ok(None)
-            };
-            let local = e.local_name().as_ref().to_owned();
-            let path: Vec<&str> = open.iter().map(String::as_str).collect();
-            match (path.as_slice(), local.as_str()) {
-                ([], ROOT) => {
-                    let declared = attribute("xmlns:ssv")?.is_some();
-                    outline.namespace_at = (!declared).then(|| at + 1 + e.name().as_ref().len());
+                match ssv {
+                    None => points.namespace_at = Some(at + 1 + e.name().as_ref().len()),
+                    Some(ns) if ns == SSV => {}
+                    Some(ns) => return Err(format!("the root binds ssv to {ns}, not {SSV}")),
                 }
-                ([], _) => return Err(format!("the root element {local} is not {ROOT}")),
-                ([ROOT, "System", "ParameterBindings"], "ParameterBinding") => {
-                    outline.parameter_files.extend(attribute("source")?);
-                }
-                ([ROOT, "System", "Elements"], "Component") => {
-                    let need = |key: &str| {
-                        attribute(key)?.ok_or_else(|| bad(&format!("a component without {key}")))
-                    };
-                    outline.components.push(SsdComponent {
-                        name: need("name")?,
-                        source: need("source")?,
-                        end: None,
-                        indent: String::new(),
-                        prefix: String::new(),
-                        has_bindings: false,
-                    });
-                }
-                ([ROOT, "System", "Elements", "Component"], "ParameterBindings") => {
-                    let c = outline.components.last_mut().expect("an open component");
-                    c.has_bindings = true;
-                }
-                _ => {}
+            }
+            let path: Vec<Option<&str>> = open.iter().map(|n| n.as_deref()).collect();
+            let parent = PATH[..3].iter().map(|&n| Some(n));
+            if path.iter().copied().eq(parent) && local.as_deref() == Some(PATH[3]) {
+                points.components.push(None);
             }
             if !empty {
                 open.push(local);
             }
         }
-        Ok(outline)
+        Ok(points)
     }
 }
 
@@ -497,7 +491,8 @@ pub fn package_system(out_dir: &Path, name: &str) -> Result<PathBuf, String> {
     let ssd_path = workspace_root().join("ssp").join(format!("{name}.ssd"));
     let ssd =
         std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
-    let outline = SsdOutline::read(&ssd).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    let outline =
+        SystemStructure::parse(&ssd).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
     if !outline.parameter_files.iter().any(|f| f == PARAMETER_SET) {
         return Err(format!(
             "{}: does not bind {PARAMETER_SET}",
@@ -685,6 +680,86 @@ mod tests {
             .contains("component a"));
     }
 
+    /// What packaging writes into each SSD, the master's reader reads back: each component's
+    /// calibrated parameters inline, and the system's parameter file.
+    #[test]
+    fn the_packaged_systems_read_back_their_inline_parameters() {
+        for name in SYSTEMS {
+            let ssd =
+                std::fs::read_to_string(workspace_root().join("ssp").join(format!("{name}.ssd")))
+                    .unwrap();
+            let set = calibrated_parameters(name).unwrap();
+            let packaged = with_inline_bindings(&ssd, &set).unwrap();
+            let read = SystemStructure::parse(&packaged).unwrap();
+            assert_eq!(read.parameter_files, [PARAMETER_SET], "{name}");
+            let mut bound = 0;
+            for c in &read.components {
+                assert_eq!(
+                    c.inline_parameters,
+                    component_parameters(&set, &c.name),
+                    "{name}: {}",
+                    c.name
+                );
+                bound += c.inline_parameters.len();
+            }
+            assert_eq!(
+                bound,
+                set.parameters.len(),
+                "{name}: every parameter inline"
+            );
+            // The source as it was, apart from the bindings.
+            let before = SystemStructure::parse(&ssd).unwrap();
+            assert_eq!(read.name, before.name);
+            assert!(before
+                .components
+                .iter()
+                .all(|c| c.inline_parameters.is_empty()));
+        }
+    }
+
+    /// The bindings take the prefix the file gives the SSD namespace (none in the default
+    /// namespace), and a vendor's component is not one of the system's.
+    #[test]
+    fn inline_bindings_follow_the_file_s_own_prefixes() {
+        let ssd = format!(
+            r#"<SystemStructureDescription xmlns="{SSD}" xmlns:v="urn:vendor" version="1.0" name="s">
+  <System name="root">
+    <Elements>
+      <v:Component name="a">
+      </v:Component>
+      <Component name="a" source="resources/A.fmu">
+      </Component>
+    </Elements>
+  </System>
+</SystemStructureDescription>
+"#
+        );
+        let set = ParameterSet {
+            parameters: vec![("a.x".into(), Value::Real(0.5))],
+            ..ParameterSet::default()
+        };
+        let out = with_inline_bindings(&ssd, &set).unwrap();
+        assert!(out.contains(&format!(
+            "<SystemStructureDescription xmlns:ssv=\"{SSV}\" xmlns="
+        )));
+        assert!(out.contains(
+            "source=\"resources/A.fmu\">\n        <ParameterBindings>\n          \
+             <ParameterBinding>\n            <ParameterValues>\n              \
+             <ssv:ParameterSet version=\"1.0\" name=\"a\">"
+        ));
+        assert!(out.contains("<v:Component name=\"a\">\n      </v:Component>"));
+        let read = SystemStructure::parse(&out).unwrap();
+        assert_eq!(read.components.len(), 1);
+        assert_eq!(
+            read.components[0].inline_parameters,
+            [("x".to_owned(), Value::Real(0.5))]
+        );
+        // A root that binds ssv elsewhere is refused rather than written wrong.
+        let other = ssd.replace("xmlns:v=", "xmlns:ssv=\"urn:other\" xmlns:v=");
+        let e = with_inline_bindings(&other, &set).unwrap_err();
+        assert_eq!(e, format!("the root binds ssv to urn:other, not {SSV}"));
+    }
+
     #[test]
     fn each_seat_system_takes_its_own_kind_s_calibration_only() {
         let real = |v: f64| Some(Value::Real(v));
@@ -791,7 +866,7 @@ mod tests {
             let ssd =
                 std::fs::read_to_string(workspace_root().join("ssp").join(format!("{name}.ssd")))
                     .unwrap();
-            let outline = SsdOutline::read(&ssd).unwrap();
+            let outline = SystemStructure::parse(&ssd).unwrap();
             assert!(
                 outline.parameter_files.iter().any(|f| f == PARAMETER_SET),
                 "{name}"
