@@ -42,12 +42,8 @@ pub struct ScalarVariable {
     pub max: Option<f64>,
 }
 
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct DefaultExperiment {
-    pub start_time: Option<f64>,
-    pub stop_time: Option<f64>,
-    pub step_size: Option<f64>,
-}
+/// The description's `DefaultExperiment`, as the schema reads it.
+pub use fmi2::description::DefaultExperiment;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelDescription {
@@ -182,11 +178,7 @@ impl ModelDescription {
                 .unwrap_or(false),
             max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
             variables,
-            default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
-                start_time: d.start_time,
-                stop_time: d.stop_time,
-                step_size: d.step_size,
-            }),
+            default_experiment: raw.default_experiment,
             output_dependencies,
         })
     }
