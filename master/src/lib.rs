@@ -9,6 +9,7 @@ pub mod fmu;
 pub mod fuzz;
 pub mod sim;
 pub mod ssp;
+pub mod ssp_xml;
 pub mod ssv;
 pub mod system;
 pub mod validate;
@@ -17,7 +18,7 @@ pub use description::{ModelDescription, ScalarVariable, VarType};
 pub use fmi2::{Causality, Initial, Variability};
 pub use fmu::{Fmu, FmuState, Instance, LogMessage, OpenOptions, Value};
 pub use sim::{Ended, Experiment, InputTable, Recording, RunLimits};
-pub use ssp::{SspArchive, SspExperiment, SspSystem};
+pub use ssp::{SspArchive, SspExperiment, SspSystem, SystemStructure};
 pub use system::{Coupling, Stepping, System};
 pub use validate::{validate, Validation};
 
