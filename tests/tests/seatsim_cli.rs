@@ -520,13 +520,29 @@ fn every_calibration_file_s_command_reproduces_its_first_evaluations() {
             command.replace(&format!("--evaluations {}", committed.evaluations), ""),
             "{kind}: the file's budget is its evaluations"
         );
-        // The committed set is the search's best: never worse than where it started.
-        assert!(
-            committed.cost <= committed.first_evaluations[0].cost,
-            "{kind}: {} > {}",
+        // The kept point is never worse than the start by the file's rule: the lowest cost,
+        // or (--keep targets) the fewest rows outside among the points whose Fig. 8
+        // statements hold, then the lowest cost.
+        let start = &committed.first_evaluations[0];
+        let kept = (
+            committed.rows_outside.expect("a tool-made file"),
+            committed.fig8_holds.expect("a tool-made file"),
             committed.cost,
-            committed.first_evaluations[0].cost
         );
+        if command.contains("--keep targets") {
+            assert!(kept.1 || !start.fig8_holds, "{kind}: {kept:?}");
+            if kept.1 == start.fig8_holds {
+                assert!(
+                    (kept.0, kept.2) <= (start.rows_outside, start.cost),
+                    "{kind}: kept {kept:?}, start {start:?}"
+                );
+            }
+        } else {
+            assert!(
+                kept.2 <= start.cost,
+                "{kind}: kept {kept:?}, start {start:?}"
+            );
+        }
     }
 }
 

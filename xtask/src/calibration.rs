@@ -30,11 +30,14 @@ fn is_searched(free: &bool) -> bool {
     *free
 }
 
-/// One cost evaluation: the free parameters' values, in the file's order, and the cost.
+/// One cost evaluation: the free parameters' values, in the file's order, the cost, how many
+/// rows miss a target and whether the Fig. 8 statements of the search's terms hold.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Evaluation {
     pub cost: f64,
     pub values: Vec<f64>,
+    pub rows_outside: usize,
+    pub fig8_holds: bool,
 }
 
 /// `calibration/<kind>.json`.
@@ -47,6 +50,12 @@ pub struct CalibrationFile {
     pub seed: i32,
     pub evaluations: usize,
     pub cost: f64,
+    /// The kept point's rows outside the targets and its Fig. 8 verdict (files made by the
+    /// tool; see [`Evaluation`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rows_outside: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fig8_holds: Option<bool>,
     pub parameters: Vec<CalibratedParameter>,
     /// The `seatsim calibrate` command that made this file.
     #[serde(default, skip_serializing_if = "Option::is_none")]

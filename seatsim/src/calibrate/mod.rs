@@ -143,7 +143,6 @@ pub fn calibrate(
 ) -> Result<(CalibrationFile, PathBuf)> {
     let kind = plan.kind;
     let free = &plan.free;
-    let to_value = |p: &FreeParameter, u: f64| p.lower + u * (p.upper - p.lower);
     let mut base = s.clone();
     let held: Vec<FreeParameter> = plan.fixed.iter().map(|(p, _)| *p).collect();
     let held_values: Vec<f64> = plan.fixed.iter().map(|(_, x)| *x).collect();
@@ -163,10 +162,16 @@ pub fn calibrate(
         let x0: Vec<f64> = free
             .iter()
             .zip(start)
-            .map(|(p, v)| (v - p.lower) / (p.upper - p.lower))
+            .map(|(p, v)| ((v - p.lower) / (p.upper - p.lower)).clamp(0.0, 1.0))
             .collect();
+        // Relative to the start, so that the start is evaluated at its value to the bit.
+        let (start_of, x0_of) = (start.clone(), x0.clone());
+        let to_value = |i: usize, u: f64| {
+            let p = &free[i];
+            (start_of[i] + (u - x0_of[i]) * (p.upper - p.lower)).clamp(p.lower, p.upper)
+        };
         let mut f = |u: &[f64]| {
-            let values: Vec<f64> = free.iter().zip(u).map(|(p, &x)| to_value(p, x)).collect();
+            let values: Vec<f64> = u.iter().enumerate().map(|(i, &x)| to_value(i, x)).collect();
             let mut settings = base.clone();
             settings.overrides.extend(assignments(free, &values));
             let o = evaluate(kind, &settings, threads, &plan.terms)?;
@@ -182,7 +187,13 @@ pub fn calibrate(
                 if o.fig8_holds { "" } else { ", Fig. 8 short" }
             );
             let c = o.cost;
-            log.push((Evaluation { cost: c, values }, o));
+            let e = Evaluation {
+                cost: c,
+                values,
+                rows_outside: o.rows_outside,
+                fig8_holds: o.fig8_holds,
+            };
+            log.push((e, o));
             Ok(c)
         };
         nelder_mead(&mut f, &x0, plan.simplex, plan.evaluations)?;
@@ -223,6 +234,8 @@ pub fn calibrate(
         seed: s.seed,
         evaluations: log.len(),
         cost: best.cost,
+        rows_outside: Some(best.rows_outside),
+        fig8_holds: Some(best.fig8_holds),
         parameters,
         command: Some(plan.command.clone()),
         first_evaluations: log
@@ -245,4 +258,46 @@ pub fn calibrate(
     let json = serde_json::to_string_pretty(&file).map_err(|e| Error::json(&path, e))?;
     std::fs::write(&path, json + "\n").map_err(|e| Error::io(&path, e))?;
     Ok((file, path))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(cost: f64, rows_outside: usize, fig8_holds: bool) -> (Evaluation, Outcome) {
+        (
+            Evaluation {
+                cost,
+                values: vec![cost],
+                rows_outside,
+                fig8_holds,
+            },
+            Outcome {
+                cost,
+                rows_outside,
+                fig8_holds,
+            },
+        )
+    }
+
+    #[test]
+    fn the_kept_point_is_the_lowest_cost_or_the_fewest_rows_outside_where_fig8_holds() {
+        let log = [
+            at(5.0, 1, true),
+            at(2.0, 2, true),
+            at(1.0, 0, false),
+            at(4.0, 1, true),
+        ];
+        assert_eq!(keep(&log, Keep::Best), 2);
+        // Among those whose statements hold: one row outside, then the lower cost.
+        assert_eq!(keep(&log, Keep::Targets), 3);
+        // None holds: the fewest rows outside.
+        let none = [at(3.0, 2, false), at(4.0, 1, false)];
+        assert_eq!(keep(&none, Keep::Targets), 1);
+        // Equals: the first.
+        assert_eq!(
+            keep(&[at(1.0, 0, true), at(1.0, 0, true)], Keep::Targets),
+            0
+        );
+    }
 }

@@ -284,3 +284,90 @@ pub fn evaluate(kind: Kind, s: &Settings, threads: usize, terms: &Terms) -> Resu
         fig8_holds,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn objectives_vanish_at_the_paper_and_the_targets_one_penalizes_a_failing_row() {
+        for o in [Objective::LeastSquares, Objective::Targets] {
+            assert_eq!(o.row_cost(0.5, 40.0, 0.5, 40.0), 0.0);
+        }
+        let ls = Objective::LeastSquares;
+        assert!((ls.row_cost(0.55, 40.0, 0.5, 40.0) - 0.01).abs() < 1e-12);
+        assert!((ls.row_cost(0.5, 50.0, 0.5, 40.0) - 0.25 * 0.0625).abs() < 1e-12);
+        let t = Objective::Targets;
+        // TFE_z 10 % off: one tolerance, 0.1 past the knee.
+        assert!((t.row_cost(0.55, 40.0, 0.5, 40.0) - (1.0 + 200.0 * 0.01)).abs() < 1e-9);
+        // s_tz 8 mm off where the tolerance is 5 mm (15 % of 12 mm is less).
+        let e: f64 = 8.0 / 5.0;
+        let want = 0.5 * e * e + 200.0 * (e - 0.9).powi(2);
+        assert!((t.row_cost(0.5, 20.0, 0.5, 12.0) - want).abs() < 1e-9);
+        // Inside 0.9 of both tolerances, only the squares count.
+        assert!((t.row_cost(0.54, 40.0, 0.5, 40.0) - 0.64).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rows_set_aside_are_table_1_rows_and_weigh_little() {
+        let aside = parse_aside("EM5:98,EM3:55", Kind::Active).unwrap();
+        assert_eq!(aside, vec![(5, 98.0), (3, 55.0)]);
+        assert!(parse_aside("", Kind::Active).unwrap().is_empty());
+        for bad in ["EM4:55", "EM5:70", "5:98", "EM5", "EM5:x"] {
+            let e = parse_aside(bad, Kind::Active).unwrap_err().to_string();
+            assert!(e.contains(bad) && e.contains("not a Table 1 row"), "{e}");
+        }
+        let case = |class, body_mass| Case {
+            kind: Kind::Active,
+            class,
+            body_mass,
+        };
+        assert_eq!(row_weight(&case(5, 98.0), &aside), ASIDE_WEIGHT);
+        assert_eq!(row_weight(&case(5, 55.0), &aside), 1.0);
+        assert_eq!(row_weight(&case(5, 98.0), &[]), 1.0);
+    }
+
+    #[test]
+    fn the_peak_term_vanishes_within_its_floor_and_ceiling() {
+        let p = PeakTerm {
+            weight: 200.0,
+            floor: 1.36,
+            ceiling: 1.60,
+        };
+        assert_eq!(p.cost(1.36), 0.0);
+        assert_eq!(p.cost(1.5), 0.0);
+        assert_eq!(p.cost(1.60), 0.0);
+        // One unit (0.05) below the floor or above the ceiling: the weight.
+        assert!((p.cost(1.31) - 200.0).abs() < 1e-9);
+        assert!((p.cost(1.65) - 200.0).abs() < 1e-9);
+        assert!(p.text().starts_with("200 ((max(0, 1.36 - peak) / 0.05)^2"));
+    }
+
+    #[test]
+    fn one_operator_runs_its_three_rows_and_says_so() {
+        let terms = Terms {
+            objective: Objective::Targets,
+            aside: vec![],
+            fig8: Fig8Term::default(),
+            peak: None,
+            mass: Some(55.0),
+        };
+        let cases = terms.cases(Kind::Passive);
+        assert_eq!(cases.len(), 3);
+        assert!(cases.iter().all(|c| c.body_mass == 55.0));
+        assert!(
+            terms.text().contains("EM3, EM5, EM6 x 55 kg"),
+            "{}",
+            terms.text()
+        );
+        assert_eq!(
+            Terms {
+                mass: None,
+                ..terms
+            }
+            .cases(Kind::Passive)
+            .len(),
+            6
+        );
+    }
+}

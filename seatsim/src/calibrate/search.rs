@@ -10,10 +10,15 @@ use rand_core::{Rng, SeedableRng};
 
 use crate::{Error, Result};
 
+type Cost<'a> = &'a mut dyn FnMut(&[f64]) -> Result<f64>;
+
 /// The cost on the unit cube, reached through u = (1 + sin z) / 2 with z free, so that the
 /// simplex never collapses on a face; counts evaluations against the budget and keeps the best.
 struct Budgeted<'a> {
-    f: RefCell<&'a mut dyn FnMut(&[f64]) -> Result<f64>>,
+    f: RefCell<Cost<'a>>,
+    /// The start, in u and in z.
+    x0: Vec<f64>,
+    z0: Vec<f64>,
     max_evaluations: usize,
     state: RefCell<State>,
 }
@@ -33,8 +38,16 @@ enum Stop {
     Failed(Error),
 }
 
-fn to_unit(z: &[f64]) -> Vec<f64> {
-    z.iter().map(|v| 0.5 * (1.0 + v.sin())).collect()
+impl Budgeted<'_> {
+    /// u = (1 + sin z) / 2, written as the start plus a difference so that the start itself
+    /// is evaluated exactly (sin(asin(x)) is not x to the bit).
+    fn to_unit(&self, z: &[f64]) -> Vec<f64> {
+        z.iter()
+            .zip(&self.z0)
+            .zip(&self.x0)
+            .map(|((z, z0), x0)| x0 + 0.5 * (z.sin() - z0.sin()))
+            .collect()
+    }
 }
 
 /// What argmin owns: the budgeted cost stays here, to be read after the run however it ended.
@@ -66,7 +79,7 @@ impl Budgeted<'_> {
             };
         }
         state.evaluations += 1;
-        match (self.f.borrow_mut())(&to_unit(z)) {
+        match (self.f.borrow_mut())(&self.to_unit(z)) {
             Ok(fz) => {
                 if state.best.as_ref().is_none_or(|b| fz < b.1) {
                     state.best = Some((z.to_vec(), fz));
@@ -97,10 +110,8 @@ pub fn nelder_mead(
             "the search needs at least one evaluation",
         ));
     }
-    let z0: Vec<f64> = x0
-        .iter()
-        .map(|u| (2.0 * u.clamp(0.0, 1.0) - 1.0).asin())
-        .collect();
+    let x0: Vec<f64> = x0.iter().map(|u| u.clamp(0.0, 1.0)).collect();
+    let z0: Vec<f64> = x0.iter().map(|u| (2.0 * u - 1.0).asin()).collect();
     let mut simplex = vec![z0.clone()];
     for i in 0..z0.len() {
         let mut z = z0.clone();
@@ -109,6 +120,8 @@ pub fn nelder_mead(
     }
     let problem = Budgeted {
         f: RefCell::new(f),
+        x0,
+        z0,
         max_evaluations,
         state: RefCell::new(State::default()),
     };
@@ -121,7 +134,7 @@ pub fn nelder_mead(
         .run()
         .map(|_| ())
         .map_err(|e| e.to_string());
-    let state = problem.state.into_inner();
+    let state = problem.state.take();
     match (run, state.stop) {
         (_, Some(Stop::Failed(e))) => return Err(e),
         // The budget ends the run with the cost's "stop".
@@ -129,7 +142,7 @@ pub fn nelder_mead(
         _ => {}
     }
     let (z, fz) = state.best.expect("at least one evaluation");
-    Ok((to_unit(&z), fz, state.evaluations))
+    Ok((problem.to_unit(&z), fz, state.evaluations))
 }
 
 /// `k` starts, each of `start`'s values times a log-uniform factor in [1 / spread, spread]
@@ -194,5 +207,26 @@ mod tests {
             assert!((x.iter().map(|v| (v - 0.3).powi(2)).sum::<f64>() - fx).abs() < 1e-12);
         }
         assert!(nelder_mead(&mut |_| Ok(0.0), &[0.5], 0.4, 0).is_err());
+    }
+
+    #[test]
+    fn the_start_is_evaluated_exactly_and_random_starts_follow_their_seed() {
+        let x0 = [0.123456789, 0.987654321, 0.0, 1.0];
+        let mut first = None;
+        let mut f = |u: &[f64]| {
+            first.get_or_insert_with(|| u.to_vec());
+            Ok(u.iter().sum::<f64>())
+        };
+        nelder_mead(&mut f, &x0, 0.15, 3).unwrap();
+        assert_eq!(first.unwrap(), x0);
+        let bounds = [(0.0, 10.0), (-5.0, 0.0)];
+        let a = random_starts(&[4.0, -2.0], &bounds, 4, 1, 1.5);
+        assert_eq!(a, random_starts(&[4.0, -2.0], &bounds, 4, 1, 1.5));
+        assert_ne!(a, random_starts(&[4.0, -2.0], &bounds, 4, 2, 1.5));
+        for s in &a {
+            assert!((4.0 / 1.5..=6.0).contains(&s[0]), "{s:?}");
+            // A negative value keeps its sign: its magnitude is scaled.
+            assert!((-3.0..=-2.0 / 1.5).contains(&s[1]), "{s:?}");
+        }
     }
 }

@@ -142,7 +142,10 @@ impl CalibrateOptions {
                 "give a finite weight >= 0",
             ));
         }
-        if !(self.peak_floor < self.peak_ceiling) {
+        let ordered = self.peak_floor.is_finite()
+            && self.peak_ceiling.is_finite()
+            && self.peak_floor < self.peak_ceiling;
+        if !ordered {
             return Err(Error::argument(
                 "--peak-floor",
                 "give --peak-floor < --peak-ceiling",
