@@ -203,6 +203,27 @@ fn simulate_fmu(o: &Options) -> Result<Outcome> {
         if o.plain { ", plain" } else { "" }
     ));
     let (rec, result) = exp.run_table_keep(&mut inst, &table);
+    // The FMU's own warnings (an input it thinks unconnected, a value it clipped): a user
+    // running one FMU alone has no other place to see them. Errors are in the failure.
+    const SHOWN: usize = 20;
+    let warnings: Vec<_> = inst
+        .messages()
+        .into_iter()
+        .filter(|m| m.status == fmi2::fmi2Warning || m.status == fmi2::fmi2Discard)
+        .collect();
+    for m in warnings.iter().take(SHOWN) {
+        summary.push_str(&format!(
+            "warning from {} ({}): {}\n",
+            md.model_name, m.category, m.message
+        ));
+    }
+    if warnings.len() > SHOWN {
+        summary.push_str(&format!(
+            "... and {} more warnings from {}\n",
+            warnings.len() - SHOWN,
+            md.model_name
+        ));
+    }
     Ok((rec, summary, result))
 }
 

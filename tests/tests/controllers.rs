@@ -192,12 +192,40 @@ fn the_active_controller_takes_its_static_pressure_at_the_first_valid_sample() {
     let mut inst = started(ACTIVE, &[("p_as0", 2.9e5)]);
     let rec = drive_with(&mut inst, ACTIVE, 0, 10, zero_first);
     assert_ne!(rec[1], vec![0.0; 5]);
-    // A p_as that never becomes a spring pressure (not connected) fails at the third sample,
-    // naming the input.
+    // A p_as held at one value that is no spring pressure (not connected: a checker runs the
+    // FMU on its start values) keeps the valves shut and says so once, naming the input; the
+    // first valid sample after it is taken.
     let mut inst = started(ACTIVE, &[]);
     let iv = vrs(&inst, &["p_as"]);
+    let outs = vrs(&inst, ACTIVE.2);
+    for k in 0..50 {
+        let p = if k < 40 { 101325.0 } else { 3.1e5 };
+        inst.set_real(&iv, &[p]).unwrap();
+        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        let mut y = [1.0; 5];
+        inst.get_real(&outs, &mut y).unwrap();
+        if k < 40 {
+            assert_eq!(y, [0.0; 5], "step {k}: the valves stay shut");
+        }
+    }
+    let warned: Vec<String> = integration_tests::warnings(&inst)
+        .into_iter()
+        .filter(|w| w.contains("p_as"))
+        .collect();
+    assert_eq!(warned.len(), 1, "{warned:?}");
+    assert!(
+        warned[0].contains("p_as is probably not connected"),
+        "{warned:?}"
+    );
+    let p_ref = vrs(&inst, &["p_ref"]);
+    let mut p = [0.0];
+    inst.get_real(&p_ref, &mut p).unwrap();
+    assert_eq!(p[0], 3.1e5);
+    // One that changes but never becomes a spring pressure fails at the third sample, naming
+    // the input.
+    let mut inst = started(ACTIVE, &[]);
     for k in 0..3 {
-        inst.set_real(&iv, &[101325.0]).unwrap();
+        inst.set_real(&iv, &[1000.0 * (k + 1) as f64]).unwrap();
         let r = inst.do_step(k as f64 * 1e-3, 1e-3);
         assert_eq!(r.is_err(), k == 2, "step {k}: {r:?}");
         if let Err(e) = r {

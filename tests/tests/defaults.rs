@@ -104,3 +104,38 @@ fn a_failed_run_writes_the_rows_it_has() {
     );
     assert!(err.contains("are in failed.csv)"), "{err}");
 }
+
+/// What a compliance checker, a catalogue or a tool vendor does first: each FMU alone, every
+/// input at its start value, the DefaultExperiment's start, stop and step. Every FMU runs to
+/// the end without an error; the ActiveController, whose p_as input then never is an air spring
+/// pressure, says once that p_as is probably not connected.
+#[test]
+fn every_fmu_runs_alone_on_its_start_values() {
+    for id in [
+        "SeatPlant",
+        "SeatExcitation",
+        "SemiActiveController",
+        "ActiveController",
+        "Cabin",
+    ] {
+        let fmu = fmu_dir().join(format!("{id}.fmu"));
+        let out = format!("{id}-alone.csv");
+        let run = simulate(&[fmu.to_str().unwrap(), "--out", &out]);
+        let err = String::from_utf8_lossy(&run.stderr).into_owned()
+            + &String::from_utf8_lossy(&run.stdout);
+        assert!(run.status.success(), "{id}: {err}");
+        assert!(!err.to_lowercase().contains("error"), "{id}: {err}");
+        let rows = std::fs::read_to_string(scratch_dir("defaults").join(&out)).unwrap();
+        assert!(
+            rows.lines().count() > 100,
+            "{id}: {} rows",
+            rows.lines().count()
+        );
+        let p_as_warnings = err.matches("p_as is probably not connected").count();
+        assert_eq!(
+            p_as_warnings,
+            usize::from(id == "ActiveController"),
+            "{id}: {err}"
+        );
+    }
+}

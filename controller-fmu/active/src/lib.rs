@@ -6,8 +6,11 @@
 //! like SemiActiveController. The static pressure p_as0 is the `p_as0` parameter or, for 0, the
 //! first sample of the `p_as` input that lies between p_0 and p_s: a value that is valid
 //! whatever a master does in initialization mode (inputs left at their start values, set to 0
-//! before the first step, or propagated). The predictors' previous samples and the pressure in
-//! use are part of the FMU state.
+//! before the first step, or propagated). A p_as that stays at one value that is no spring
+//! pressure (an input no master sets: a checker runs the FMU alone on its start values) keeps
+//! the valves shut with one warning; one that changes and never becomes one is an error at the
+//! third sample. The predictors' previous samples and the pressure in use are part of the FMU
+//! state.
 
 use fmu_src::{DefaultExperiment, Model, ModelError, ModelInfo, Store, Variable};
 use seat_physics::control::{active, Clock, Gains, KindWatch, PdPredictor};
@@ -81,6 +84,12 @@ pub struct ActiveController {
     p_as0: f64,
     /// Samples so far at which p_as was not yet a valid static pressure.
     invalid_samples: u32,
+    /// p_as at the first sample, and whether every sample since has had that value: an input
+    /// no master sets (a checker or catalogue runs the FMU alone on its start values).
+    first_p_as: Option<f64>,
+    p_as_held: bool,
+    /// Said once: p_as is probably not connected.
+    unconnected_warned: bool,
     k_p: f64,
     /// Published (F_az, A_I, A_E, u_I, u_E).
     clock: Clock<[f64; 5]>,
@@ -113,6 +122,9 @@ impl ActiveController {
             },
             p_as0: store.real(v::p_as0),
             invalid_samples: 0,
+            first_p_as: None,
+            p_as_held: true,
+            unconnected_warned: false,
             k_p: store.real(v::K_p),
             clock: Clock::new(store.real(v::sampleTime)),
             pd_i: PdPredictor::default(),
@@ -167,6 +179,7 @@ impl Model for ActiveController {
         let finite = |r: &[f64; 5]| r.iter().all(|x| x.is_finite());
         if !(pressure_ok
             && self.invalid_samples <= INVALID_SAMPLES_ALLOWED
+            && self.first_p_as.is_none_or(f64::is_finite)
             && self.clock.is_valid(store.real(v::sampleTime), finite)
             && self.pd_i.is_finite()
             && self.pd_e.is_finite())
@@ -198,16 +211,34 @@ impl Model for ActiveController {
                 self.warning = Some(w);
             }
             let p_as = store.real(v::p_as);
+            let first = *self.first_p_as.get_or_insert(p_as);
+            self.p_as_held &= p_as == first;
             if self.p_as0 == 0.0 {
                 if p_as > self.pn.p_0 && p_as < self.pn.p_s {
                     self.p_as0 = p_as;
                     store.set_real(v::p_ref, p_as);
                 } else if self.invalid_samples < INVALID_SAMPLES_ALLOWED {
                     self.invalid_samples += 1;
+                } else if self.p_as_held {
+                    // Never set: wait with the valves shut, as the plant does for its floor.
+                    if !self.unconnected_warned {
+                        self.unconnected_warned = true;
+                        let w = format!(
+                            "p_as = {p_as} Pa at t = {t}, unchanged since the first sample: p_as is \
+                             probably not connected (connect the plant's p_as output, or set \
+                             p_as0); the valves stay shut until it is an air spring pressure \
+                             between p_0 = {} and p_s = {} Pa",
+                            self.pn.p_0, self.pn.p_s
+                        );
+                        self.warning = Some(match self.warning.take() {
+                            Some(other) => format!("{other}; {w}"),
+                            None => w,
+                        });
+                    }
                 } else {
                     return Err(format!(
                         "p_as = {p_as} Pa at t = {t}: at three samples the p_as input has not \
-                         been an air spring pressure between p_0 = {} and p_s = {} Pa, so there \
+                         been an air spring pressure, and it changes between p_0 = {} and p_s = {} Pa, so there \
                          is no static pressure to hold; connect the plant's p_as output (or set \
                          p_as0)",
                         self.pn.p_0, self.pn.p_s
