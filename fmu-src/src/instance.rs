@@ -63,6 +63,9 @@ pub struct Instance<M: Model> {
     real_inputs: Vec<Vr>,
     /// Some input derivative was set since the last step.
     derivatives_set: bool,
+    /// A master passed derivatives of a discrete input (OMSimulator's input extrapolation
+    /// does for every Real input); said once.
+    discrete_derivatives_warned: bool,
     meta: Vec<Meta>,
     /// Some output depends directly on an input: only then can a calculation change outputs.
     feedthrough: bool,
@@ -97,6 +100,7 @@ impl<M: Model> Instance<M> {
                 .map(|v| v.vr)
                 .collect(),
             derivatives_set: false,
+            discrete_derivatives_warned: false,
             meta: M::variables().iter().map(Meta::of).collect(),
             feedthrough: M::variables().iter().any(|v| {
                 v.causality == Causality::Output && v.dependencies.is_none_or(|d| !d.is_empty())
@@ -376,9 +380,19 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> CallResult {
         const F: &str = "fmi2SetRealInputDerivatives";
+        let mut discrete: Option<&'static str> = None;
         for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
             let v = self.variable(F, vr, VarType::Real)?;
-            if v.causality != Causality::Input || v.variability != Variability::Continuous {
+            if v.causality != Causality::Input {
+                return failed(format!("{F}: {} is not a continuous input", v.name));
+            }
+            if v.variability == Variability::Discrete {
+                // A discrete input holds between events: its derivative has no meaning, and a
+                // master that extrapolates every Real input must not break the FMU over it.
+                discrete.get_or_insert(v.name);
+                continue;
+            }
+            if v.variability != Variability::Continuous {
                 return failed(format!("{F}: {} is not a continuous input", v.name));
             }
             if !(1..=2).contains(&order) {
@@ -394,10 +408,22 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-            self.store.set_input_derivative(Vr(vr), order as usize, x);
+        if let Some(name) = discrete.filter(|_| !self.discrete_derivatives_warned) {
+            self.discrete_derivatives_warned = true;
+            self.log_warning(&format!(
+                "{F}: {name} is a discrete input (it holds between events); its derivatives \
+                 are ignored, here and from now on"
+            ));
         }
-        self.derivatives_set |= !vrs.is_empty();
+        let mut any = false;
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            if M::variables()[vr as usize].variability == Variability::Discrete {
+                continue;
+            }
+            self.store.set_input_derivative(Vr(vr), order as usize, x);
+            any = true;
+        }
+        self.derivatives_set |= any;
         Ok(())
     }
 

@@ -139,3 +139,60 @@ fn every_fmu_runs_alone_on_its_start_values() {
         );
     }
 }
+
+/// OMSimulator's input extrapolation passes a first derivative for every Real input, discrete
+/// ones (the controllers' seatKind) too. Every FMU takes them: a discrete input's derivative is
+/// ignored with one warning naming it, a continuous input's is used as before.
+#[test]
+fn every_fmu_takes_derivatives_of_every_real_input() {
+    use fmi_master::{Causality, VarType, Variability};
+    for id in [
+        "SeatPlant",
+        "SeatExcitation",
+        "SemiActiveController",
+        "ActiveController",
+        "Cabin",
+    ] {
+        let fmu = integration_tests::open(id);
+        let inputs: Vec<_> = fmu
+            .description
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+            .collect();
+        let discrete: Vec<&str> = inputs
+            .iter()
+            .filter(|v| v.variability == Variability::Discrete)
+            .map(|v| v.name.as_str())
+            .collect();
+        let vrs: Vec<u32> = inputs.iter().map(|v| v.value_reference).collect();
+        let mut inst = integration_tests::instance(&fmu, "extrapolated");
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        for k in 0..20 {
+            inst.set_real_input_derivatives(&vrs, &vec![1; vrs.len()], &vec![0.0; vrs.len()])
+                .unwrap_or_else(|e| panic!("{id}, step {k}: {e}"));
+            inst.do_step(k as f64 * 1e-3, 1e-3)
+                .unwrap_or_else(|e| panic!("{id}, step {k}: {e}"));
+        }
+        let said: Vec<String> = integration_tests::warnings(&inst)
+            .into_iter()
+            .filter(|w| w.contains("is a discrete input"))
+            .collect();
+        if discrete.is_empty() {
+            assert!(said.is_empty(), "{id}: {said:?}");
+        } else {
+            assert_eq!(said.len(), 1, "{id}: once, {said:?}");
+            assert!(said[0].contains(discrete[0]), "{id}: {said:?}");
+        }
+        println!("{id}: Real inputs {}, discrete {discrete:?}", vrs.len());
+    }
+    // The controllers have a discrete input: the test covers the case.
+    let semi = integration_tests::open("SemiActiveController");
+    assert!(semi
+        .description
+        .variables
+        .iter()
+        .any(|v| v.name == "seatKind" && v.variability == Variability::Discrete));
+}
