@@ -4,8 +4,8 @@
 
 use fmi_master::{Coupling, SspSystem};
 use integration_tests::{
-    fmu_path, open_ssp, python, python_script, run_command, run_ssp, scratch_dir, settled_criteria,
-    write_zip, KINDS,
+    fmu_dir, fmu_path, open_ssp, python, python_script, run_command, run_ssp, scratch_dir,
+    settled_criteria, write_zip, KINDS,
 };
 
 /// The same run in two masters: TFE_z and s_tz equal to the last bits the CSV carries
@@ -400,4 +400,78 @@ fn the_fmpy_example_runs_the_calibrated_seat_by_default_and_says_so() {
         ),
         "{printed}"
     );
+}
+
+/// Every shipped system carries OMSimulator's result settings on its DefaultExperiment, where
+/// OMSimulator's importer looks for them (`ssd:Annotations/ssc:Annotation[@type =
+/// "org.openmodelica"]/oms:Annotations/oms:SimulationInformation`; without them it warns
+/// "Wrong/deprecated content detected"), and the other readers skip it as SSP requires: fmpy's
+/// `read_ssd` (which reads no DefaultExperiment) reads the system, libcosim instantiates it at
+/// its start time, and our master reads the experiment, 0 to 180 s.
+#[test]
+fn the_omsimulator_annotation_on_the_default_experiment_is_there_and_ignored_elsewhere() {
+    let script = r#"
+import sys, zipfile
+import xml.etree.ElementTree as ET
+from fmpy.ssp.ssd import read_ssd
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+log_output_level(CosimLogLevel.WARNING)
+NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+      "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+      "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
+for path in sys.argv[1:]:
+    root = ET.fromstring(zipfile.ZipFile(path).read("SystemStructure.ssd"))
+    exp = root.find("ssd:DefaultExperiment", NS)
+    info = exp.find("ssd:Annotations/ssc:Annotation[@type='org.openmodelica']/"
+                    "oms:Annotations/oms:SimulationInformation", NS)
+    ssd = read_ssd(path)
+    ex = CosimExecution.from_ssp_file(ssp_path=path, step_size=1_000_000)
+    print(path.split("/")[-1], info.get("resultFile"), info.get("bufferSize"),
+          len(ssd.system.elements), len(ssd.system.connections),
+          ex.status().current_time if ex is not None else "libcosim failed")
+"#;
+    let names = [
+        "passive",
+        "semi-active",
+        "active",
+        "cabin-passive",
+        "cabin-semi-active",
+        "cabin-active",
+    ];
+    let paths: Vec<String> = names
+        .iter()
+        .map(|n| fmu_dir().join(format!("{n}.ssp")).display().to_string())
+        .collect();
+    let printed = run_command(
+        std::process::Command::new(python())
+            .arg("-c")
+            .arg(script)
+            .args(&paths),
+    );
+    for (name, path) in names.iter().zip(&paths) {
+        let line = printed
+            .lines()
+            .find(|l| l.starts_with(&format!("{name}.ssp ")))
+            .unwrap_or_else(|| panic!("{printed}"));
+        let system = name.replace('-', "_");
+        let ours = fmi_master::SspArchive::open(path)
+            .unwrap()
+            .instantiate()
+            .unwrap();
+        let components = ours.system.component_names().len().to_string();
+        let resultfile = format!("{system}_seat_res.mat");
+        let fields: Vec<&str> = line.split(' ').collect();
+        assert_eq!(
+            [fields[1], fields[2], fields[3], fields[5]],
+            [resultfile.as_str(), "10", components.as_str(), "0"],
+            "{printed}"
+        );
+        assert!(fields[4].parse::<usize>().unwrap() > 0, "{printed}");
+        assert_eq!(
+            (ours.experiment.start_time, ours.experiment.stop_time),
+            (0.0, Some(180.0)),
+            "{name}"
+        );
+    }
 }
