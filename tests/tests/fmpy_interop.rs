@@ -282,3 +282,37 @@ fn seat_plant_ships_the_calibrated_seat_of_every_kind() {
         "the defaults are not resources/passive.ssv"
     );
 }
+
+/// `cargo xtask cross-check`'s tree (the FMI Cross-Check layout of the five FMUs) passes
+/// fmpy's own validator with 0 problems, and fmpy `simulate_fmu` reproduces every `_ref.csv`
+/// from its `_in.csv` and `_ref.opt`: within the rules' band, and measured to the bit (the
+/// reference is the Rust master's run of the FMU alone, driven as fmpy drives it).
+#[test]
+fn the_cross_check_tree_validates_and_fmpy_reproduces_every_reference() {
+    let tree = integration_tests::scratch_dir("cross_check");
+    let dirs = xtask::cross_check::write_tree(&integration_tests::fmu_dir(), &tree).unwrap();
+    assert_eq!(dirs.len(), 5);
+    for (case, dir) in xtask::cross_check::CASES.iter().zip(&dirs) {
+        for suffix in [".fmu", "_ref.csv", "_ref.opt"] {
+            assert!(dir.join(format!("{}{suffix}", case.model)).is_file());
+        }
+        assert_eq!(
+            dir.join(format!("{}_in.csv", case.model)).is_file(),
+            !case.inputs.is_empty()
+        );
+        assert!(dir.join("ReadMe.md").is_file() && dir.join("LICENSE.txt").is_file());
+    }
+    let printed = integration_tests::run_command(
+        std::process::Command::new(integration_tests::python())
+            .arg(integration_tests::python_script("cross_check.py"))
+            .arg(&tree),
+    );
+    assert!(
+        printed.contains("validated 5 FMUs, 0 problems"),
+        "{printed}"
+    );
+    for case in xtask::cross_check::CASES {
+        let line = format!("{}: ok, largest deviation 0 of the range", case.model);
+        assert!(printed.contains(&line), "{printed}");
+    }
+}

@@ -12,6 +12,7 @@ use fmi_master::{SystemStructure, Value};
 use seat_physics::plant::Suspension;
 
 pub mod calibration;
+pub mod cross_check;
 
 use calibration::CalibrationFile;
 

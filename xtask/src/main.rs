@@ -1,6 +1,7 @@
 //! `cargo xtask fmu` packages every FMU into target/fmu/; `cargo xtask seatsim` builds the
 //! tool and links it as target/seatsim (as `cargo xtask table1` does);
-//! `cargo xtask model-descriptions` rewrites modelDescription/*.xml from the code.
+//! `cargo xtask model-descriptions` rewrites modelDescription/*.xml from the code;
+//! `cargo xtask cross-check [DIR]` writes the FMI Cross-Check tree of the FMUs.
 
 use std::process::ExitCode;
 
@@ -26,6 +27,19 @@ fn main() -> ExitCode {
                     );
                 }
             }
+        }),
+        // The FMI Cross-Check layout of the five FMUs, under target/cross-check (or the
+        // directory given).
+        Some("cross-check") => xtask::package(&build_dir, &xtask::default_out_dir()).and_then(|_| {
+            let out = args
+                .get(1)
+                .map(std::path::PathBuf::from)
+                .unwrap_or_else(|| xtask::workspace_root().join("target/cross-check"));
+            let dirs = xtask::cross_check::write_tree(&xtask::default_out_dir(), &out)?;
+            for d in &dirs {
+                println!("wrote {}", d.display());
+            }
+            Ok(())
         }),
         Some("model-descriptions") => xtask::update_descriptions(&build_dir).map(|paths| {
             for p in &paths {
@@ -54,7 +68,7 @@ fn main() -> ExitCode {
                 Err(format!("seatsim table1 failed ({status})"))
             }
         }),
-        _ => Err("usage: cargo xtask fmu | cargo xtask table1 [seatsim options] | cargo xtask seatsim | cargo xtask model-descriptions".into()),
+        _ => Err("usage: cargo xtask fmu | cargo xtask table1 [seatsim options] | cargo xtask seatsim | cargo xtask model-descriptions | cargo xtask cross-check [DIR]".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
