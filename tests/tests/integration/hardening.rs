@@ -30,7 +30,7 @@ fn expect_err<T: std::fmt::Debug>(r: Result<T, fmi_master::Error>, needles: &[&s
     }
 }
 
-/// The bound on one call on a loaded machine, as in `tests/tests/fuzz.rs` (README).
+/// The bound on one call on a loaded machine, as in `tests/tests/integration/fuzz.rs` (README).
 const CALL: Duration = fmi_master::fuzz::SLOW;
 
 /// The fastest of three runs of `call`, which times one FMI call and checks its result: its
