@@ -2,7 +2,7 @@
 with fmpy's simulate_fmu from the _in.csv and _ref.opt (used by the Rust tests).
 
 usage: cross_check.py TREE
-prints: "validated N FMUs, P problems", each problem, then per model "MODEL: ok, largest
+prints: "validated N FMUs and R results, P problems", each problem, then per model "MODEL: ok, largest
 deviation X of the range" or "MODEL: PROBLEM".
 """
 import os
@@ -18,7 +18,7 @@ from fmpy.util import read_ref_opt_file
 def main():
     tree = sys.argv[1]
     fmus, results, problems = validate_repo(tree)
-    print(f"validated {fmus} FMUs, {len(problems)} problems")
+    print(f"validated {fmus} FMUs and {results} results, {len(problems)} problems")
     for p in problems:
         print("problem:", p)
     for root, _, files in sorted(os.walk(os.path.join(tree, "fmus"))):

@@ -23,6 +23,11 @@ pub fn fmu_path(model_identifier: &str) -> PathBuf {
 }
 
 /// The directory of the packaged FMUs and seat systems (packaging them first).
+/// The model identifiers of the packaged FMUs (`cargo xtask fmu`'s list).
+pub fn models() -> impl Iterator<Item = &'static str> {
+    xtask::FMUS.iter().map(|f| f.model_identifier)
+}
+
 pub fn fmu_dir() -> PathBuf {
     fmu_path("SeatPlant")
         .parent()

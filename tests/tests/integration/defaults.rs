@@ -111,13 +111,7 @@ fn a_failed_run_writes_the_rows_it_has() {
 /// pressure, says once that p_as is probably not connected.
 #[test]
 fn every_fmu_runs_alone_on_its_start_values() {
-    for id in [
-        "SeatPlant",
-        "SeatExcitation",
-        "SemiActiveController",
-        "ActiveController",
-        "Cabin",
-    ] {
+    for id in integration_tests::models() {
         let fmu = fmu_dir().join(format!("{id}.fmu"));
         let out = format!("{id}-alone.csv");
         let run = simulate(&[fmu.to_str().unwrap(), "--out", &out]);
@@ -146,13 +140,7 @@ fn every_fmu_runs_alone_on_its_start_values() {
 #[test]
 fn every_fmu_takes_derivatives_of_every_real_input() {
     use fmi_master::{Causality, VarType, Variability};
-    for id in [
-        "SeatPlant",
-        "SeatExcitation",
-        "SemiActiveController",
-        "ActiveController",
-        "Cabin",
-    ] {
+    for id in integration_tests::models() {
         let fmu = integration_tests::open(id);
         let inputs: Vec<_> = fmu
             .description

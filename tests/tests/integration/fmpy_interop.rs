@@ -11,13 +11,7 @@ use integration_tests::{
 
 #[test]
 fn fmpy_validate_finds_no_problems() {
-    for id in [
-        "SeatPlant",
-        "SeatExcitation",
-        "SemiActiveController",
-        "ActiveController",
-        "Cabin",
-    ] {
+    for id in integration_tests::models() {
         // `fmpy validate X.fmu`, through the interpreter so that no PATH shim is needed.
         let out = run_command(
             Command::new(python())
@@ -308,11 +302,103 @@ fn the_cross_check_tree_validates_and_fmpy_reproduces_every_reference() {
             .arg(&tree),
     );
     assert!(
-        printed.contains("validated 5 FMUs, 0 problems"),
+        printed.contains("validated 5 FMUs and 0 results, 0 problems"),
         "{printed}"
     );
     for case in xtask::cross_check::CASES {
         let line = format!("{}: ok, largest deviation 0 of the range", case.model);
         assert!(printed.contains(&line), "{printed}");
     }
+}
+
+/// The import direction of the FMI Cross-Check rules: the Rust master's result for an FMU of
+/// another tool (HarnessProbe, the C test FMU) in `results/2.0/cs/linux64/<tool>/<version>/
+/// <exporter>/<version>/<Model>/`, against the exporter's reference (here analytic: y' = u
+/// held over each step, u = t, so y(t_k) = h^2 k (k - 1) / 2), validated by fmpy's validator.
+#[test]
+fn the_rust_master_s_result_for_the_probe_validates_in_the_cross_check_layout() {
+    let tree = integration_tests::scratch_dir("cross_check_import");
+    let (exporter, version, model) = ("HarnessProbe-C", "1.0", "HarnessProbe");
+    let fmus = tree
+        .join("fmus/2.0/cs/linux64")
+        .join(exporter)
+        .join(version)
+        .join(model);
+    let results = tree
+        .join("results/2.0/cs/linux64")
+        .join(xtask::cross_check::TOOL)
+        .join(xtask::cross_check::VERSION)
+        .join(exporter)
+        .join(version)
+        .join(model);
+    for d in [&fmus, &results] {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    let write = |p: std::path::PathBuf, text: &str| std::fs::write(p, text).unwrap();
+    let fmu = fmus.join(format!("{model}.fmu"));
+    std::fs::copy(integration_tests::probe_fmu(), &fmu).unwrap();
+    let (h, n) = (0.01, 200usize);
+    let t = |k: usize| k as f64 * h;
+    let rows = |f: &dyn Fn(usize) -> f64, name: &str| {
+        let mut s = format!("time,{name}\n");
+        for k in 0..=n {
+            s += &format!("{},{}\n", t(k), f(k));
+        }
+        s
+    };
+    let input = rows(&t, "u");
+    write(fmus.join(format!("{model}_in.csv")), &input);
+    let exact = |k: usize| h * h * (k * k.saturating_sub(1)) as f64 / 2.0;
+    write(fmus.join(format!("{model}_ref.csv")), &rows(&exact, "y"));
+    let opt = format!(
+        "StartTime,0\nStopTime,{}\nStepSize,{h}\nRelTol,1e-4\n",
+        t(n)
+    );
+    write(fmus.join(format!("{model}_ref.opt")), &opt);
+    write(
+        fmus.join("ReadMe.md"),
+        "HarnessProbe, the C test FMU of tests/fmus/probe.\n",
+    );
+    write(fmus.join("LICENSE.txt"), "MIT OR Apache-2.0\n");
+
+    // The Rust master, as `seatsim simulate --input` drives an FMU.
+    let fmu_file = fmi_master::Fmu::open(&fmu).unwrap();
+    let mut inst = fmi_master::Instance::new(&fmu_file, "probe", false).unwrap();
+    let mut exp = Experiment::new(t(n), h);
+    exp.outputs = vec!["y".into()];
+    let table = fmi_master::InputTable::from_csv(&input, &fmu_file.description).unwrap();
+    let (rec, result) = exp.run_table_keep(&mut inst, &table);
+    result.unwrap();
+    let rec = rec.unwrap();
+    let y = rec.column("y").unwrap();
+    assert_eq!(rec.time.len(), n + 1);
+    for (k, y) in y.iter().enumerate() {
+        assert!(
+            (y - exact(k)).abs() < 1e-12,
+            "t = {}: {y} vs {}",
+            t(k),
+            exact(k)
+        );
+    }
+    let mut out = "time,y\n".to_owned();
+    for (t, y) in rec.time.iter().zip(y) {
+        out += &format!("{t},{y}\n");
+    }
+    write(results.join(format!("{model}_out.csv")), &out);
+    write(results.join("passed"), "");
+    write(
+        results.join("ReadMe.md"),
+        "Run by the Rust master (fmi-master).\n",
+    );
+
+    let printed = integration_tests::run_command(
+        std::process::Command::new(integration_tests::python())
+            .arg(integration_tests::python_script("cross_check.py"))
+            .arg(&tree),
+    );
+    assert!(
+        printed.contains("validated 1 FMUs and 1 results, 0 problems"),
+        "{printed}"
+    );
+    assert!(printed.contains("HarnessProbe: ok"), "{printed}");
 }

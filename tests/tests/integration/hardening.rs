@@ -100,13 +100,7 @@ fn every_call_finishes_in_bounded_work() {
 
 #[test]
 fn corrupted_states_of_every_fmu_are_refused() {
-    for id in [
-        "SeatPlant",
-        "SeatExcitation",
-        "SemiActiveController",
-        "ActiveController",
-        "Cabin",
-    ] {
+    for id in integration_tests::models() {
         let fmu = open(id);
         // The active controller alone has no plant pressure to take p_as0 from.
         let p: &[(&str, Value)] = if id == "ActiveController" {
