@@ -738,9 +738,11 @@ pub unsafe fn do_step<M: Model>(
     h: fmi2Real,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
+    // A model's warning is logged with status fmi2Warning, and the step returns fmi2OK: the
+    // step is complete and valid, and OMSimulator (2.1.3) ends a run at any doStep status
+    // other than fmi2OK.
     call::<M>(c, "fmi2DoStep", allowed::DO_STEP, |inst| {
-        inst.do_step(t, h)
-            .map(|warned| if warned { fmi2Warning } else { fmi2OK })
+        inst.do_step(t, h).map(|_warned| fmi2OK)
     })
 }
 

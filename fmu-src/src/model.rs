@@ -89,7 +89,8 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     }
 
     /// A warning about the step just taken (the result is still meaningful), which the layer
-    /// logs and reports as fmi2Warning. Polled after every successful step.
+    /// logs with status fmi2Warning (the step itself returns fmi2OK). Polled after every
+    /// successful step.
     fn take_warning(&mut self) -> Option<String> {
         None
     }
