@@ -742,7 +742,7 @@ pub unsafe fn do_step<M: Model>(
     // step is complete and valid, and OMSimulator (2.1.3) ends a run at any doStep status
     // other than fmi2OK.
     call::<M>(c, "fmi2DoStep", allowed::DO_STEP, |inst| {
-        inst.do_step(t, h).map(|_warned| fmi2OK)
+        inst.do_step(t, h).map(|()| fmi2OK)
     })
 }
 

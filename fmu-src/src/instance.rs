@@ -458,8 +458,8 @@ impl<M: Model> Instance<M> {
 
     // ---- stepping ----
 
-    /// A step; `Ok(true)` when the model warned (fmi2Warning).
-    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<bool> {
+    /// A step; a model's warning is logged with status fmi2Warning (the step returns fmi2OK).
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !(h > 0.0 && h.is_finite()) {
             return failed(format!(
                 "fmi2DoStep: communicationStepSize {h} must be positive and finite"
@@ -501,13 +501,10 @@ impl<M: Model> Instance<M> {
             self.derivatives_set = false;
         }
         self.time = t + h;
-        match self.model.take_warning() {
-            Some(w) => {
-                self.log_warning(&format!("fmi2DoStep to t = {}: {w}", t + h));
-                Ok(true)
-            }
-            None => Ok(false),
+        if let Some(w) = self.model.take_warning() {
+            self.log_warning(&format!("fmi2DoStep to t = {}: {w}", t + h));
         }
+        Ok(())
     }
 
     // ---- FMU state ----

@@ -110,16 +110,16 @@ pub fn earlier_values(kind: Kind, free: &[FreeParameter], dir: &Path) -> Result<
 }
 
 /// The index of the point `rule` keeps among `log` (not empty); the first of equals.
-pub fn keep(log: &[(Evaluation, Outcome)], rule: Keep) -> usize {
-    let lowest = |ok: &dyn Fn(&Outcome) -> bool| {
+pub fn keep(log: &[Evaluation], rule: Keep) -> usize {
+    let lowest = |ok: &dyn Fn(&Evaluation) -> bool| {
         log.iter()
             .enumerate()
-            .filter(|(_, (_, o))| ok(o))
-            .min_by(|(_, (a, oa)), (_, (b, ob))| match rule {
+            .filter(|(_, e)| ok(e))
+            .min_by(|(_, a), (_, b)| match rule {
                 Keep::Best => a.cost.total_cmp(&b.cost),
-                Keep::Targets => oa
+                Keep::Targets => a
                     .rows_outside
-                    .cmp(&ob.rows_outside)
+                    .cmp(&b.rows_outside)
                     .then(a.cost.total_cmp(&b.cost)),
             })
             .map(|(i, _)| i)
@@ -154,7 +154,7 @@ pub fn calibrate(
         }
         None => vec![plan.start.clone()],
     };
-    let mut log: Vec<(Evaluation, Outcome)> = Vec::new();
+    let mut log: Vec<Evaluation> = Vec::new();
     for (i, start) in starts.iter().enumerate() {
         if starts.len() > 1 {
             eprintln!("  {kind}: start {} of {}", i + 1, starts.len());
@@ -186,20 +186,18 @@ pub fn calibrate(
                 o.rows_outside,
                 if o.fig8_holds { "" } else { ", Fig. 8 short" }
             );
-            let c = o.cost;
-            let e = Evaluation {
-                cost: c,
+            log.push(Evaluation {
+                cost: o.cost,
                 values,
                 rows_outside: o.rows_outside,
                 fig8_holds: o.fig8_holds,
-            };
-            log.push((e, o));
-            Ok(c)
+            });
+            Ok(o.cost)
         };
         nelder_mead(&mut f, &x0, plan.simplex, plan.evaluations)?;
     }
     let kept = keep(&log, plan.keep);
-    let (best, _) = &log[kept];
+    let best = &log[kept];
     let value_of = |p: &FreeParameter| -> Option<(f64, bool)> {
         if let Some(i) = free.iter().position(|q| q.name == p.name) {
             return Some((best.values[i], true));
@@ -238,11 +236,7 @@ pub fn calibrate(
         fig8_holds: Some(best.fig8_holds),
         parameters,
         command: Some(plan.command.clone()),
-        first_evaluations: log
-            .iter()
-            .take(free.len() + 1)
-            .map(|(e, _)| e.clone())
-            .collect(),
+        first_evaluations: log.iter().take(free.len() + 1).cloned().collect(),
     };
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let stem = match plan.terms.mass {
@@ -264,20 +258,13 @@ pub fn calibrate(
 mod tests {
     use super::*;
 
-    fn at(cost: f64, rows_outside: usize, fig8_holds: bool) -> (Evaluation, Outcome) {
-        (
-            Evaluation {
-                cost,
-                values: vec![cost],
-                rows_outside,
-                fig8_holds,
-            },
-            Outcome {
-                cost,
-                rows_outside,
-                fig8_holds,
-            },
-        )
+    fn at(cost: f64, rows_outside: usize, fig8_holds: bool) -> Evaluation {
+        Evaluation {
+            cost,
+            values: vec![cost],
+            rows_outside,
+            fig8_holds,
+        }
     }
 
     #[test]

@@ -431,14 +431,7 @@ for path in sys.argv[1:]:
           len(ssd.system.elements), len(ssd.system.connections),
           ex.status().current_time if ex is not None else "libcosim failed")
 "#;
-    let names = [
-        "passive",
-        "semi-active",
-        "active",
-        "cabin-passive",
-        "cabin-semi-active",
-        "cabin-active",
-    ];
+    let names = xtask::SYSTEMS;
     let paths: Vec<String> = names
         .iter()
         .map(|n| fmu_dir().join(format!("{n}.ssp")).display().to_string())

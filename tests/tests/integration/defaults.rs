@@ -16,14 +16,7 @@ fn simulate(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn every_shipped_system_runs_at_its_own_step_without_step() {
-    for name in [
-        "passive",
-        "semi-active",
-        "active",
-        "cabin-passive",
-        "cabin-semi-active",
-        "cabin-active",
-    ] {
+    for name in xtask::SYSTEMS {
         let ssp = fmu_dir().join(format!("{name}.ssp"));
         let ssp = ssp.to_str().unwrap();
         let own = format!("{name}-own.csv");

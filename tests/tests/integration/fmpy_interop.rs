@@ -296,11 +296,7 @@ fn the_cross_check_tree_validates_and_fmpy_reproduces_every_reference() {
         );
         assert!(dir.join("ReadMe.md").is_file() && dir.join("LICENSE.txt").is_file());
     }
-    let printed = integration_tests::run_command(
-        std::process::Command::new(integration_tests::python())
-            .arg(integration_tests::python_script("cross_check.py"))
-            .arg(&tree),
-    );
+    let printed = fmpy_cross_check(&tree);
     assert!(
         printed.contains("validated 5 FMUs and 0 results, 0 problems"),
         "{printed}"
@@ -391,14 +387,20 @@ fn the_rust_master_s_result_for_the_probe_validates_in_the_cross_check_layout() 
         "Run by the Rust master (fmi-master).\n",
     );
 
-    let printed = integration_tests::run_command(
-        std::process::Command::new(integration_tests::python())
-            .arg(integration_tests::python_script("cross_check.py"))
-            .arg(&tree),
-    );
+    let printed = fmpy_cross_check(&tree);
     assert!(
         printed.contains("validated 1 FMUs and 1 results, 0 problems"),
         "{printed}"
     );
     assert!(printed.contains("HarnessProbe: ok"), "{printed}");
+}
+
+/// tests/python/cross_check.py on the tree at `tree`: fmpy's validator, then each reference
+/// reproduced with fmpy.
+fn fmpy_cross_check(tree: &std::path::Path) -> String {
+    integration_tests::run_command(
+        std::process::Command::new(integration_tests::python())
+            .arg(integration_tests::python_script("cross_check.py"))
+            .arg(tree),
+    )
 }
