@@ -10,6 +10,7 @@ pub mod identity;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod nested;
 pub mod snapshot;
 pub mod state;
 pub mod units;

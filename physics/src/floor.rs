@@ -44,6 +44,19 @@ impl FloorPath {
         self
     }
 
+    /// The first and second time derivatives of the displacement and of the velocity at `tau`:
+    /// what a master passes for a step that starts there (the same polynomials, re-expanded).
+    pub fn derivatives_at(&self, tau: f64) -> ([f64; 2], [f64; 2]) {
+        let (q, v) = (&self.q, &self.v);
+        (
+            [
+                q[1] + tau * (2.0 * q[2] + tau * 3.0 * q[3]),
+                2.0 * q[2] + tau * 6.0 * q[3],
+            ],
+            [v[1] + tau * 2.0 * v[2], 2.0 * v[2]],
+        )
+    }
+
     pub fn at(&self, tau: f64) -> Floor {
         let q = &self.q;
         let v = &self.v;
@@ -226,5 +239,28 @@ mod tests {
         let f = p.at(0.5);
         assert_eq!(f.q_s, 1.0 + 1.0 + 0.5);
         assert_eq!(f.v_s, 3.0 + 3.0 + 1.0);
+    }
+
+    #[test]
+    fn a_path_re_expanded_at_tau_is_the_same_path() {
+        let p = FloorPath::new(0.3, [2.0, -1.5, 0.75]);
+        let tau = 0.4;
+        let (dq, dv) = p.derivatives_at(tau);
+        let here = p.at(tau);
+        let again = FloorPath::new(here.q_s, taylor(here.v_s, dv)).with_displacement_taylor(dq);
+        for s in [0.0, 0.1, 0.25] {
+            let (a, b) = (p.at(tau + s), again.at(s));
+            // The re-expanded displacement drops the cubic term: 2 v[2] / 6 s^3 at most.
+            assert!(
+                (a.q_s - b.q_s).abs() <= 0.25 * s.powi(3) + 1e-15,
+                "{s}: {a:?} {b:?}"
+            );
+            assert!((a.v_s - b.v_s).abs() <= 1e-15, "{s}: {a:?} {b:?}");
+        }
+        // Without the quadratic velocity term (the extrapolated line) it is exact.
+        let line = FloorPath::new(0.3, [2.0, -1.5, 0.0]);
+        let (dq, dv) = line.derivatives_at(tau);
+        assert_eq!(dq, [2.0 - 1.5 * tau, -1.5]);
+        assert_eq!(dv, [-1.5, 0.0]);
     }
 }

@@ -547,3 +547,23 @@ pub fn full_run(command: &str, name: &str, extra: &[&str]) -> Run {
     );
     Run { printed, dir }
 }
+
+/// `dir/em5.csv`: 20 s of the EM5 floor, seed 1, at 1 ms, from `seatsim excitation`.
+pub fn em5_floor(dir: &Path) -> PathBuf {
+    let floor = dir.join("em5.csv");
+    run_command(
+        Command::new(seatsim())
+            .args([
+                "excitation",
+                "--class",
+                "5",
+                "--seed",
+                "1",
+                "--duration",
+                "20",
+            ])
+            .args(["--step", "0.001", "--out"])
+            .arg(&floor),
+    );
+    floor
+}

@@ -1,9 +1,9 @@
-//! `cargo xtask cross-check`: the five FMUs in the layout of the FMI Cross-Check rules,
+//! `cargo xtask cross-check`: the eight FMUs in the layout of the FMI Cross-Check rules,
 //! `fmus/2.0/cs/linux64/<tool>/<version>/<Model>/` with `<Model>.fmu`, `<Model>_ref.opt`,
 //! `<Model>_in.csv` (where the FMU has inputs), `<Model>_ref.csv`, `ReadMe.md`, `LICENSE.txt`.
 //!
 //! Each FMU runs alone on inputs recorded from its place in a shipped system (the floor for
-//! SeatPlant and Cabin, the plant's outputs for the controllers), so that a tool importing one
+//! SeatPlant, Cabin and the seat FMUs, the plant's outputs for the controllers), so that a tool importing one
 //! FMU sees it do its work; the references are the Rust master's run of that FMU on those
 //! inputs.
 
@@ -85,6 +85,27 @@ pub const CASES: &[Case] = &[
         ],
         outputs: &["q_s", "v_s", "a_s"],
         about: "the cab (its defaults) on the frame motion and seat force recorded from `cabin-passive.ssp`",
+    },
+    Case {
+        model: "PassiveSeat",
+        system: Some("passive"),
+        inputs: &[("q_s", "floor.q_s"), ("v_s", "floor.v_s")],
+        outputs: &["a_1", "v_1", "r", "r_dot", "p_as", "F_base"],
+        about: "the calibrated passive seat (its defaults) with the 75 kg operator on the EM5 floor of `passive.ssp`",
+    },
+    Case {
+        model: "SemiActiveSeat",
+        system: Some("semi-active"),
+        inputs: &[("q_s", "floor.q_s"), ("v_s", "floor.v_s")],
+        outputs: &["a_1", "v_1", "r", "r_dot", "F_base", "u_mr", "F_az"],
+        about: "the calibrated semi-active seat and its controller (its defaults) with the 75 kg operator on the EM5 floor of `semi-active.ssp`",
+    },
+    Case {
+        model: "ActiveSeat",
+        system: Some("active"),
+        inputs: &[("q_s", "floor.q_s"), ("v_s", "floor.v_s")],
+        outputs: &["a_1", "v_1", "r", "r_dot", "p_as", "F_base", "u_I", "u_E", "F_az"],
+        about: "the calibrated active seat and its controller (its defaults) with the 75 kg operator on the EM5 floor of `active.ssp`",
     },
 ];
 

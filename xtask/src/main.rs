@@ -28,7 +28,7 @@ fn main() -> ExitCode {
                 }
             }
         }),
-        // The FMI Cross-Check layout of the five FMUs, under target/cross-check (or the
+        // The FMI Cross-Check layout of the eight FMUs, under target/cross-check (or the
         // directory given).
         Some("cross-check") => xtask::package(&build_dir, &xtask::default_out_dir()).and_then(|_| {
             let out = args

@@ -289,6 +289,9 @@ fn publish(store: &mut Store, [f_az, a_i, a_e, u_i, u_e]: [f64; 5]) {
     store.set_real(v::u_E, u_e);
 }
 
+// The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
+// seat FMUs) exports its own, and two definitions of one symbol do not link.
+#[cfg(feature = "export")]
 fmu_src::export_fmi2!(crate::ActiveController);
 
 #[cfg(test)]

@@ -162,6 +162,9 @@ fn publish(store: &mut Store, (f_az, i_ref, u): (f64, f64, f64)) {
     store.set_real(v::u_mr, u);
 }
 
+// The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
+// seat FMUs) exports its own, and two definitions of one symbol do not link.
+#[cfg(feature = "export")]
 fmu_src::export_fmi2!(crate::SemiActiveController);
 
 #[cfg(test)]

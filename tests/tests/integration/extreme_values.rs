@@ -12,12 +12,15 @@ use std::time::{Duration, Instant};
 use fmi_master::{Fmu, Instance, Value};
 use integration_tests::{instance, open};
 
-const FMUS: [&str; 5] = [
+const FMUS: [&str; 8] = [
     "SeatPlant",
     "SeatExcitation",
     "SemiActiveController",
     "ActiveController",
     "Cabin",
+    "PassiveSeat",
+    "SemiActiveSeat",
+    "ActiveSeat",
 ];
 
 /// Far above what a call sequence takes even on a loaded machine: only a hang exceeds it.

@@ -1,5 +1,5 @@
-//! The third-party `fmi` crate, an independent importer, loads SeatPlant.fmu and reproduces
-//! our master's outputs bit for bit.
+//! The third-party `fmi` crate, an independent importer, loads SeatPlant.fmu and the seat
+//! FMUs and reproduces our master's outputs bit for bit.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -9,12 +9,18 @@ use integration_tests::{fmu_path, instance, open, SineFloor};
 
 #[test]
 fn fmi_crate_reproduces_our_master() {
+    for id in ["SeatPlant", "PassiveSeat", "SemiActiveSeat", "ActiveSeat"] {
+        reproduces(id);
+    }
+}
+
+fn reproduces(id: &str) {
     let floor = SineFloor { amp: 0.01, f: 1.5 };
     let (stop, step) = (2.0, 1e-3);
     let exp = Experiment::new(stop, step).real("bodyMass", 55.0);
     let n = exp.steps();
 
-    let fmu = open("SeatPlant");
+    let fmu = open(id);
     let mut inst = instance(&fmu, "ours");
     let ours = exp
         .clone()
@@ -23,7 +29,7 @@ fn fmi_crate_reproduces_our_master() {
         .run(&mut inst, floor.input())
         .unwrap();
 
-    let import: Fmi2Import = fmi::import::from_path(fmu_path("SeatPlant")).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(fmu_path(id)).unwrap();
     let md = import.model_description();
     assert_eq!(md.guid, fmu.description.guid);
     let vr = |name: &str| md.model_variable_by_name(name).unwrap().value_reference;
@@ -42,8 +48,16 @@ fn fmi_crate_reproduces_our_master() {
         cs.set_real(&inputs, &[floor.q(t), floor.v(t)]).unwrap();
         cs.do_step(t, exp.time(k + 1) - t, true).unwrap();
         cs.get_real(&outputs, &mut y).unwrap();
-        assert_eq!(y[0], ours.column("a_1").unwrap()[k + 1], "a_1 at step {k}");
-        assert_eq!(y[1], ours.column("r").unwrap()[k + 1], "r at step {k}");
+        assert_eq!(
+            y[0],
+            ours.column("a_1").unwrap()[k + 1],
+            "{id}: a_1 at step {k}"
+        );
+        assert_eq!(
+            y[1],
+            ours.column("r").unwrap()[k + 1],
+            "{id}: r at step {k}"
+        );
     }
     cs.terminate().unwrap();
 }

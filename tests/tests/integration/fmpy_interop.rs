@@ -110,7 +110,7 @@ fn fmpy_simulate_fmu_of_the_passive_seat_on_an_excitation_csv_matches_the_system
     // What a user of fmpy without SSP does: the floor from `seatsim excitation` as a CSV input,
     // SeatPlant with the passive system's parameter set as start values, held inputs.
     let dir = scratch_dir("fmpy_csv_floor");
-    let floor = em5_floor(&dir);
+    let floor = integration_tests::em5_floor(&dir);
     let parameters = xtask::calibrated_parameters("passive").unwrap();
     let mut start_values: Vec<String> = with_prefix(parameters, "seat.")
         .into_iter()
@@ -164,26 +164,6 @@ fn fmpy_simulate_fmu_of_the_passive_seat_on_an_excitation_csv_matches_the_system
     assert!((fmpy_s_tz - s_tz).abs() < 1e-3, "{fmpy_s_tz} vs {s_tz}");
 }
 
-/// `dir/em5.csv`: 20 s of the EM5 floor, seed 1, at 1 ms, from `seatsim excitation`.
-fn em5_floor(dir: &std::path::Path) -> std::path::PathBuf {
-    let floor = dir.join("em5.csv");
-    run_command(
-        Command::new(integration_tests::seatsim())
-            .args([
-                "excitation",
-                "--class",
-                "5",
-                "--seed",
-                "1",
-                "--duration",
-                "20",
-            ])
-            .args(["--step", "0.001", "--out"])
-            .arg(&floor),
-    );
-    floor
-}
-
 /// The parameters of an .ssv text whose names start with `prefix`, named without it.
 fn ssv_parameters(text: &str, prefix: &str) -> Vec<(String, Value)> {
     with_prefix(ParameterSet::parse(text).unwrap(), prefix)
@@ -221,7 +201,7 @@ fn seat_plant_ships_the_calibrated_seat_of_every_kind() {
     // passive seat), is the passive system as a plain master runs it (inputs held, set once
     // before each step).
     let dir = scratch_dir("fmpy_plant_ssv");
-    let floor = em5_floor(&dir);
+    let floor = integration_tests::em5_floor(&dir);
     let (_, floor_cols) = read_csv(&floor);
     let a_s = &floor_cols[3];
     let mut ssp = integration_tests::open_ssp("passive");
@@ -277,7 +257,7 @@ fn seat_plant_ships_the_calibrated_seat_of_every_kind() {
     );
 }
 
-/// `cargo xtask cross-check`'s tree (the FMI Cross-Check layout of the five FMUs) passes
+/// `cargo xtask cross-check`'s tree (the FMI Cross-Check layout of the eight FMUs) passes
 /// fmpy's own validator with 0 problems, and fmpy `simulate_fmu` reproduces every `_ref.csv`
 /// from its `_in.csv` and `_ref.opt`: within the rules' band, and measured to the bit (the
 /// reference is the Rust master's run of the FMU alone, driven as fmpy drives it).
@@ -285,7 +265,7 @@ fn seat_plant_ships_the_calibrated_seat_of_every_kind() {
 fn the_cross_check_tree_validates_and_fmpy_reproduces_every_reference() {
     let tree = integration_tests::scratch_dir("cross_check");
     let dirs = xtask::cross_check::write_tree(&integration_tests::fmu_dir(), &tree).unwrap();
-    assert_eq!(dirs.len(), 5);
+    assert_eq!(dirs.len(), xtask::FMUS.len());
     for (case, dir) in xtask::cross_check::CASES.iter().zip(&dirs) {
         for suffix in [".fmu", "_ref.csv", "_ref.opt"] {
             assert!(dir.join(format!("{}{suffix}", case.model)).is_file());
@@ -298,7 +278,10 @@ fn the_cross_check_tree_validates_and_fmpy_reproduces_every_reference() {
     }
     let printed = fmpy_cross_check(&tree);
     assert!(
-        printed.contains("validated 5 FMUs and 0 results, 0 problems"),
+        printed.contains(&format!(
+            "validated {} FMUs and 0 results, 0 problems",
+            xtask::FMUS.len()
+        )),
         "{printed}"
     );
     for case in xtask::cross_check::CASES {

@@ -66,6 +66,21 @@ fn cabin_survives_random_call_sequences() {
     fuzz("Cabin");
 }
 
+#[test]
+fn passive_seat_survives_random_call_sequences() {
+    fuzz("PassiveSeat");
+}
+
+#[test]
+fn semi_active_seat_survives_random_call_sequences() {
+    fuzz("SemiActiveSeat");
+}
+
+#[test]
+fn active_seat_survives_random_call_sequences() {
+    fuzz("ActiveSeat");
+}
+
 // Negative controls: FuzzProbe (`tests/fmus/fuzzprobe`, C) keeps every rule of the oracle; each
 // FAULT_ build breaks one, and the fuzzer must report that fault and only that kind.
 

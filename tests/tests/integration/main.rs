@@ -26,6 +26,7 @@ mod model_description;
 mod plant_physics;
 mod readme;
 mod readme_claims;
+mod seat_fmus;
 mod seatsim_cli;
 mod step_rule;
 mod table1_regression;

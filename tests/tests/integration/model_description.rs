@@ -68,6 +68,9 @@ const FEEDTHROUGH: &[(&str, Feedthrough)] = &[
             ("F_mount", &["q_f", "v_f"]),
         ],
     ),
+    ("PassiveSeat", &[("F_base", &["q_s", "v_s"])]),
+    ("SemiActiveSeat", &[("F_base", &["q_s", "v_s"])]),
+    ("ActiveSeat", &[("F_base", &["q_s", "v_s"])]),
 ];
 
 #[test]
@@ -154,7 +157,9 @@ fn direct_feedthrough_is_what_the_fmus_do() {
         assert!(!inputs.is_empty() || *id == "SeatExcitation", "{id}");
         for input in inputs {
             let x = inst.real_by_name(&input.name).unwrap();
-            let dx = 0.01 + 0.01 * x.abs();
+            // 0.06: beyond the seats' free travel (0.046 m), where the active seat's end-stops
+            // act (off them its force on the floor does not follow the floor's position).
+            let dx = 0.06 + 0.01 * x.abs();
             inst.set_by_name(&input.name, &Value::Real(x + dx)).unwrap();
             let after = read(&mut inst);
             inst.set_by_name(&input.name, &Value::Real(x)).unwrap();
@@ -299,6 +304,47 @@ const INITIAL_POINTS: &[(&str, &[Point])] = &[
     (
         "Cabin",
         &[&[], &[("q_f", 0.01), ("v_f", 0.1), ("F_seat", -900.0)]],
+    ),
+    // The seat FMUs: SeatPlant's points, their kind fixed and the control inputs wired.
+    (
+        "PassiveSeat",
+        &[
+            &[],
+            &[("r_0", 0.02), ("q_s", 0.01), ("v_s", 0.1)],
+            &[("r_0", -0.05), ("q_s", -0.02), ("v_s", 0.3)],
+            &[("bodyMass", 90.0), ("c_d", 4000.0), ("r_0", 0.05)],
+            // A light seat without friction or damper: its mode on the buffer is the fastest.
+            &[
+                ("m_1", 0.1),
+                ("F_c", 0.0),
+                ("F_st", 0.0),
+                ("c_d", 0.0),
+                ("c_d_rebound", 0.0),
+            ],
+        ],
+    ),
+    (
+        "SemiActiveSeat",
+        &[
+            &[],
+            &[("r_0", 0.02), ("q_s", 0.01), ("v_s", 0.1)],
+            &[("r_0", -0.05), ("q_s", -0.02), ("v_s", 0.3)],
+            &[("bodyMass", 90.0), ("r_0", 0.05)],
+            &[("m_1", 0.1), ("F_c", 0.0), ("F_st", 0.0)],
+            &[("t_mr", 1e-5)],
+        ],
+    ),
+    (
+        "ActiveSeat",
+        &[
+            &[],
+            &[("r_0", 0.02), ("q_s", 0.01), ("v_s", 0.1)],
+            &[("r_0", -0.05), ("q_s", -0.02), ("v_s", 0.3)],
+            &[("bodyMass", 90.0), ("c_d", 4000.0), ("r_0", 0.05)],
+            &[("A_max", 1e-2)],
+            &[("t_I", 1e-5)],
+            &[("t_E", 1e-5)],
+        ],
     ),
 ];
 
