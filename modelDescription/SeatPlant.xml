@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{0f6b98e1-5f32-1a6e-7c77-cf2231214685}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatPlant" guid="{61e2e20d-c7e2-13fa-b7de-02c21088f6cd}" description="Seated operator (ISO 5982-type 4-mass body) on a scissor-linkage seat with air spring, damper, friction and end-stops" author="seat-vibration-fmu contributors" version="0.1.0" generationTool="fmu-src 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -86,13 +86,13 @@
     <ScalarVariable name="v_s" valueReference="1" description="Cabin floor velocity" causality="input" variability="continuous">
       <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="u_mr" valueReference="2" description="MR damper control voltage (semi-active seat; the passive seat ignores it)" causality="input" variability="continuous">
+    <ScalarVariable name="u_mr" valueReference="2" description="MR damper control voltage, held over each step (semi-active seat; the passive seat ignores it)" causality="input" variability="discrete">
       <Real unit="V" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="u_I" valueReference="3" description="Inlet valve control voltage (active seat; the passive seat ignores it)" causality="input" variability="continuous">
+    <ScalarVariable name="u_I" valueReference="3" description="Inlet valve control voltage, held over each step (active seat; the passive seat ignores it)" causality="input" variability="discrete">
       <Real unit="V" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="u_E" valueReference="4" description="Exhaust valve control voltage (active seat; the passive seat ignores it)" causality="input" variability="continuous">
+    <ScalarVariable name="u_E" valueReference="4" description="Exhaust valve control voltage, held over each step (active seat; the passive seat ignores it)" causality="input" variability="discrete">
       <Real unit="V" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="a_1" valueReference="5" description="Seat acceleration (the seat accelerometer)" causality="output" variability="continuous" initial="calculated">

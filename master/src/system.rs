@@ -19,7 +19,13 @@
 //! and copies each connection once before each step; `PlainStepFirst` (fmpy's `simulate_ssp`)
 //! sets every connected input to 0 for the first step, then each step steps every component
 //! and afterwards copies all outputs into the inputs at once (all read, then all written).
-//! The seat FMUs give the same answer under all three (measured in the README).
+//! `Extrapolating` is OMSimulator's input extrapolation (`--inputExtrapolation=true`, its
+//! `oms-ma` master, `SystemWC.cpp`): nothing set in initialization mode; at each step the FMU
+//! states are saved, every component takes a trial step on the inputs as they are, the first
+//! derivative of every connected Real input is taken as (u(t + h) - u(t)) / h from that trial,
+//! the states are restored and the step taken again with those derivatives (then the sources'
+//! own output derivatives are passed as in the propagating coupling, as OMSimulator does for
+//! the next trial). The seat FMUs give the same answer under all four (measured in the README).
 //!
 //! **Transfers** are grouped once per run (`Plan`): after each step one fmi2GetReal per FMU
 //! reads its connected and its recorded outputs together, and before the next step one
@@ -37,7 +43,7 @@
 //! the target can follow its inputs within the step.
 
 use crate::description::{ScalarVariable, VarType};
-use crate::fmu::{Instance, Step, Value};
+use crate::fmu::{FmuState, Instance, Step, Value};
 use crate::sim::{Ended, Recording};
 use crate::Error;
 
@@ -57,13 +63,17 @@ pub enum Coupling {
     Plain,
     /// Inputs 0 for the first step; step every component, then copy all outputs at once.
     PlainStepFirst,
+    /// OMSimulator's input extrapolation: a trial step gives every input's derivative, then
+    /// the states are restored and the step taken again with them.
+    Extrapolating,
 }
 
 impl Coupling {
-    pub const ALL: [Coupling; 3] = [
+    pub const ALL: [Coupling; 4] = [
         Coupling::Propagating,
         Coupling::Plain,
         Coupling::PlainStepFirst,
+        Coupling::Extrapolating,
     ];
 
     pub fn name(self) -> &'static str {
@@ -71,6 +81,7 @@ impl Coupling {
             Coupling::Propagating => "default",
             Coupling::Plain => "plain",
             Coupling::PlainStepFirst => "plain-step-first",
+            Coupling::Extrapolating => "extrapolating",
         }
     }
 }
@@ -81,7 +92,9 @@ impl std::str::FromStr for Coupling {
         Coupling::ALL
             .into_iter()
             .find(|c| c.name() == s)
-            .ok_or_else(|| format!("{s:?}: expected default, plain or plain-step-first"))
+            .ok_or_else(|| {
+                format!("{s:?}: expected default, plain, plain-step-first or extrapolating")
+            })
     }
 }
 
@@ -160,6 +173,12 @@ struct Plan {
     derivatives: Vec<f64>,
     /// Derivative orders (all 1), as long as the longest batch.
     orders: Vec<i32>,
+    /// The extrapolating coupling: every connection into an FMU that takes derivatives, the
+    /// inputs before the trial step and the derivatives from it, and each FMU's saved state.
+    trial_sets: Vec<Batch>,
+    before_trial: Vec<f64>,
+    trial_derivatives: Vec<f64>,
+    saved: Vec<Option<FmuState>>,
     /// No connected output depends directly on a connected input of its own FMU, so one
     /// grouped transfer settles every input (the propagating coupling needs no passes).
     settles_at_once: bool,
@@ -450,6 +469,17 @@ impl System {
                 .filter(|inp| inp.to.0 == out.from.0)
                 .all(|inp| !md.depends_directly(out.from.1, inp.to.1))
         });
+        let takes_derivatives = |c: &Connection| {
+            self.components[c.to.0]
+                .instance
+                .description()
+                .can_interpolate_inputs
+        };
+        let trial_sets = Batch::group(
+            conns()
+                .filter(|(_, c)| takes_derivatives(c))
+                .map(|(k, c)| (c.to.0, c.to.1, k)),
+        );
         let longest = gets
             .iter()
             .chain(&sets)
@@ -466,6 +496,10 @@ impl System {
             values: vec![0.0; n],
             derivatives: vec![0.0; n],
             orders: vec![1; longest],
+            trial_sets,
+            before_trial: vec![0.0; n],
+            trial_derivatives: vec![0.0; n],
+            saved: Vec::new(),
             settles_at_once,
         }
     }
@@ -476,7 +510,8 @@ impl System {
     /// as components, so that values settle through any chain of it.
     fn transfer_into(&mut self, target: Option<usize>, stepping: bool) -> Result<(), Error> {
         let propagating = self.coupling == Coupling::Propagating;
-        let derivatives = stepping && propagating;
+        // OMSimulator passes the sources' output derivatives too (for its trial step).
+        let derivatives = stepping && (propagating || self.coupling == Coupling::Extrapolating);
         let mut plan = self.plan.take().expect("a plan for the run");
         let grouped = target.is_none() && (plan.settles_at_once || !propagating);
         let result = if grouped {
@@ -585,10 +620,15 @@ impl System {
         out: &mut Option<Recording>,
     ) -> Result<(), Error> {
         let n = crate::sim::plan(start, stop, step, record.len(), &self.limits)?;
-        if self.coupling == Coupling::PlainStepFirst && self.stepping != Stepping::Jacobi {
-            return Err(Error::System(
-                "the plain-step-first coupling steps every component together (Jacobi)".into(),
-            ));
+        if matches!(
+            self.coupling,
+            Coupling::PlainStepFirst | Coupling::Extrapolating
+        ) && self.stepping != Stepping::Jacobi
+        {
+            return Err(Error::System(format!(
+                "the {} coupling steps every component together (Jacobi)",
+                self.coupling.name()
+            )));
         }
         let mut probes = Vec::new();
         let mut typed_probes = Vec::new();
@@ -654,6 +694,10 @@ impl System {
                     }
                     ended
                 }
+                Stepping::Jacobi if self.coupling == Coupling::Extrapolating => {
+                    self.transfer_into(None, true)?;
+                    self.extrapolated_step(t, h, &mut row)?
+                }
                 Stepping::Jacobi => {
                     self.transfer_into(None, true)?;
                     let ended = self.step_all(t, h)?;
@@ -688,10 +732,74 @@ impl System {
             self.read_typed(&typed_probes, &mut row, rec)?;
             rec.push(t + h, &row);
         }
+        if let Some(plan) = self.plan.as_mut() {
+            for (c, saved) in self.components.iter_mut().zip(plan.saved.drain(..)) {
+                if let Some(s) = saved {
+                    c.instance.free_state(s)?;
+                }
+            }
+        }
         for c in &mut self.components {
             c.instance.terminate()?;
         }
         Ok(())
+    }
+
+    /// OMSimulator's extrapolating step from `t` (the inputs at `t` set): save every FMU's
+    /// state, a trial step, each input's derivative (u(t + h) - u(t)) / h, the states
+    /// restored (with them the inputs at `t`), the derivatives set, the step again.
+    fn extrapolated_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        row: &mut [f64],
+    ) -> Result<Option<Ended>, Error> {
+        let mut plan = self.plan.take().expect("a plan for the run");
+        let result = (|| {
+            plan.saved.resize_with(self.components.len(), || None);
+            for (c, saved) in self.components.iter_mut().zip(&mut plan.saved) {
+                match saved {
+                    Some(s) => c.instance.update_state(s)?,
+                    None => *saved = Some(c.instance.get_state()?),
+                }
+            }
+            plan.before_trial.copy_from_slice(&plan.values);
+            Ok::<_, Error>(())
+        })();
+        self.plan = Some(plan);
+        result?;
+        if let Some(e) = self.step_all(t, h)? {
+            return Ok(Some(e));
+        }
+        self.sample(row)?;
+        let mut plan = self.plan.take().expect("a plan for the run");
+        let result = (|| {
+            for ((d, &after), &before) in plan
+                .trial_derivatives
+                .iter_mut()
+                .zip(&plan.values)
+                .zip(&plan.before_trial)
+            {
+                *d = (after - before) / h;
+            }
+            for (c, saved) in self.components.iter_mut().zip(&plan.saved) {
+                c.instance.set_state(saved.as_ref().expect("saved"))?;
+            }
+            let orders = &plan.orders[..];
+            Plan::scatter(
+                &mut self.components,
+                &mut plan.trial_sets,
+                Some(&plan.trial_derivatives[..]),
+                Some(orders),
+            )
+        })();
+        self.plan = Some(plan);
+        result?;
+        let ended = self.step_all(t, h)?;
+        if ended.is_none() {
+            self.sample(row)?;
+        }
+        Ok(ended)
     }
 
     /// Steps every component; the first discard (if any) ends the run.

@@ -304,48 +304,21 @@ impl Tolerance {
     }
 }
 
-/// The control signals over a communication step: held, or the master's Taylor polynomials.
+/// The control signals over a communication step: held. A digital controller's output is
+/// piecewise constant, so the plant's control inputs are discrete and take no derivatives.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ControlPath {
-    /// Value, first derivative and half the second, per signal.
-    u: [Controls; 3],
-    varying: bool,
+    u: Controls,
 }
 
 impl ControlPath {
     pub fn held(u: Controls) -> ControlPath {
-        ControlPath {
-            u: [u, Controls::default(), Controls::default()],
-            varying: false,
-        }
-    }
-
-    /// `u + du tau + ddu tau^2 / 2`.
-    pub fn taylor(u: Controls, du: Controls, ddu: Controls) -> ControlPath {
-        let half = Controls {
-            u_mr: 0.5 * ddu.u_mr,
-            u_i: 0.5 * ddu.u_i,
-            u_e: 0.5 * ddu.u_e,
-        };
-        let varying = du != Controls::default() || ddu != Controls::default();
-        ControlPath {
-            u: [u, du, half],
-            varying,
-        }
+        ControlPath { u }
     }
 
     #[inline]
-    pub fn at(&self, tau: f64) -> Controls {
-        if !self.varying {
-            return self.u[0];
-        }
-        let p = |a: f64, b: f64, c: f64| a + tau * (b + tau * c);
-        let [u, d, e] = &self.u;
-        Controls {
-            u_mr: p(u.u_mr, d.u_mr, e.u_mr),
-            u_i: p(u.u_i, d.u_i, e.u_i),
-            u_e: p(u.u_e, d.u_e, e.u_e),
-        }
+    pub fn at(&self, _tau: f64) -> Controls {
+        self.u
     }
 }
 

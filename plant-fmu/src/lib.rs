@@ -88,9 +88,10 @@ pub mod vars {
         // ---- inputs
         q_s = Variable::real_input(0.0, "Cabin floor (suspension base) displacement").unit("m").range(-1.0, 1.0);
         v_s = Variable::real_input(0.0, "Cabin floor velocity").unit("m/s").range(-10.0, 10.0);
-        u_mr = Variable::real_input(0.0, "MR damper control voltage (semi-active seat; the passive seat ignores it)").unit("V").range(-1000.0, 1000.0);
-        u_I = Variable::real_input(0.0, "Inlet valve control voltage (active seat; the passive seat ignores it)").unit("V").range(-1000.0, 1000.0);
-        u_E = Variable::real_input(0.0, "Exhaust valve control voltage (active seat; the passive seat ignores it)").unit("V").range(-1000.0, 1000.0);
+        // A digital controller's output: held over each step (discrete: no derivatives).
+        u_mr = Variable::real_input(0.0, "MR damper control voltage, held over each step (semi-active seat; the passive seat ignores it)").unit("V").discrete().range(-1000.0, 1000.0);
+        u_I = Variable::real_input(0.0, "Inlet valve control voltage, held over each step (active seat; the passive seat ignores it)").unit("V").discrete().range(-1000.0, 1000.0);
+        u_E = Variable::real_input(0.0, "Exhaust valve control voltage, held over each step (active seat; the passive seat ignores it)").unit("V").discrete().range(-1000.0, 1000.0);
 
         // ---- outputs: functions of the state only, so no direct feedthrough
         a_1 = Variable::real_output("Seat acceleration (the seat accelerometer)").unit("m/s2").range(-1000.0, 1000.0).depends_on(NONE).initially_depends_on(F_DEPS);
@@ -242,16 +243,6 @@ fn controls_now(store: &Store) -> Controls {
         u_i: store.real(v::u_I),
         u_e: store.real(v::u_E),
     }
-}
-
-/// The control signals over the step: held, or the master's Taylor polynomials.
-fn control_path(store: &Store) -> ControlPath {
-    let d = |order: usize| Controls {
-        u_mr: store.input_derivatives(v::u_mr)[order],
-        u_i: store.input_derivatives(v::u_I)[order],
-        u_e: store.input_derivatives(v::u_E)[order],
-    };
-    ControlPath::taylor(controls_now(store), d(0), d(1))
 }
 
 /// `internalStep` as a stepping mode.
@@ -489,7 +480,7 @@ impl Model for SeatPlant {
                 self.x = equilibrium(plant, f, r_0);
             }
         }
-        let u = control_path(store);
+        let u = ControlPath::held(controls_now(store));
         let (dx, forces) = stepper
             .advance(plant, &mut self.x, h, &path, &u)
             .map_err(|e| ModelError(step_error(e, &stepper.rule, h, t)))?;

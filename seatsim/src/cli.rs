@@ -42,8 +42,10 @@ pub struct Sim {
     pub threads: Option<usize>,
     /// How the master couples the FMUs: default (outputs propagated in initialization mode,
     /// input derivatives passed), plain (like most masters: neither, inputs set once before
-    /// each step) or plain-step-first (like fmpy's simulate_ssp: inputs 0 for the first step,
-    /// then every FMU steps and all outputs are copied at once).
+    /// each step), plain-step-first (like fmpy's simulate_ssp: inputs 0 for the first step,
+    /// then every FMU steps and all outputs are copied at once) or extrapolating (like
+    /// OMSimulator's --inputExtrapolation: a trial step gives each input's derivative, the FMU
+    /// states are restored and the step taken again).
     #[arg(long, default_value = "default")]
     pub master: fmi_master::Coupling,
 }

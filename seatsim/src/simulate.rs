@@ -35,8 +35,12 @@ pub struct Options {
     pub output: Option<PathBuf>,
     /// As most masters do: nothing set in initialization mode, no input derivatives (and, for
     /// an SSP system, each connection copied once before each step).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "master")]
     pub plain: bool,
+    /// SSP only: how the master couples the FMUs (default, plain, plain-step-first, or
+    /// extrapolating: OMSimulator's --inputExtrapolation); --plain is `--master plain`.
+    #[arg(long)]
+    pub master: Option<Coupling>,
     /// Refuse an FMU (or an SSP system's FMU) whose modelDescription.xml has problems
     /// (default: warn).
     #[arg(long)]
@@ -159,6 +163,11 @@ type Outcome = (
 );
 
 fn simulate_fmu(o: &Options) -> Result<Outcome> {
+    if o.master.is_some() {
+        return Err(Error::NotApplicable(
+            "--master applies to an SSP system; one FMU runs held (--plain) or as given".into(),
+        ));
+    }
     let fmu = Fmu::open_opts(&o.path, &o.open_options())?;
     let md = &fmu.description;
     let mut summary = String::new();
@@ -243,6 +252,9 @@ fn simulate_ssp(o: &Options) -> Result<Outcome> {
     }
     if o.plain {
         sys.coupling = Coupling::Plain;
+    }
+    if let Some(m) = o.master {
+        sys.coupling = m;
     }
     let exp = Experiment::from_default(&o.over(DefaultExperiment {
         start_time: Some(ssp.experiment.start_time),

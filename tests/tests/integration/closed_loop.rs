@@ -67,13 +67,18 @@ fn controllable_seats_isolate_better_em5_both_masses() {
 
 #[test]
 fn every_coupling_gives_the_same_answer() {
-    // Held inputs and no propagation (most masters), and stepping everything before copying
-    // all outputs at once (fmpy's simulate_ssp), against our default (assert_agrees), on the
-    // most sensitive inputs of each seat.
+    // Held inputs and no propagation (most masters), stepping everything before copying all
+    // outputs at once (fmpy's simulate_ssp), and OMSimulator's input extrapolation (a trial
+    // step for every input's derivative), against our default (assert_agrees), on the most
+    // sensitive inputs of each seat.
     for kind in KINDS {
         for (class, mass) in [(5, 55.0), (6, 98.0)] {
             let ours = run_ssp(kind, class, mass, 40.0, 1e-3, Coupling::Propagating);
-            for coupling in [Coupling::Plain, Coupling::PlainStepFirst] {
+            for coupling in [
+                Coupling::Plain,
+                Coupling::PlainStepFirst,
+                Coupling::Extrapolating,
+            ] {
                 let other = run_ssp(kind, class, mass, 40.0, 1e-3, coupling);
                 println!(
                     "{kind}, EM{class}, {mass} kg: TFE_z {:.5} default, {:.5} {}; s_tz {:.2} / {:.2} mm",

@@ -266,12 +266,25 @@ fn the_readme_s_master_table_is_a_fresh_run_s() {
             runs.into_iter().map(|r| r.join().unwrap()).collect()
         })
     };
-    use fmi_master::Coupling::{Plain, PlainStepFirst, Propagating};
+    use fmi_master::Coupling::{Extrapolating, Plain, PlainStepFirst, Propagating};
     let default = cells(Propagating);
     println!("default: {default:?}");
     assert_eq!(row("| Rust master, default |"), default);
     assert_eq!(row("| fmpy, `examples/fmpy_seat.py`"), default);
-    assert_eq!(row("| Rust master, `--master plain` |"), cells(Plain));
+    let plain = cells(Plain);
+    assert_eq!(row("| Rust master, `--master plain` |"), plain);
+    // OMSimulator's rows were measured outside CI, where they equalled these two sample by
+    // sample; here they are held to our fresh numbers.
+    assert_eq!(row("| OMSimulator 2.1.3, held inputs"), plain);
+    let extrapolating = cells(Extrapolating);
+    assert_eq!(
+        row("| Rust master, `--master extrapolating`"),
+        extrapolating
+    );
+    assert_eq!(
+        row("| OMSimulator 2.1.3, `--inputExtrapolation=true`"),
+        extrapolating
+    );
     let step_first = cells(PlainStepFirst);
     assert_eq!(row("| fmpy 0.3.32 `simulate_ssp`"), step_first);
     assert_eq!(row("| libcosim (libcosimpy 0.0.6"), step_first);

@@ -115,7 +115,7 @@ fn each_seat_fmu_computes_its_ssp_system_to_the_bit() {
             }
         }
     }
-    assert_eq!(compared, 3 * 7);
+    assert_eq!(compared, 3 * 9);
 }
 
 #[test]
