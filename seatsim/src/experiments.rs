@@ -145,6 +145,18 @@ pub fn ssp_path(fmu_dir: &Path, kind: Kind) -> PathBuf {
 
 /// Runs one case and returns its criteria and the recording (floor.a_s, seat.a_1, seat.r).
 pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording)> {
+    run_case_recording(case, s, &[])
+}
+
+/// The signals every run records, which the criteria need.
+pub const CRITERIA_SIGNALS: [&str; 3] = ["floor.a_s", "seat.a_1", "seat.r"];
+
+/// [`run_case`], recording `extra` (`component.variable`) too, after the three it needs.
+pub fn run_case_recording(
+    case: &Case,
+    s: &Settings,
+    extra: &[&str],
+) -> Result<(Criteria, Recording)> {
     let path = s
         .system
         .clone()
@@ -157,13 +169,10 @@ pub fn run_case(case: &Case, s: &Settings) -> Result<(Criteria, Recording)> {
     for (c, v, x) in s.overrides_for(case.kind) {
         apply_override(sys, c, v, x)?;
     }
+    let mut record: Vec<&str> = CRITERIA_SIGNALS.to_vec();
+    record.extend(extra.iter().filter(|e| !CRITERIA_SIGNALS.contains(e)));
     let rec = sys
-        .run(
-            0.0,
-            s.duration,
-            s.step,
-            &["floor.a_s", "seat.a_1", "seat.r"],
-        )
+        .run(0.0, s.duration, s.step, &record)
         .map_err(|error| Error::Run {
             what: format!(
                 "{} seat, EM{}, {} kg",
@@ -185,7 +194,12 @@ pub fn settled_from(rec: &Recording, settle: f64) -> usize {
 pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
     let i0 = settled_from(rec, settle);
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
-    let (a_s, a_1, r) = (col("floor.a_s"), col("seat.a_1"), col("seat.r"));
+    criteria_of(col("floor.a_s"), col("seat.a_1"), col("seat.r"), step)
+}
+
+/// The criteria of the floor and seat accelerations and the deflection sampled every `step`
+/// over the observation period (a run's, or measured data).
+pub fn criteria_of(a_s: &[f64], a_1: &[f64], r: &[f64], step: f64) -> Criteria {
     let fs = 1.0 / step;
     // Both records weighted in one FFT pair, used for SEAT and both VDVs.
     let (w_1, w_s) = seat_criteria::weighted_pair(a_1, a_s, fs);
@@ -232,10 +246,15 @@ impl Exposure {
 }
 
 pub fn exposure(rec: &Recording, settle: f64, step: f64) -> Exposure {
-    use seat_criteria::{iso2631, rms, weighted_pair_with, Weighting};
     let i0 = settled_from(rec, settle);
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
-    let (a_s, a_1) = (col("floor.a_s"), col("seat.a_1"));
+    exposure_of(col("floor.a_s"), col("seat.a_1"), step)
+}
+
+/// The ISO 2631-1 figures of the floor and seat accelerations sampled every `step` over the
+/// observation period.
+pub fn exposure_of(a_s: &[f64], a_1: &[f64], step: f64) -> Exposure {
+    use seat_criteria::{iso2631, rms, weighted_pair_with, Weighting};
     let fs = 1.0 / step;
     let (k_1, k_s) = weighted_pair_with(Weighting::Wk, a_1, a_s, fs);
     let (b_1, b_s) = weighted_pair_with(Weighting::Wb, a_1, a_s, fs);

@@ -635,6 +635,80 @@ pub fn package(build_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String>
     Ok(paths)
 }
 
+/// The Python package's data directory, where `wheel` copies the FMUs and systems.
+pub fn python_data_dir() -> PathBuf {
+    workspace_root().join("python/seat_vibration_fmu/data")
+}
+
+/// Builds the Python wheel (`python/`, maturin) into `out_dir` with the packaged FMUs and
+/// systems as its data; returns the wheel. `python` runs maturin (`python -m maturin`).
+pub fn wheel(build_dir: &Path, out_dir: &Path, python: &str) -> Result<PathBuf, String> {
+    package(build_dir, &default_out_dir())?;
+    wheel_of(&default_out_dir(), build_dir, out_dir, python)
+}
+
+/// [`wheel`] of the FMUs and systems already packaged in `fmus` (a process that packages them
+/// once, as the tests do, must not package them again while others read them).
+pub fn wheel_of(
+    fmus: &Path,
+    build_dir: &Path,
+    out_dir: &Path,
+    python: &str,
+) -> Result<PathBuf, String> {
+    let data = python_data_dir();
+    let _ = std::fs::remove_dir_all(&data);
+    std::fs::create_dir_all(&data).map_err(|e| format!("{}: {e}", data.display()))?;
+    let files = FMUS
+        .iter()
+        .map(|f| format!("{}.fmu", f.model_identifier))
+        .chain(SYSTEMS.iter().map(|s| format!("{s}.ssp")));
+    for name in files {
+        std::fs::copy(fmus.join(&name), data.join(&name)).map_err(|e| format!("{name}: {e}"))?;
+    }
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let before: Vec<PathBuf> = wheels_in(out_dir);
+    let status = Command::new(python)
+        .current_dir(workspace_root())
+        .args(["-m", "maturin", "build", "--release", "--quiet", "-m"])
+        .arg("python/Cargo.toml")
+        .arg("--out")
+        .arg(out_dir)
+        .arg("--target-dir")
+        .arg(build_dir)
+        .status()
+        .map_err(|e| format!("cannot run {python} -m maturin: {e}"))?;
+    if !status.success() {
+        return Err(format!(
+            "maturin build failed ({status}); it needs `pip install maturin` (tests/requirements.txt pins it)"
+        ));
+    }
+    let version = env!("CARGO_PKG_VERSION");
+    wheels_in(out_dir)
+        .into_iter()
+        .filter(|w| {
+            w.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with(&format!("seat_vibration_fmu-{version}-")))
+        })
+        .max_by_key(|w| {
+            (
+                !before.contains(w),
+                w.metadata().and_then(|m| m.modified()).ok(),
+            )
+        })
+        .ok_or_else(|| format!("maturin wrote no wheel into {}", out_dir.display()))
+}
+
+fn wheels_in(dir: &Path) -> Vec<PathBuf> {
+    std::fs::read_dir(dir)
+        .map(|d| {
+            d.filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "whl"))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
 /// Rewrites the committed `modelDescription/<id>.xml` files from freshly built binaries.
 pub fn update_descriptions(build_dir: &Path) -> Result<Vec<PathBuf>, String> {
     build(build_dir)?;

@@ -1,7 +1,8 @@
 //! `cargo xtask fmu` packages every FMU into target/fmu/; `cargo xtask seatsim` builds the
 //! tool and links it as target/seatsim (as `cargo xtask table1` does);
 //! `cargo xtask model-descriptions` rewrites modelDescription/*.xml from the code;
-//! `cargo xtask cross-check [DIR]` writes the FMI Cross-Check tree of the FMUs.
+//! `cargo xtask cross-check [DIR]` writes the FMI Cross-Check tree of the FMUs;
+//! `cargo xtask wheel [DIR]` builds the Python package (maturin) with the FMUs inside.
 
 use std::process::ExitCode;
 
@@ -41,6 +42,15 @@ fn main() -> ExitCode {
             }
             Ok(())
         }),
+        // The Python wheel (maturin) with the FMUs inside, under target/wheels (or DIR).
+        Some("wheel") => {
+            let out = args
+                .get(1)
+                .map(std::path::PathBuf::from)
+                .unwrap_or_else(|| xtask::workspace_root().join("target/wheels"));
+            let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+            xtask::wheel(&build_dir, &out, &python).map(|w| println!("wrote {}", w.display()))
+        }
         Some("model-descriptions") => xtask::update_descriptions(&build_dir).map(|paths| {
             for p in &paths {
                 println!("wrote {}", p.display());
@@ -68,7 +78,7 @@ fn main() -> ExitCode {
                 Err(format!("seatsim table1 failed ({status})"))
             }
         }),
-        _ => Err("usage: cargo xtask fmu | cargo xtask table1 [seatsim options] | cargo xtask seatsim | cargo xtask model-descriptions | cargo xtask cross-check [DIR]".into()),
+        _ => Err("usage: cargo xtask fmu | cargo xtask table1 [seatsim options] | cargo xtask seatsim | cargo xtask model-descriptions | cargo xtask cross-check [DIR] | cargo xtask wheel [DIR]".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

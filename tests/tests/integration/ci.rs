@@ -72,7 +72,14 @@ fn the_python_masters_are_pinned() {
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
         .collect();
-    for name in ["fmpy", "libcosimpy", "numpy"] {
+    for name in [
+        "fmpy",
+        "libcosimpy",
+        "numpy",
+        "maturin",
+        "pytest",
+        "distributed",
+    ] {
         assert!(
             packages.iter().any(|l| l.starts_with(&format!("{name}=="))),
             "{name} is not pinned in {packages:?}"

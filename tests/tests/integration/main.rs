@@ -24,6 +24,7 @@ mod importer;
 mod master;
 mod model_description;
 mod plant_physics;
+mod python_package;
 mod readme;
 mod readme_claims;
 mod seat_fmus;

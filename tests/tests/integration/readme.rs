@@ -29,6 +29,22 @@ fn blocks(readme: &str) -> Vec<(String, Vec<String>)> {
     out
 }
 
+/// The import that marks a snippet of the Python package.
+const PACKAGE_IMPORT: &str = "import seat_vibration_fmu";
+
+#[test]
+fn the_python_package_s_snippets_are_left_to_its_own_tests() {
+    let package: Vec<_> = blocks(&readme())
+        .into_iter()
+        .filter(|(l, b)| l == "python" && b.iter().any(|l| l.contains(PACKAGE_IMPORT)))
+        .collect();
+    assert_eq!(
+        package.len(),
+        1,
+        "python/tests/test_package.py runs exactly this one"
+    );
+}
+
 fn readme() -> String {
     std::fs::read_to_string(xtask::workspace_root().join("README.md")).unwrap()
 }
@@ -36,9 +52,10 @@ fn readme() -> String {
 #[test]
 fn every_python_snippet_runs_and_prints_what_the_readme_says() {
     fmu_dir();
+    // The Python package's snippets run where it is installed (python_package.rs, pytest).
     let python_blocks: Vec<Vec<String>> = blocks(&readme())
         .into_iter()
-        .filter(|(l, _)| l == "python")
+        .filter(|(l, b)| l == "python" && !b.iter().any(|l| l.contains(PACKAGE_IMPORT)))
         .map(|(_, b)| b)
         .collect();
     assert!(

@@ -1,0 +1,248 @@
+"""The Python package, installed from its wheel (tests/tests/integration/python_package.rs builds
+it, installs it into a fresh venv and runs these with SEATSIM naming the seatsim binary)."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import seat_vibration_fmu as svf
+
+SEATSIM = os.environ["SEATSIM"]
+
+
+def test_the_package_is_installed_with_its_data():
+    here = os.path.dirname(os.path.abspath(svf.__file__))
+    assert "site-packages" in here, here
+    for model in svf.FMUS:
+        assert os.path.getsize(svf.fmu_path(model)) > 10_000, model
+    for system in svf.SYSTEMS:
+        assert os.path.getsize(svf.ssp_path(system)) > 10_000, system
+    with pytest.raises(ValueError, match="model 'Seat': expected one of"):
+        svf.fmu_path("Seat")
+    with pytest.raises(ValueError, match="system 'semiactive'"):
+        svf.ssp_path("semiactive")
+
+
+def test_the_packaged_fmus_run_in_fmpy():
+    # A user without Rust: the floor alone, then the seat FMU on it, in fmpy.
+    from fmpy import simulate_fmu
+    from fmpy.validation import validate_fmu
+
+    for model in svf.FMUS:
+        assert validate_fmu(svf.fmu_path(model)) == [], model
+    floor = simulate_fmu(svf.fmu_path("SeatExcitation"), stop_time=5, output_interval=1e-3,
+                         output=["q_s", "v_s", "a_s"])
+    seat = simulate_fmu(svf.fmu_path("SemiActiveSeat"), stop_time=5, output_interval=1e-3,
+                        input=floor, output=["a_1", "r"])
+    assert len(seat) == 5001
+    assert np.all(np.isfinite(seat["a_1"])) and np.abs(seat["a_1"]).max() > 0.1
+
+
+def cli_run(case, out):
+    """`seatsim run` of `case` on the package's own FMUs: its recording as arrays."""
+    subprocess.run(
+        [SEATSIM, "run", "--fmu-dir", svf.data_dir(), "--kind", case.kind,
+         "--class", str(case.spectral_class), "--mass", repr(case.body_mass),
+         "--duration", repr(case.duration), "--seed", str(case.seed), "--out", out]
+        + [a for k, v in case.overrides.items() for a in ("--set", f"{k}={v!r}")],
+        check=True, capture_output=True)
+    with open(out) as f:
+        rows = list(csv.reader(f))
+    names = rows[0]
+    data = np.array([[float(x) for x in r] for r in rows[1:]])
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+CASES = [
+    svf.Case(kind="passive", spectral_class=3, body_mass=55.0, duration=12.0),
+    svf.Case(kind="semi-active", spectral_class=5, body_mass=98.0, duration=12.0, seed=2),
+    svf.Case(kind="active", spectral_class=6, body_mass=75.0, duration=12.0,
+             overrides={"seat.F_c": 12.5}),
+]
+
+
+@pytest.mark.parametrize("case", CASES, ids=lambda c: c.kind)
+def test_run_equals_the_cli_to_the_bit(case, tmp_path):
+    ours = svf.run(case)
+    cli = cli_run(case, str(tmp_path / "cli.csv"))
+    assert np.array_equal(ours.time, cli["time"])
+    for name in ("floor.a_s", "seat.a_1", "seat.r"):
+        assert np.array_equal(ours.signals[name], cli[name]), name
+    # The same records, the same figures: criteria() on the CLI's arrays is the run's.
+    again = svf.criteria(cli["time"], cli["floor.a_s"], cli["seat.a_1"], cli["seat.r"])
+    assert again == ours.criteria
+    assert 0.1 < ours["tfe_z"] < 1.5 and 0.0 < ours["s_tz"] < 0.2
+
+
+def test_record_gives_more_signals_and_the_figures_are_complete():
+    r = svf.run(svf.Case(kind="active", duration=5.0), record=["seat.p_as", "control.u_I"])
+    assert list(r.signals) == ["floor.a_s", "seat.a_1", "seat.r", "seat.p_as", "control.u_I"]
+    assert r.time.shape == (5001,) and r.signals["seat.p_as"].min() > 1e5
+    for key in ("tfe_z", "s_tz", "seat", "vdv_seat", "a_wk_seat", "mtvv", "crest_factor", "a8", "vdv8"):
+        assert np.isfinite(r[key]), key
+
+
+def test_two_threads_run_two_cases_and_get_what_one_thread_gets():
+    # The runs release the GIL (the benchmark measures the overlap; this checks the results).
+    cases = [svf.Case(kind="semi-active", duration=30.0), svf.Case(kind="active", duration=30.0)]
+    serial = [svf.run(c).criteria for c in cases]
+    results = [None, None]
+
+    def work(i):
+        results[i] = svf.run(cases[i]).criteria
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert results == serial
+
+
+def test_criteria_of_own_records_and_their_checks():
+    t = np.arange(0, 10.0005, 1e-3)
+    a_s = np.sin(2 * np.pi * 3 * t)
+    c = svf.criteria(t, a_s, 0.5 * a_s, 0.01 * np.cos(2 * np.pi * 3 * t), settle=0.0)
+    assert c["tfe_z"] == pytest.approx(0.5, rel=1e-12)
+    assert c["s_tz"] == pytest.approx(0.02, rel=1e-6)
+    with pytest.raises(ValueError, match="one length"):
+        svf.criteria(t, a_s[:-1], a_s, a_s)
+    with pytest.raises(ValueError, match="finite"):
+        svf.criteria(t, np.where(t > 5, np.nan, a_s), a_s, a_s)
+    with pytest.raises(ValueError, match="uniform"):
+        svf.criteria(t ** 2, a_s, a_s, a_s)
+
+
+def test_bad_input_is_a_clear_exception_naming_the_argument():
+    with pytest.raises(ValueError, match="kind 'hydraulic'"):
+        svf.Case(kind="hydraulic")
+    with pytest.raises(ValueError, match="spectral_class 10"):
+        svf.Case(spectral_class=10)
+    with pytest.raises(ValueError, match="coupling 'fast'"):
+        svf.Case(coupling="fast")
+    with pytest.raises(ValueError, match="body_mass nan"):
+        svf.Case(body_mass=float("nan"))
+    with pytest.raises(ValueError, match="overrides: 'F_c' is not component.variable"):
+        svf.Case(overrides={"F_c": 1.0})
+    with pytest.raises(RuntimeError, match="no variable named nonsense"):
+        svf.run(svf.Case(duration=3.0, overrides={"seat.nonsense": 1.0}))
+    with pytest.raises(RuntimeError, match="bodyMass"):
+        svf.run(svf.Case(duration=3.0, overrides={"seat.bodyMass": 1e6}))
+    with pytest.raises(ValueError, match="cases: an empty list"):
+        svf.sweep([])
+    with pytest.raises(TypeError, match=r"cases\[1\]"):
+        svf.sweep([svf.Case(duration=3.0), "passive"])
+
+
+def study():
+    return [svf.Case(kind=k, spectral_class=c, body_mass=m, duration=6.0)
+            for k in svf.KINDS for c in (3, 5) for m in (55.0, 98.0)]
+
+
+def test_a_sweep_on_local_threads_is_the_serial_result():
+    cases = study()
+    df = svf.sweep(cases)
+    assert len(df) == 12 and list(df["kind"]) == [c.kind for c in cases]
+    assert list(df["tfe_z"]) == [svf.run(c)["tfe_z"] for c in cases]
+
+
+class Cluster:
+    """A real Dask cluster: `dask scheduler` and worker processes on 127.0.0.1."""
+
+    def __init__(self, workers):
+        self.dir = tempfile.mkdtemp()
+        file = os.path.join(self.dir, "scheduler.json")
+        self.procs = [subprocess.Popen(
+            [sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+             "--port", "0", "--no-dashboard", "--scheduler-file", file],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+        deadline = time.time() + 60
+        while not os.path.exists(file):
+            assert time.time() < deadline, "the scheduler did not start"
+            time.sleep(0.1)
+        self.workers = [subprocess.Popen(
+            [sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", file,
+             "--nthreads", "1", "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) for _ in range(workers)]
+        self.procs += self.workers
+        from distributed import Client
+
+        self.client = Client(scheduler_file=file, timeout=60)
+        self.client.wait_for_workers(workers, timeout=60)
+
+    def close(self):
+        self.client.close()
+        for p in self.procs:
+            p.kill()
+        for p in self.procs:
+            p.wait(timeout=30)
+
+
+def test_a_sweep_on_a_real_dask_cluster_is_the_serial_result():
+    cases = study()
+    serial = svf.sweep(cases)
+    cluster = Cluster(2)
+    try:
+        df = svf.sweep(cases, client=cluster.client)
+        assert df.equals(serial)
+        ran_on = cluster.client.run(lambda: __import__("seat_vibration_fmu").__file__)
+        assert len(ran_on) == 2
+    finally:
+        cluster.close()
+    closed = cluster.client
+    with pytest.raises(ValueError, match="client: the distributed.Client is closed"):
+        svf.sweep(cases, client=closed)
+
+
+def test_a_worker_killed_in_the_middle_costs_only_its_tasks():
+    cases = [svf.Case(kind=svf.KINDS[i % 3], body_mass=55.0 + i, duration=40.0) for i in range(16)]
+    serial = svf.sweep(cases)
+    cluster = Cluster(2)
+    try:
+        victim = cluster.workers[0]
+
+        def kill_when_busy():
+            # Once the first results are in, the sweep is in the middle.
+            deadline = time.time() + 60
+            while time.time() < deadline:
+                done = sum(1 for f in cluster.client.futures.values() if f.status == "finished")
+                if done >= 2:
+                    break
+                time.sleep(0.02)
+            victim.send_signal(signal.SIGKILL)
+
+        killer = threading.Thread(target=kill_when_busy)
+        killer.start()
+        df = svf.sweep(cases, client=cluster.client, batch_size=1)
+        killer.join(timeout=60)
+        assert victim.wait(timeout=30) == -signal.SIGKILL
+        assert df.equals(serial)
+    finally:
+        cluster.close()
+
+
+def test_the_readme_s_snippet_prints_what_it_says():
+    # The README's block that imports this package, run as written (its `# prints:` comments).
+    import contextlib
+    import io
+    import re
+
+    readme = os.environ["SEAT_VIBRATION_FMU_README"]
+    blocks = re.findall(r"```python\n(.*?)```", open(readme).read(), re.S)
+    code = [b for b in blocks if "import seat_vibration_fmu" in b]
+    assert len(code) == 1
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(code[0], "README.md", "exec"), {})
+    for line in code[0].splitlines():
+        if "# prints: " in line:
+            expected = line.split("# prints: ", 1)[1].strip()
+            assert expected in out.getvalue(), (expected, out.getvalue())
