@@ -36,6 +36,7 @@ __all__ = [
     "run",
     "criteria",
     "table1",
+    "transmissibility",
     "sweep",
 ]
 
@@ -44,24 +45,8 @@ KINDS: Tuple[str, ...] = tuple(_native.KINDS)
 #: How the master couples the FMUs (see the project's docs/masters.md).
 COUPLINGS: Tuple[str, ...] = tuple(_native.COUPLINGS)
 #: The FMUs and systems in the package.
-FMUS: Tuple[str, ...] = (
-    "SeatPlant",
-    "SeatExcitation",
-    "SemiActiveController",
-    "ActiveController",
-    "Cabin",
-    "PassiveSeat",
-    "SemiActiveSeat",
-    "ActiveSeat",
-)
-SYSTEMS: Tuple[str, ...] = (
-    "passive",
-    "semi-active",
-    "active",
-    "cabin-passive",
-    "cabin-semi-active",
-    "cabin-active",
-)
+FMUS: Tuple[str, ...] = tuple(_native.FMUS)
+SYSTEMS: Tuple[str, ...] = tuple(_native.SYSTEMS)
 
 Value = Union[float, int, bool, str]
 
@@ -190,16 +175,14 @@ def run(case: Case, record: Iterable[str] = ()) -> Result:
     return Result(case, dict(figures), np.frombuffer(time, dtype=np.float64), dict(zip(names, arrays)))
 
 
-def criteria(t, a_floor, a_seat, r, settle: float = 2.0) -> Dict[str, float]:
-    """TFE_z, s_tz [m], SEAT, VDV and the ISO 2631-1 figures of your own records: time [s],
-    floor and seat accelerations [m/s2] and the suspension deflection [m], sampled uniformly;
-    evaluated from ``settle`` seconds on."""
+def _records(t, signals, settle):
+    """Checked records: time, the signals as float64 arrays, the step, the first row from settle."""
     t = np.asarray(t, dtype=np.float64)
-    arrays = [np.ascontiguousarray(x, dtype=np.float64) for x in (a_floor, a_seat, r)]
+    arrays = [np.ascontiguousarray(x, dtype=np.float64) for x in signals]
     if t.ndim != 1 or len(t) < 3 or any(x.shape != t.shape for x in arrays):
-        raise ValueError("t, a_floor, a_seat, r: expected 1-D arrays of one length, at least 3")
+        raise ValueError("t and the signals: expected 1-D arrays of one length, at least 3")
     if not all(np.all(np.isfinite(x)) for x in [t] + arrays):
-        raise ValueError("t, a_floor, a_seat, r: every value must be finite")
+        raise ValueError("t and the signals: every value must be finite")
     dt = np.diff(t)
     step = float(dt.mean())
     if not (step > 0 and np.all(np.abs(dt - step) <= 1e-6 * step)):
@@ -207,7 +190,34 @@ def criteria(t, a_floor, a_seat, r, settle: float = 2.0) -> Dict[str, float]:
     i0 = int(np.searchsorted(t, settle - 1e-9 * max(1.0, abs(settle))))
     if len(t) - i0 < 2:
         raise ValueError(f"settle {settle}: fewer than two samples after it")
+    return t, arrays, step, i0
+
+
+def criteria(t, a_floor, a_seat, r, settle: float = 2.0) -> Dict[str, float]:
+    """TFE_z, s_tz [m], SEAT, VDV and the ISO 2631-1 figures of your own records: time [s],
+    floor and seat accelerations [m/s2] and the suspension deflection [m], sampled uniformly;
+    evaluated from ``settle`` seconds on."""
+    t, arrays, step, i0 = _records(t, [a_floor, a_seat, r], settle)
     return dict(_native.criteria(*(x[i0:].tobytes() for x in arrays), step))
+
+
+def transmissibility(source, a_floor=None, a_seat=None, settle: float = 2.0) -> Dict[str, np.ndarray]:
+    """Fig. 8's seat transmissibility |H1| (seat over floor acceleration) with its coherence and
+    random error per frequency bin: of a ``Case`` (run here) or of your own records
+    ``transmissibility(t, a_floor, a_seat)``, from ``settle`` seconds on."""
+    if isinstance(source, Case):
+        if a_floor is not None or a_seat is not None:
+            raise ValueError("transmissibility(case) takes no arrays")
+        r = run(source)
+        t, a_floor, a_seat, settle = r.time, r.signals["floor.a_s"], r.signals["seat.a_1"], source.settle
+    else:
+        t = source
+        if a_floor is None or a_seat is None:
+            raise ValueError("transmissibility(t, a_floor, a_seat): give all three arrays, or a Case")
+    t, arrays, step, i0 = _records(t, [a_floor, a_seat], settle)
+    f, h, coherence, error = (np.frombuffer(b, dtype=np.float64)
+                              for b in _native.transmissibility(*(x[i0:].tobytes() for x in arrays), step))
+    return {"f": f, "h": h, "coherence": coherence, "error": error}
 
 
 def table1(duration: float = 362.0, threads: Optional[int] = None) -> List[Dict[str, Any]]:
@@ -262,3 +272,9 @@ def sweep(cases: Sequence[Case], client: Any = None, batch_size: Optional[int] =
         row.update(r)
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+# After the definitions above, which the study builds on.
+from .pareto import DEFAULT_FREE, ParetoResult, pareto  # noqa: E402
+
+__all__ += ["pareto", "ParetoResult", "DEFAULT_FREE"]

@@ -4,6 +4,8 @@ from typing import Dict, List, Sequence, Tuple
 
 KINDS: List[str]
 COUPLINGS: List[str]
+FMUS: List[str]
+SYSTEMS: List[str]
 
 def run(
     fmu_dir: str,
@@ -23,3 +25,4 @@ def table1(
     fmu_dir: str, duration: float, threads: int
 ) -> List[Tuple[str, str, float, float, float, float, float]]: ...
 def release_archives() -> None: ...
+def transmissibility(a_floor: bytes, a_seat: bytes, step: float) -> List[bytes]: ...

@@ -165,6 +165,26 @@ fn criteria(
     Ok(figures(&c, &e))
 }
 
+/// Fig. 8's transmissibility |H1| of a seat acceleration over a floor acceleration (float64
+/// bytes, every `step`, over the observation period): frequencies [Hz], |H1|, coherence and
+/// random error, as float64 bytes.
+#[pyfunction]
+fn transmissibility<'py>(
+    py: Python<'py>,
+    a_floor: &[u8],
+    a_seat: &[u8],
+    step: f64,
+) -> PyResult<[Bound<'py, PyBytes>; 4]> {
+    let (x, y) = (floats(a_floor, "a_floor")?, floats(a_seat, "a_seat")?);
+    let c = py.detach(|| seatsim::fig8::curve_of(Kind::Passive, 0.0, &x, &y, 1.0 / step));
+    Ok([
+        bytes(py, &c.f),
+        bytes(py, &c.h),
+        bytes(py, &c.coherence),
+        bytes(py, &c.error),
+    ])
+}
+
 /// One row of Table 1: kind, input class, body mass, TFE_z, s_tz [m], and the paper's
 /// simulated TFE_z and s_tz [m].
 type Table1Row = (String, String, f64, f64, f64, f64, f64);
@@ -205,8 +225,17 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(criteria, m)?)?;
     m.add_function(wrap_pyfunction!(table1, m)?)?;
+    m.add_function(wrap_pyfunction!(transmissibility, m)?)?;
     m.add_function(wrap_pyfunction!(release_archives, m)?)?;
     m.add("KINDS", Kind::NAMES.to_vec())?;
+    m.add(
+        "FMUS",
+        xtask::FMUS
+            .iter()
+            .map(|f| f.model_identifier)
+            .collect::<Vec<_>>(),
+    )?;
+    m.add("SYSTEMS", xtask::SYSTEMS.to_vec())?;
     m.add(
         "COUPLINGS",
         Coupling::ALL.iter().map(|c| c.name()).collect::<Vec<_>>(),

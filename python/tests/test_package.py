@@ -2,6 +2,7 @@
 it, installs it into a fresh venv and runs these with SEATSIM naming the seatsim binary)."""
 
 import csv
+import dataclasses
 import os
 import signal
 import subprocess
@@ -246,3 +247,130 @@ def test_the_readme_s_snippet_prints_what_it_says():
         if "# prints: " in line:
             expected = line.split("# prints: ", 1)[1].strip()
             assert expected in out.getvalue(), (expected, out.getvalue())
+
+
+def tiny_pareto(**kw):
+    args = dict(kind="semi-active", cases=[svf.Case(kind="semi-active", duration=20.0)],
+                population=8, generations=3, seed=7)
+    args.update(kw)
+    return svf.pareto(**args)
+
+
+def mean_objectives(kind, cases, values, objectives):
+    runs = [svf.run(dataclasses.replace(c, overrides={**c.overrides, **values})) for c in cases]
+    return [float(np.mean([r[o] for r in runs])) for o in objectives]
+
+
+def test_a_tiny_pareto_front_is_non_dominated_reproducible_and_re_evaluates_exactly():
+    r = tiny_pareto()
+    f = r.front[["tfe_z", "s_tz"]].to_numpy()
+    assert 2 <= len(f) <= 8 and r.evaluations == 1 + 8 * 3
+    for i in range(len(f)):
+        for j in range(len(f)):
+            assert not (np.all(f[i] <= f[j]) and np.any(f[i] < f[j])), (i, j)
+    cases = [svf.Case(kind="semi-active", duration=20.0)]
+    for _, row in r.front.iterrows():
+        values = {n: float(row[n]) for n in r.free}
+        assert mean_objectives("semi-active", cases, values, r.objectives) == [row["tfe_z"], row["s_tz"]]
+    assert tiny_pareto().front.equals(r.front)
+    assert not tiny_pareto(seed=8).front.equals(r.front)
+    # The calibrated set against the front: its own figures, and whether any point dominates it.
+    assert r.calibrated["tfe_z"] == svf.run(cases[0])["tfe_z"]
+    dominating = [p for p in f if np.all(p <= list(r.calibrated.values())) and np.any(p < list(r.calibrated.values()))]
+    assert r.dominated_by == len(dominating)
+
+
+def test_a_front_of_one_damper_is_ordered_as_the_damper_is():
+    # More hydraulic damping (2000-6000 N s/m, EM5): TFE_z rises and s_tz falls monotonically,
+    # so every point is on the front and the front is ordered by c_d.
+    r = svf.pareto("passive", free={"seat.c_d": (2000.0, 6000.0)},
+                   cases=[svf.Case(kind="passive", duration=20.0)], population=8, generations=3)
+    front = r.front.sort_values("seat.c_d")
+    assert len(front) >= 5
+    assert front["tfe_z"].is_monotonic_increasing and front["s_tz"].is_monotonic_decreasing
+
+
+def test_the_pareto_front_on_a_dask_cluster_is_the_local_one():
+    local = tiny_pareto()
+    cluster = Cluster(2)
+    try:
+        assert tiny_pareto(client=cluster.client).front.equals(local.front)
+    finally:
+        cluster.close()
+
+
+def test_a_pareto_study_refuses_bad_input_by_name():
+    with pytest.raises(ValueError, match="kind 'hydraulic'"):
+        svf.pareto("hydraulic")
+    with pytest.raises(ValueError, match=r"free\['control.K_a2'\]: low 0.0 is not below high -100.0"):
+        tiny_pareto(free={"control.K_a2": (0.0, -100.0)})
+    with pytest.raises(ValueError, match=r"free\['control.K_a2'\]: the bounds .* must be finite"):
+        tiny_pareto(free={"control.K_a2": (-float("inf"), 0.0)})
+    with pytest.raises(ValueError, match="free: .*no variable named nonsense"):
+        tiny_pareto(free={"control.nonsense": (0.0, 1.0)})
+    with pytest.raises(ValueError, match="cases: an empty list"):
+        tiny_pareto(cases=[])
+    with pytest.raises(ValueError, match=r"cases\[0\]: expected a Case of kind 'semi-active'"):
+        tiny_pareto(cases=[svf.Case(kind="active")])
+    with pytest.raises(ValueError, match="objectives"):
+        tiny_pareto(objectives=("tfe_z", "comfort"))
+    with pytest.raises(ValueError, match="aggregate 'median'"):
+        tiny_pareto(aggregate="median")
+    from distributed import Client
+
+    cluster = Cluster(1)
+    cluster.close()
+    with pytest.raises(ValueError, match="client: the distributed.Client is closed"):
+        tiny_pareto(client=cluster.client)
+
+
+def test_python_m_pareto_writes_the_front_and_its_plot(tmp_path):
+    csv_path, png = tmp_path / "front.csv", tmp_path / "front.png"
+    out = subprocess.run(
+        [sys.executable, "-m", "seat_vibration_fmu", "pareto", "--kind", "active", "--mass", "75",
+         "--duration", "20", "--population", "6", "--generations", "2", "--csv", str(csv_path),
+         "--png", str(png)], check=True, capture_output=True, text=True).stdout
+    assert "points on the front" in out and "calibrated set" in out
+    rows = list(csv.reader(open(csv_path)))
+    assert rows[0] == ["control.K_a1", "control.K_a2", "tfe_z", "s_tz"] and len(rows) >= 3
+    assert open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def test_docs_tuning_md_is_a_fresh_run_s():
+    # docs/tuning.md's semi-active EM5 55 kg front, re-run with the command that made it.
+    from seat_vibration_fmu.__main__ import front_table, tuning_front
+
+    docs = os.path.join(os.path.dirname(os.environ["SEAT_VIBRATION_FMU_README"]), "docs", "tuning.md")
+    text = open(docs).read()
+    section = text.split("## semi-active, EM5, 55 kg\n", 1)[1].split("\n## ", 1)[0]
+    r = tuning_front("semi-active", 5, 55.0)
+    assert front_table(r) in section
+    assert f"TFE_z {r.calibrated['tfe_z']:.4f}, s_tz {1e3 * r.calibrated['s_tz']:.2f} mm" in section
+    assert f"dominated by {r.dominated_by} front point" in section
+    # The README's summary of the eight fronts is the document's.
+    import re
+
+    gains = [float(x) for x in re.findall(r"improves both criteria by at least ([0-9.]+) %", text)]
+    assert len(gains) == 8 == text.count("The calibrated set: ")
+    readme = open(os.environ["SEAT_VIBRATION_FMU_README"]).read()
+    assert f"improves both criteria by {min(gains):.1f}-{max(gains):.1f} %" in readme.replace("\n", " ")
+
+
+def test_transmissibility_of_a_case_and_of_own_records():
+    case = svf.Case(kind="passive", duration=62.0)
+    h = svf.transmissibility(case)
+    r = svf.run(case)
+    same = svf.transmissibility(r.time, r.signals["floor.a_s"], r.signals["seat.a_1"])
+    assert all(np.array_equal(h[k], same[k]) for k in ("f", "h", "coherence", "error"))
+    # The passive seat's resonance: its peak between 0.6 and 2.5 Hz, above 1, well measured.
+    low = h["f"] <= 10.0
+    peak = int(np.argmax(np.where(low, h["h"], 0.0)))
+    assert 0.6 < h["f"][peak] < 2.5 and 1.1 < h["h"][peak] < 2.0 and h["coherence"][peak] > 0.9
+    # A seat that halves the floor: |H1| 0.5 and coherence 1 in every bin.
+    rng = np.random.default_rng(1)
+    t = np.arange(0, 100.0, 1e-3)
+    x = rng.standard_normal(len(t))
+    g = svf.transmissibility(t, x, 0.5 * x, settle=0.0)
+    assert np.allclose(g["h"], 0.5, rtol=1e-9) and np.allclose(g["coherence"], 1.0, rtol=1e-9)
+    with pytest.raises(ValueError, match="give all three arrays, or a Case"):
+        svf.transmissibility(t, x)

@@ -81,7 +81,10 @@ fn estimate(x: &[f64], y: &[f64], fs: f64, width: f64) -> Transmissibility {
     seat_criteria::transmissibility(x, y, fs, n.min(x.len()))
 }
 
-fn curve_of(kind: Kind, mass: f64, x: &[f64], y: &[f64], fs: f64) -> Curve {
+/// Fig. 8's curve of a floor and a seat acceleration sampled at `fs` over the observation period
+/// (a run's, or measured data): |H1|, coherence and random error per bin; `kind` and `mass`
+/// only label it.
+pub fn curve_of(kind: Kind, mass: f64, x: &[f64], y: &[f64], fs: f64) -> Curve {
     Curve::merged(
         kind,
         mass,

@@ -65,7 +65,7 @@ pub mod vars {
 
 use vars as v;
 
-/// Default gains, found by the grid search of docs/tuning.md.
+/// Default gains, found by a grid search on EM5 (docs/history.md).
 pub const DEFAULT_GAINS: Gains = Gains {
     k_a1: -10_000.0,
     k_a2: -8_000.0,

@@ -49,7 +49,7 @@ pub mod vars {
 
 use vars as v;
 
-/// Default gains, found by the grid search of docs/tuning.md: a skyhook damper only.
+/// Default gains, found by a grid search on EM5 (docs/history.md): a skyhook damper only.
 pub const DEFAULT_GAINS: Gains = Gains {
     k_a1: 0.0,
     k_a2: -600.0,

@@ -12,16 +12,10 @@ use std::time::{Duration, Instant};
 use fmi_master::{Fmu, Instance, Value};
 use integration_tests::{instance, open};
 
-const FMUS: [&str; 8] = [
-    "SeatPlant",
-    "SeatExcitation",
-    "SemiActiveController",
-    "ActiveController",
-    "Cabin",
-    "PassiveSeat",
-    "SemiActiveSeat",
-    "ActiveSeat",
-];
+/// Every packaged FMU.
+fn fmus() -> impl Iterator<Item = &'static str> {
+    integration_tests::models()
+}
 
 /// Far above what a call sequence takes even on a loaded machine: only a hang exceeds it.
 const BOUND: Duration = Duration::from_secs(5);
@@ -204,7 +198,7 @@ fn every_extreme_value_runs_in_range_or_fails_by_name() {
     let mut refused: HashMap<&'static str, usize> = HashMap::new();
     let mut slowest = (Duration::ZERO, String::new());
     let mut problems = Vec::new();
-    for id in FMUS {
+    for id in fmus() {
         let fmu = open(id);
         let all = variables(&fmu);
         let outputs: Vec<Var> = all
@@ -273,7 +267,7 @@ fn every_extreme_value_runs_in_range_or_fails_by_name() {
     println!(
         "{cases} sequences over {vars_tried} variables of {} FMUs in {:?}: {accepted} ran in \
          range, refused or failed by name at {refused:?}; slowest {:?} ({})",
-        FMUS.len(),
+        fmus().count(),
         clock.elapsed(),
         slowest.0,
         slowest.1
@@ -379,7 +373,7 @@ fn start_times_and_steps_beyond_the_bounds_are_refused() {
 
 #[test]
 fn a_stale_free_of_an_fmu_state_leaves_the_instance_usable() {
-    for id in FMUS {
+    for id in fmus() {
         let mut inst = started(id);
         inst.do_step(0.0, 1e-3).unwrap();
         let (api, c) = inst.raw();
