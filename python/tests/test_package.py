@@ -242,7 +242,7 @@ def test_the_readme_s_snippet_prints_what_it_says():
     assert len(code) == 1
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        exec(compile(code[0], "README.md", "exec"), {})
+        exec(compile(code[0], "README.md", "exec"), {"__name__": "__main__"})
     for line in code[0].splitlines():
         if "# prints: " in line:
             expected = line.split("# prints: ", 1)[1].strip()
