@@ -59,9 +59,21 @@ def main():
         svf.sweep(cases[:4], client=client)  # workers import the package once
         dask = best(lambda: svf.sweep(cases, client=client), repeat=2)
         tasks = len(cases) / max(1, len(cases) // (4 * 2))
+        # Per worker against the CLI per thread: Table 1's 18 cases, 62 s each, both on 2.
+        table = [svf.Case(kind=k, spectral_class=c, body_mass=m, duration=62.0)
+                 for k in svf.KINDS for c in (3, 5, 6) for m in (55.0, 98.0)]
+        dask_table = best(lambda: svf.sweep(table, client=client), repeat=2)
     print(f"sweep of {n_cases} cases of 20 s: local threads {local:.2f} s, LocalCluster (2 "
           f"workers) {dask:.2f} s: {dask / local:.2f} x; {n_cases / dask:.1f} cases per s, "
           f"about {tasks:.0f} cases per task")
+    cli_table = best(lambda: subprocess.run(
+        [seatsim, "table1", "--fmu-dir", svf.data_dir(), "--duration", "62", "--threads", "2",
+         "--out", os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench-table1")],
+        check=True, capture_output=True), repeat=2)
+    print(f"Table 1 at 62 s (18 cases) on 2: LocalCluster {dask_table:.2f} s, `seatsim table1 "
+          f"--threads 2` {cli_table:.2f} s: per worker {cli_table / dask_table:.2f} x the CLI's per "
+          f"thread ({18 * 62 / dask_table / 2:.0f} and {18 * 62 / cli_table / 2:.0f} simulated s "
+          f"per s each)")
 
 
 if __name__ == "__main__":
