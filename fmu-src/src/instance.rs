@@ -223,16 +223,10 @@ impl<M: Model> Instance<M> {
             if in_range(x, self.meta[i].lo, self.meta[i].hi) {
                 continue;
             }
-            let v = &M::variables()[i];
             return failed(format!(
-                "{}: output {} = {x} {} is outside its physical range [{}, {}]; likely \
-                     cause: {}",
+                "{}: {}",
                 when(),
-                v.name,
-                v.unit.unwrap_or(""),
-                v.min.map_or("-inf".into(), |m| m.to_string()),
-                v.max.map_or("inf".into(), |m| m.to_string()),
-                M::LIMIT_HINT
+                out_of_range::<M>(&M::variables()[i], x)
             ));
         }
         Ok(())
@@ -543,8 +537,21 @@ impl<M: Model> Instance<M> {
 
 /// Finite and in [lo, hi].
 #[inline]
-fn in_range(x: f64, lo: f64, hi: f64) -> bool {
+pub(crate) fn in_range(x: f64, lo: f64, hi: f64) -> bool {
     x.is_finite() && x >= lo && x <= hi
+}
+
+/// What the error of an output outside its declared range says (the layer's check of an FMU's
+/// outputs, and of a nested part's).
+pub(crate) fn out_of_range<M: Model>(v: &Variable, x: f64) -> String {
+    format!(
+        "output {} = {x} {} is outside its physical range [{}, {}]; likely cause: {}",
+        v.name,
+        v.unit.unwrap_or(""),
+        v.min.map_or("-inf".into(), |m| m.to_string()),
+        v.max.map_or("inf".into(), |m| m.to_string()),
+        M::LIMIT_HINT
+    )
 }
 
 /// Rejects non-finite Reals and values outside `[min, max]`, naming the variable.

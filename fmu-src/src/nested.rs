@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::instance::{in_range, out_of_range};
 use crate::model::{Model, ModelError};
 use crate::variables::{Causality, Store, Value, VarType, Vr};
 
@@ -148,17 +149,12 @@ impl<M: Model> Nested<M> {
                 continue;
             }
             let x = self.store.real(v.vr);
-            let lo = v.min.unwrap_or(f64::NEG_INFINITY);
-            let hi = v.max.unwrap_or(f64::INFINITY);
-            if !(x.is_finite() && x >= lo && x <= hi) {
-                return Err(format!(
-                    "output {} = {x} {} is outside its physical range [{lo}, {hi}]; likely \
-                     cause: {}",
-                    v.name,
-                    v.unit.unwrap_or(""),
-                    M::LIMIT_HINT
-                )
-                .into());
+            let (lo, hi) = (
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY),
+            );
+            if !in_range(x, lo, hi) {
+                return Err(out_of_range::<M>(v, x).into());
             }
         }
         Ok(())

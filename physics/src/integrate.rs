@@ -304,24 +304,6 @@ impl Tolerance {
     }
 }
 
-/// The control signals over a communication step: held. A digital controller's output is
-/// piecewise constant, so the plant's control inputs are discrete and take no derivatives.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct ControlPath {
-    u: Controls,
-}
-
-impl ControlPath {
-    pub fn held(u: Controls) -> ControlPath {
-        ControlPath { u }
-    }
-
-    #[inline]
-    pub fn at(&self, _tau: f64) -> Controls {
-        self.u
-    }
-}
-
 /// How the substeps are chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum Mode {
@@ -403,9 +385,9 @@ impl Stepper {
         x: &mut State,
         h: f64,
         floor: &FloorPath,
-        u: &ControlPath,
+        u: Controls,
     ) -> Result<(State, Forces), StepError> {
-        let k1 = plant.derivative(x, floor.at(0.0), u.at(0.0));
+        let k1 = plant.derivative(x, floor.at(0.0), u);
         match self.mode {
             Mode::Fixed(dt_max) => {
                 let n = (h / dt_max - 1e-9).ceil().max(1.0);
@@ -473,7 +455,7 @@ impl Stepper {
         h: f64,
         n: usize,
         floor: &FloorPath,
-        u: &ControlPath,
+        u: Controls,
         estimate: bool,
     ) -> Attempt {
         let dt = h / n as f64;
@@ -484,16 +466,15 @@ impl Stepper {
         for j in 0..n {
             let tau = j as f64 * dt;
             let (mid, end) = (tau + 0.5 * dt, if j + 1 == n { h } else { tau + dt });
-            let (f_mid, u_mid) = (floor.at(mid), u.at(mid));
-            let (f_end, u_end) = (floor.at(end), u.at(end));
-            let k2 = plant.derivative(&axpy(&x, &k, 0.5 * dt), f_mid, u_mid);
-            let k3 = plant.derivative(&axpy(&x, &k2, 0.5 * dt), f_mid, u_mid);
-            let k4 = plant.derivative(&axpy(&x, &k3, dt), f_end, u_end);
+            let (f_mid, f_end) = (floor.at(mid), floor.at(end));
+            let k2 = plant.derivative(&axpy(&x, &k, 0.5 * dt), f_mid, u);
+            let k3 = plant.derivative(&axpy(&x, &k2, 0.5 * dt), f_mid, u);
+            let k4 = plant.derivative(&axpy(&x, &k3, dt), f_end, u);
             let mut next = x;
             for i in 0..N_STATE {
                 next[i] += dt / 6.0 * (k[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
             }
-            let (k5, f5) = plant.rhs(&next, f_end, u_end);
+            let (k5, f5) = plant.rhs(&next, f_end, u);
             if estimate {
                 for i in 0..N_STATE {
                     let e = (dt / 6.0 * (k4[i] - k5[i])).abs() * self.weights[i];
@@ -677,14 +658,8 @@ mod tests {
                         0.0,
                     ],
                 );
-                st.advance(
-                    &plant,
-                    &mut x,
-                    h,
-                    &path,
-                    &ControlPath::held(Controls::default()),
-                )
-                .unwrap();
+                st.advance(&plant, &mut x, h, &path, Controls::default())
+                    .unwrap();
                 worst_v.push(x[N_MASS]);
             }
             (worst_v, st.repeated, st.taken)

@@ -14,7 +14,7 @@ pub mod pneumatics;
 
 pub use cabin::{Cab, CabState};
 pub use floor::{FloorHistory, FloorPath, InputConsistency};
-pub use integrate::{ControlPath, Mode, StepError, StepRule, Stepper, Tolerance};
+pub use integrate::{Mode, StepError, StepRule, Stepper, Tolerance};
 pub use mr::MrDamper;
 pub use nalgebra::Complex;
 pub use plant::{

@@ -9,9 +9,9 @@ use fmu_src::{short, DefaultExperiment, Model, ModelError, ModelInfo, Store, Var
 use seat_physics::integrate::{state_name, MAX_SUBSTEPS};
 use seat_physics::plant::{A_E, A_I, I_MR};
 use seat_physics::{
-    floor, BodyCoefficients, ControlPath, Controls, Floor, FloorHistory, FloorPath, Forces,
-    InputConsistency, Kind, Mode, MrDamper, Plant, Pneumatics, State, StepError, Stepper,
-    Suspension, Tolerance, N_MASS, N_STATE,
+    floor, BodyCoefficients, Controls, Floor, FloorHistory, FloorPath, Forces, InputConsistency,
+    Kind, Mode, MrDamper, Plant, Pneumatics, State, StepError, Stepper, Suspension, Tolerance,
+    N_MASS, N_STATE,
 };
 use serde::{Deserialize, Serialize};
 
@@ -480,9 +480,10 @@ impl Model for SeatPlant {
                 self.x = equilibrium(plant, f, r_0);
             }
         }
-        let u = ControlPath::held(controls_now(store));
+        // Held over the step: a digital controller's output (discrete inputs).
+        let u = controls_now(store);
         let (dx, forces) = stepper
-            .advance(plant, &mut self.x, h, &path, &u)
+            .advance(plant, &mut self.x, h, &path, u)
             .map_err(|e| ModelError(step_error(e, &stepper.rule, h, t)))?;
         self.history.push(t, store.real(v::v_s));
         if let Some(w) = self

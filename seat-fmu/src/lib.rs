@@ -577,44 +577,49 @@ impl<K: SeatKind> Model for Seat<K> {
             store.has_input_derivatives(l.q_s.0),
             store.has_input_derivatives(l.v_s.0),
         );
-        // The floor over the whole step, for more than one internal step.
-        let velocity = if has_dv {
-            floor::taylor(v_s, dv)
-        } else {
-            self.history.velocity(t, v_s)
-        };
-        let mut path = FloorPath::new(q_s, velocity);
-        if has_dq {
-            path = path.with_displacement_taylor(dq);
-        }
-        for i in 0..n {
-            let (a, b) = if n == 1 {
-                (t, t + h)
+        // Over more than one internal step: the floor the plant would follow over the whole
+        // step (the master's derivatives, or the plant's reconstruction of a held floor).
+        let path = (n > 1).then(|| {
+            let velocity = if has_dv {
+                floor::taylor(v_s, dv)
             } else {
-                (
-                    t + h * i as f64 / n as f64,
-                    t + h * (i + 1) as f64 / n as f64,
-                )
+                self.history.velocity(t, v_s)
             };
-            let b = if i + 1 == n { t + h } else { b };
-            if n == 1 {
-                // What the master gave, as it gave it.
-                self.plant.set_real(l.q_s.1, q_s);
-                self.plant.set_real(l.v_s.1, v_s);
-                if has_dq {
-                    self.plant.set_input_derivatives(l.q_s.1, dq);
-                }
-                if has_dv {
-                    self.plant.set_input_derivatives(l.v_s.1, dv);
-                }
+            let path = FloorPath::new(q_s, velocity);
+            if has_dq {
+                path.with_displacement_taylor(dq)
             } else {
-                let tau = a - t;
-                let f = path.at(tau);
-                let (dq_at, dv_at) = path.derivatives_at(tau);
-                self.plant.set_real(l.q_s.1, f.q_s);
-                self.plant.set_real(l.v_s.1, f.v_s);
-                self.plant.set_input_derivatives(l.q_s.1, dq_at);
-                self.plant.set_input_derivatives(l.v_s.1, dv_at);
+                path
+            }
+        });
+        for i in 0..n {
+            let at = |k: usize| match k {
+                0 => t,
+                k if k == n => t + h,
+                k => t + h * k as f64 / n as f64,
+            };
+            let (a, b) = (at(i), at(i + 1));
+            match &path {
+                // One internal step: what the master gave, as it gave it.
+                None => {
+                    self.plant.set_real(l.q_s.1, q_s);
+                    self.plant.set_real(l.v_s.1, v_s);
+                    if has_dq {
+                        self.plant.set_input_derivatives(l.q_s.1, dq);
+                    }
+                    if has_dv {
+                        self.plant.set_input_derivatives(l.v_s.1, dv);
+                    }
+                }
+                Some(path) => {
+                    let tau = a - t;
+                    let f = path.at(tau);
+                    let (dq_at, dv_at) = path.derivatives_at(tau);
+                    self.plant.set_real(l.q_s.1, f.q_s);
+                    self.plant.set_real(l.v_s.1, f.v_s);
+                    self.plant.set_input_derivatives(l.q_s.1, dq_at);
+                    self.plant.set_input_derivatives(l.v_s.1, dv_at);
+                }
             }
             self.last_internal = Some((
                 self.plant.store().real(l.q_s.1),
