@@ -57,33 +57,49 @@ pub fn weighted_pair_with(
     y: &[f64],
     fs: f64,
 ) -> (Vec<f64>, Vec<f64>) {
+    let [pair] = weighted_pairs([weighting], x, y, fs);
+    pair
+}
+
+/// `weighted_pair_with` for several weightings from one forward FFT: each pair is
+/// bit-identical to `weighted_pair_with`'s.
+pub fn weighted_pairs<const N: usize>(
+    weightings: [Weighting; N],
+    x: &[f64],
+    y: &[f64],
+    fs: f64,
+) -> [(Vec<f64>, Vec<f64>); N] {
     let n = x.len();
     assert!(y.is_empty() || y.len() == n, "records of different lengths");
     if n == 0 {
-        return (Vec::new(), Vec::new());
+        return std::array::from_fn(|_| (Vec::new(), Vec::new()));
     }
     let mut planner = FftPlanner::new();
-    let mut buf: Vec<Complex<f64>> = (0..n)
+    let mut spectrum: Vec<Complex<f64>> = (0..n)
         .map(|k| Complex::new(x[k], y.get(k).copied().unwrap_or(0.0)))
         .collect();
-    planner.plan_fft_forward(n).process(&mut buf);
-    for k in 0..=n / 2 {
-        // Bin k is +k fs/n; bin n - k its negative frequency, weighted by the conjugate.
-        let w = weighting.at(k as f64 * fs / n as f64);
-        buf[k] *= w;
-        if k != 0 && n - k != k {
-            buf[n - k] *= w.conj();
-        }
-    }
-    planner.plan_fft_inverse(n).process(&mut buf);
+    planner.plan_fft_forward(n).process(&mut spectrum);
+    let inverse = planner.plan_fft_inverse(n);
     let scale = 1.0 / n as f64;
-    let re = buf.iter().map(|c| c.re * scale).collect();
-    let im = if y.is_empty() {
-        Vec::new()
-    } else {
-        buf.iter().map(|c| c.im * scale).collect()
-    };
-    (re, im)
+    weightings.map(|weighting| {
+        let mut buf = spectrum.clone();
+        for k in 0..=n / 2 {
+            // Bin k is +k fs/n; bin n - k its negative frequency, weighted by the conjugate.
+            let w = weighting.at(k as f64 * fs / n as f64);
+            buf[k] *= w;
+            if k != 0 && n - k != k {
+                buf[n - k] *= w.conj();
+            }
+        }
+        inverse.process(&mut buf);
+        let re = buf.iter().map(|c| c.re * scale).collect();
+        let im = if y.is_empty() {
+            Vec::new()
+        } else {
+            buf.iter().map(|c| c.im * scale).collect()
+        };
+        (re, im)
+    })
 }
 
 /// W_k-weighted rms a_w of an acceleration record.
@@ -239,6 +255,32 @@ mod tests {
             "{} vs {vdv_analytic}",
             vdv(&x, fs)
         );
+    }
+
+    #[test]
+    fn weighted_pairs_share_one_forward_fft_and_equal_single_weightings() {
+        // An odd, non-power-of-two length exercises the unpaired middle bins.
+        let mut noise = white_noise(7);
+        let x: Vec<f64> = (0..6001).map(|_| noise()).collect();
+        let y: Vec<f64> = (0..6001).map(|_| noise()).collect();
+        let fs = 500.0;
+        let all = weighted_pairs([Weighting::Wk, Weighting::Wb, Weighting::Wd], &x, &y, fs);
+        for (w, pair) in [Weighting::Wk, Weighting::Wb, Weighting::Wd]
+            .into_iter()
+            .zip(&all)
+        {
+            // Bit-identical to the pair alone, which the committed results were computed with.
+            assert_eq!(pair, &weighted_pair_with(w, &x, &y, fs));
+            // The pair trick: each part is its record weighted alone, within rounding
+            // (measured 3e-15 of the rms).
+            let scale = rms(&pair.0).max(rms(&pair.1));
+            let (wx, wy) = (weighted_with(w, &x, fs), weighted_with(w, &y, fs));
+            for k in 0..x.len() {
+                assert!((pair.0[k] - wx[k]).abs() < 3e-14 * scale, "{w:?} x at {k}");
+                assert!((pair.1[k] - wy[k]).abs() < 3e-14 * scale, "{w:?} y at {k}");
+            }
+        }
+        assert_ne!(all[0].0, all[1].0, "W_k and W_b differ");
     }
 
     #[test]

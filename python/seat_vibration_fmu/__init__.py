@@ -38,6 +38,7 @@ __all__ = [
     "table1",
     "transmissibility",
     "sweep",
+    "batches_of",
 ]
 
 #: Seat kinds, as the systems and Table 1 name them.
@@ -231,13 +232,46 @@ def _run_batch(cases: Sequence[Case]) -> List[Dict[str, float]]:
     return [run(c).criteria for c in cases]
 
 
+# What Dask spends on a task, in the runner's steps: on a LocalCluster of 2 workers 1.7 ms of
+# wall time a task (measured with empty tasks), about 3.4 ms of a worker, and a step of the
+# runner costs about 1.7 us.
+TASK_OVERHEAD_STEPS = 2000.0
+
+
+def batches_of(cases: Sequence[Case], n_workers: int, batch_size: Optional[int] = None) -> List[List[int]]:
+    """The indices of `cases` in each Dask task, taken in turn (so kinds and durations mix in
+    every task). Without `batch_size`, k tasks a worker, k = sqrt(W / 2c) within 4-100, for a
+    worker's W steps and c = TASK_OVERHEAD_STEPS a task: the overhead k c and the idle end
+    W / 2k (the last task's half, as the workers take the tasks as they finish) are then equal
+    and their sum is smallest."""
+    n = len(cases)
+    if batch_size is None:
+        steps = sum(c.duration / c.step for c in cases) / n_workers
+        per_worker = min(100.0, max(4.0, math.sqrt(steps / (2.0 * TASK_OVERHEAD_STEPS))))
+        tasks = min(n, max(1, round(per_worker * n_workers)))
+    else:
+        if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
+            raise ValueError(f"batch_size: expected an integer >= 1, not {batch_size!r}")
+        tasks = math.ceil(n / batch_size)
+    return [list(range(j, n, tasks)) for j in range(tasks)]
+
+
+def _progress(done: int, total: int) -> None:
+    import sys
+
+    end = "\n" if done == total else ""
+    print(f"\rsweep: {done}/{total} cases", end=end, file=sys.stderr, flush=True)
+
+
 def sweep(cases: Sequence[Case], client: Any = None, batch_size: Optional[int] = None, progress: bool = False):
     """Runs every case and returns a pandas DataFrame: the case's fields and its figures.
 
     With no ``client`` the cases run on local threads (one per core; the runs release the
     GIL). With a ``distributed.Client`` (a LocalCluster, a scheduler address, dask-jobqueue)
-    they are mapped over its workers in batches, so that the per-task overhead stays small
-    against the runs; a worker lost in the middle costs only its tasks, which Dask reruns.
+    they are mapped over its workers in batches (``batches_of``), so that the per-task overhead
+    stays small against the runs; a worker lost in the middle costs only its tasks, which Dask
+    reruns. ``progress`` shows the cases done on standard error (Dask's progress bar on a
+    cluster).
     """
     import pandas as pd
 
@@ -247,10 +281,17 @@ def sweep(cases: Sequence[Case], client: Any = None, batch_size: Optional[int] =
     for i, c in enumerate(cases):
         if not isinstance(c, Case):
             raise TypeError(f"cases[{i}]: expected a Case, not {type(c).__name__}")
+    results: List[Any] = [None] * len(cases)
     if client is None:
         workers = os.cpu_count() or 1
         with ThreadPoolExecutor(max_workers=workers) as pool:
-            results = list(pool.map(lambda c: run(c).criteria, cases))
+            futures = {pool.submit(lambda c: run(c).criteria, c): i for i, c in enumerate(cases)}
+            from concurrent.futures import as_completed
+
+            for done, f in enumerate(as_completed(futures), 1):
+                results[futures[f]] = f.result()
+                if progress:
+                    _progress(done, len(cases))
     else:
         if getattr(client, "status", "running") in ("closed", "closing"):
             raise ValueError("client: the distributed.Client is closed")
@@ -258,14 +299,16 @@ def sweep(cases: Sequence[Case], client: Any = None, batch_size: Optional[int] =
             n_workers = max(1, len(client.scheduler_info()["workers"]))
         except Exception as e:  # a closed or unreachable scheduler
             raise ValueError(f"client: no scheduler to talk to ({e})") from e
-        size = batch_size or max(1, math.ceil(len(cases) / (4 * n_workers)))
-        batches = [cases[i : i + size] for i in range(0, len(cases), size)]
+        indices = batches_of(cases, n_workers, batch_size)
+        batches = [[cases[i] for i in batch] for batch in indices]
         futures = client.map(_run_batch, batches, pure=False, retries=2)
         if progress:
             from distributed import progress as show
 
             show(futures)
-        results = [r for batch in client.gather(futures) for r in batch]
+        for batch, got in zip(indices, client.gather(futures)):
+            for i, r in zip(batch, got):
+                results[i] = r
     rows = []
     for c, r in zip(cases, results):
         row = c.as_dict()

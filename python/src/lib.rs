@@ -128,10 +128,9 @@ fn run<'py>(
     };
     let extra: Vec<&str> = record.iter().map(String::as_str).collect();
     // The run computes without the GIL: other Python threads run meanwhile.
-    let (c, rec) = py
-        .detach(|| experiments::run_case_recording(&case, &s, &extra))
+    let (c, e, rec) = py
+        .detach(|| experiments::run_case_figures(&case, &s, &extra))
         .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-    let e = experiments::exposure(&rec, settle, step);
     let columns = rec.columns.iter().map(|c| bytes(py, c)).collect();
     Ok((
         figures(&c, &e),
@@ -156,12 +155,7 @@ fn criteria(
         floats(a_seat, "a_seat")?,
         floats(r, "r")?,
     );
-    let (c, e) = py.detach(|| {
-        (
-            experiments::criteria_of(&a_s, &a_1, &r, step),
-            experiments::exposure_of(&a_s, &a_1, step),
-        )
-    });
+    let (c, e) = py.detach(|| experiments::figures_of(&a_s, &a_1, &r, step));
     Ok(figures(&c, &e))
 }
 

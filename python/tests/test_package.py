@@ -3,6 +3,7 @@ it, installs it into a fresh venv and runs these with SEATSIM naming the seatsim
 
 import csv
 import dataclasses
+import json
 import os
 import signal
 import subprocess
@@ -155,6 +156,42 @@ def test_a_sweep_on_local_threads_is_the_serial_result():
     assert list(df["tfe_z"]) == [svf.run(c)["tfe_z"] for c in cases]
 
 
+def test_a_local_sweep_shows_its_progress(capsys):
+    cases = study()[:4]
+    df = svf.sweep(cases, progress=True)
+    err = capsys.readouterr().err
+    assert err.endswith("sweep: 4/4 cases\n") and "sweep: 1/4 cases" in err, err
+    assert list(df["tfe_z"]) == [svf.run(c)["tfe_z"] for c in cases]
+
+
+def test_batches_mix_the_cases_cover_each_once_and_keep_tasks_long_enough():
+    def check(cases, workers, batch_size=None):
+        got = svf.batches_of(cases, workers, batch_size)
+        assert sorted(i for b in got for i in b) == list(range(len(cases)))
+        # Taken in turn: task j holds j, j + tasks, ...
+        assert all(b == list(range(j, len(cases), len(got))) for j, b in enumerate(got))
+        return len(got), max(len(b) for b in got)
+
+    # 200 cases of 20 s on 2 workers: 2 * 10^6 steps a worker, sqrt(10^6 / 2000) = 22 tasks.
+    short = [svf.Case(duration=20.0)] * 200
+    assert check(short, 2) == (45, 5)
+    # Table 1's 18 cases at 182 s: a case a task, the workers take them as they finish.
+    long = [svf.Case(kind=k, duration=182.0) for k in svf.KINDS for _ in range(6)]
+    assert check(long, 2) == (18, 1)
+    # 10^5 Table 1 cases on 100 workers: a hundred tasks a worker at most.
+    assert check([svf.Case()] * 100_000, 100) == (10_000, 10)
+    # Few short cases: four tasks a worker at least, or a case each.
+    assert check(short[:12], 2) == (11, 2)
+    assert check([svf.Case(duration=6.0)] * 12, 2) == (8, 2)
+    assert check(short[:5], 4) == (5, 1)
+    # A finer step costs more steps: more tasks.
+    assert check([svf.Case(duration=20.0, step=5e-4)] * 200, 2)[0] == 63
+    assert check(short, 2, batch_size=7) == (29, 7)
+    for bad in (0, -1, 2.5, True):
+        with pytest.raises(ValueError, match="batch_size"):
+            svf.batches_of(short, 2, bad)
+
+
 class Cluster:
     """A real Dask cluster: `dask scheduler` and worker processes on 127.0.0.1."""
 
@@ -176,7 +213,17 @@ class Cluster:
         self.procs += self.workers
         from distributed import Client
 
-        self.client = Client(scheduler_file=file, timeout=60)
+        # A Client by address, as on a cluster: the scheduler wrote it to its file.
+        while True:
+            try:
+                with open(file) as f:
+                    self.address = json.load(f)["address"]
+                break
+            except (ValueError, KeyError):  # the file is being written
+                assert time.time() < deadline, "the scheduler did not write its address"
+                time.sleep(0.1)
+        assert self.address.startswith("tcp://127.0.0.1:"), self.address
+        self.client = Client(self.address, timeout=60)
         self.client.wait_for_workers(workers, timeout=60)
 
     def close(self):
@@ -187,13 +234,14 @@ class Cluster:
             p.wait(timeout=30)
 
 
-def test_a_sweep_on_a_real_dask_cluster_is_the_serial_result():
+def test_a_sweep_on_a_real_dask_cluster_is_the_serial_result(capsys):
     cases = study()
     serial = svf.sweep(cases)
     cluster = Cluster(2)
     try:
-        df = svf.sweep(cases, client=cluster.client)
+        df = svf.sweep(cases, client=cluster.client, progress=True)
         assert df.equals(serial)
+        assert "100% Completed" in capsys.readouterr().out
         ran_on = cluster.client.run(lambda: __import__("seat_vibration_fmu").__file__)
         assert len(ran_on) == 2
     finally:

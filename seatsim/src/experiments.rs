@@ -157,6 +157,23 @@ pub fn run_case_recording(
     s: &Settings,
     extra: &[&str],
 ) -> Result<(Criteria, Recording)> {
+    let rec = record_case(case, s, extra)?;
+    Ok((criteria(&rec, s.settle, s.step), rec))
+}
+
+/// [`run_case_recording`] with the ISO 2631-1 figures too (one weighting of each record).
+pub fn run_case_figures(
+    case: &Case,
+    s: &Settings,
+    extra: &[&str],
+) -> Result<(Criteria, Exposure, Recording)> {
+    let rec = record_case(case, s, extra)?;
+    let (c, e) = figures(&rec, s.settle, s.step);
+    Ok((c, e, rec))
+}
+
+/// The recording of one case: [`CRITERIA_SIGNALS`], then `extra`.
+fn record_case(case: &Case, s: &Settings, extra: &[&str]) -> Result<Recording> {
     let path = s
         .system
         .clone()
@@ -171,16 +188,14 @@ pub fn run_case_recording(
     }
     let mut record: Vec<&str> = CRITERIA_SIGNALS.to_vec();
     record.extend(extra.iter().filter(|e| !CRITERIA_SIGNALS.contains(e)));
-    let rec = sys
-        .run(0.0, s.duration, s.step, &record)
+    sys.run(0.0, s.duration, s.step, &record)
         .map_err(|error| Error::Run {
             what: format!(
                 "{} seat, EM{}, {} kg",
                 case.kind, case.class, case.body_mass
             ),
             error,
-        })?;
-    Ok((criteria(&rec, s.settle, s.step), rec))
+        })
 }
 
 /// The first row at or after `settle` (within rounding of the communication points).
@@ -200,15 +215,27 @@ pub fn criteria(rec: &Recording, settle: f64, step: f64) -> Criteria {
 /// The criteria of the floor and seat accelerations and the deflection sampled every `step`
 /// over the observation period (a run's, or measured data).
 pub fn criteria_of(a_s: &[f64], a_1: &[f64], r: &[f64], step: f64) -> Criteria {
-    let fs = 1.0 / step;
     // Both records weighted in one FFT pair, used for SEAT and both VDVs.
-    let (w_1, w_s) = seat_criteria::weighted_pair(a_1, a_s, fs);
+    let (w_1, w_s) = seat_criteria::weighted_pair(a_1, a_s, 1.0 / step);
+    criteria_weighted(a_s, a_1, r, step, &w_s, &w_1)
+}
+
+/// The criteria, given the W_k-weighted floor and seat accelerations.
+fn criteria_weighted(
+    a_s: &[f64],
+    a_1: &[f64],
+    r: &[f64],
+    step: f64,
+    w_s: &[f64],
+    w_1: &[f64],
+) -> Criteria {
+    let fs = 1.0 / step;
     Criteria {
         tfe: seat_criteria::tfe(a_1, a_s),
         s_tz_mm: 1e3 * seat_criteria::s_tz(r),
-        seat: seat_criteria::rms(&w_1) / seat_criteria::rms(&w_s),
-        vdv_seat: seat_criteria::dose(&w_1, fs),
-        vdv_floor: seat_criteria::dose(&w_s, fs),
+        seat: seat_criteria::rms(w_1) / seat_criteria::rms(w_s),
+        vdv_seat: seat_criteria::dose(w_1, fs),
+        vdv_floor: seat_criteria::dose(w_s, fs),
         a_rms_floor: seat_criteria::rms(a_s),
         a_rms_seat: seat_criteria::rms(a_1),
     }
@@ -245,20 +272,22 @@ impl Exposure {
     }
 }
 
-pub fn exposure(rec: &Recording, settle: f64, step: f64) -> Exposure {
+/// The criteria and the ISO 2631-1 figures of one run over the observation period.
+pub fn figures(rec: &Recording, settle: f64, step: f64) -> (Criteria, Exposure) {
     let i0 = settled_from(rec, settle);
     let col = |n: &str| &rec.column(n).expect("recorded")[i0..];
-    exposure_of(col("floor.a_s"), col("seat.a_1"), step)
+    figures_of(col("floor.a_s"), col("seat.a_1"), col("seat.r"), step)
 }
 
-/// The ISO 2631-1 figures of the floor and seat accelerations sampled every `step` over the
-/// observation period.
-pub fn exposure_of(a_s: &[f64], a_1: &[f64], step: f64) -> Exposure {
-    use seat_criteria::{iso2631, rms, weighted_pair_with, Weighting};
+/// [`criteria_of`] and the ISO 2631-1 figures of the same records, each weighting computed
+/// once (one forward FFT of both records, one inverse per weighting): the criteria are
+/// bit-identical to `criteria_of`'s.
+pub fn figures_of(a_s: &[f64], a_1: &[f64], r: &[f64], step: f64) -> (Criteria, Exposure) {
+    use seat_criteria::{iso2631, rms, weighted_pairs, Weighting};
     let fs = 1.0 / step;
-    let (k_1, k_s) = weighted_pair_with(Weighting::Wk, a_1, a_s, fs);
-    let (b_1, b_s) = weighted_pair_with(Weighting::Wb, a_1, a_s, fs);
-    Exposure {
+    let [(k_1, k_s), (b_1, b_s)] = weighted_pairs([Weighting::Wk, Weighting::Wb], a_1, a_s, fs);
+    let c = criteria_weighted(a_s, a_1, r, step, &k_s, &k_1);
+    let e = Exposure {
         observed: a_1.len() as f64 * step,
         wk_seat: rms(&k_1),
         wk_floor: rms(&k_s),
@@ -266,8 +295,9 @@ pub fn exposure_of(a_s: &[f64], a_1: &[f64], step: f64) -> Exposure {
         wb_floor: rms(&b_s),
         mtvv: iso2631::mtvv(&k_1, fs),
         crest: iso2631::crest_factor(&k_1),
-        vdv_seat: seat_criteria::dose(&k_1, fs),
-    }
+        vdv_seat: c.vdv_seat,
+    };
+    (c, e)
 }
 
 /// Welch PSD (Hann, half overlap, one-sided) of every column of `rec` after `settle`, segments
@@ -599,4 +629,47 @@ pub fn agreement(rows: &[Row]) -> String {
         }
     }
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use seat_criteria::{rms, weighted_pair_with, Weighting};
+
+    #[test]
+    fn figures_of_weights_once_and_equals_each_figure_computed_alone() {
+        // Two tones on the floor, the seat a filtered copy, 20 s at 1 ms.
+        let step = 1e-3;
+        let t: Vec<f64> = (0..20_000).map(|i| i as f64 * step).collect();
+        let tau = 2.0 * std::f64::consts::PI;
+        let a_s: Vec<f64> = t
+            .iter()
+            .map(|t| (tau * 2.0 * t).sin() + 0.3 * (tau * 7.0 * t).cos())
+            .collect();
+        let a_1: Vec<f64> = t
+            .iter()
+            .map(|t| 0.8 * (tau * 2.0 * t - 0.4).sin() + 0.1 * (tau * 7.0 * t).cos())
+            .collect();
+        let r: Vec<f64> = t.iter().map(|t| 0.02 * (tau * 2.0 * t).sin()).collect();
+        let (c, e) = figures_of(&a_s, &a_1, &r, step);
+        // The criteria are criteria_of's to the bit: table1 and the CLI print those.
+        assert_eq!(c, criteria_of(&a_s, &a_1, &r, step));
+        // Each ISO 2631-1 figure is its weighting computed alone, to the bit.
+        let (k_1, k_s) = weighted_pair_with(Weighting::Wk, &a_1, &a_s, 1e3);
+        let (b_1, b_s) = weighted_pair_with(Weighting::Wb, &a_1, &a_s, 1e3);
+        assert_eq!(
+            (e.wk_seat, e.wk_floor, e.wb_seat, e.wb_floor),
+            (rms(&k_1), rms(&k_s), rms(&b_1), rms(&b_s))
+        );
+        assert_eq!(e.mtvv, seat_criteria::iso2631::mtvv(&k_1, 1e3));
+        assert_eq!(e.vdv_seat, seat_criteria::dose(&k_1, 1e3));
+        assert_eq!(e.observed, 20.0);
+        // Whole periods of both tones: a_w is |W| times each tone's rms, summed in power
+        // (measured within 6e-15).
+        let aw = |w: Weighting, a: f64, b: f64| {
+            ((a * w.at(2.0).norm()).powi(2) / 2.0 + (b * w.at(7.0).norm()).powi(2) / 2.0).sqrt()
+        };
+        assert!((e.wk_floor / aw(Weighting::Wk, 1.0, 0.3) - 1.0).abs() < 1e-13);
+        assert!((e.wb_seat / aw(Weighting::Wb, 0.8, 0.1) - 1.0).abs() < 1e-13);
+    }
 }

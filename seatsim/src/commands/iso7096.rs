@@ -12,8 +12,7 @@ pub fn iso7096(sim: &Sim, case: &CaseArgs, exposure_h: f64) -> Result<()> {
     let case = case.case();
     let settings = sim.settings()?;
     check_single_run(sim, &settings, &case)?;
-    let (c, rec) = experiments::run_case(&case, &settings)?;
-    let e = experiments::exposure(&rec, sim.settle, sim.step);
+    let (c, e, _) = experiments::run_case_figures(&case, &settings, &[])?;
     let exposure = exposure_h * 3600.0;
     println!(
         "{} seat, EM{}, {} kg, {} s:",

@@ -22,6 +22,9 @@ fn the_python_package_s_tests_pass_on_its_installed_wheel() {
             && name.ends_with("_x86_64.whl"),
         "{name}"
     );
+    // The README names the wheel as built (its manylinux tag follows the glibc symbols used).
+    let readme = std::fs::read_to_string(xtask::workspace_root().join("README.md")).unwrap();
+    assert!(readme.contains(&name), "README.md does not name {name}");
     // A fresh venv that sees the pinned test packages (fmpy, Dask, ...) but not the package.
     let venv = scratch_dir("python_venv");
     let _ = std::fs::remove_dir_all(&venv);
