@@ -11,6 +11,10 @@ from t = 0. By default the calibrated seat of the kind: the parameter set of
 <fmu-dir>/<kind>.ssp (resources/parameters.ssv); --ssp names another system, --fmu-defaults
 runs the FMUs' own defaults (the calibrated passive plant, the specification's controllers). The floor class, seed,
 seat kind and body mass come from the command line.
+
+--fmi 3 runs the FMI 3.0 FMUs (<fmu-dir>3, as `cargo xtask fmu` writes them) through fmpy's FMI 3.0
+API. FMI 3.0 has no input derivatives, so its inputs are held over each step; --held holds them
+in FMI 2.0 too, and the two runs are then the same to the bit.
 """
 import argparse
 import os
@@ -20,12 +24,54 @@ import zipfile
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+
+
+class Fmu3:
+    """fmpy's FMU3Slave behind the FMI 2.0 calls this loop makes: Float64 for Real, Int32 for
+    Integer, the experiment's times given on entering initialization mode."""
+
+    def __init__(self, slave):
+        self.slave = slave
+
+    def instantiate(self):
+        self.slave.instantiate()
+
+    def setupExperiment(self, startTime, stopTime):
+        self.times = (startTime, stopTime)
+
+    def enterInitializationMode(self):
+        self.slave.enterInitializationMode(startTime=self.times[0], stopTime=self.times[1])
+
+    def exitInitializationMode(self):
+        self.slave.exitInitializationMode()
+
+    def getReal(self, vrs):
+        return self.slave.getFloat64(vrs)
+
+    def setReal(self, vrs, values):
+        self.slave.setFloat64(vrs, values)
+
+    def setInteger(self, vrs, values):
+        self.slave.setInt32(vrs, values)
+
+    def doStep(self, currentCommunicationPoint, communicationStepSize):
+        event, terminate, early, last = self.slave.doStep(currentCommunicationPoint,
+                                                          communicationStepSize)
+        assert not (event or terminate or early) and last == currentCommunicationPoint + communicationStepSize
+
+    def terminate(self):
+        self.slave.terminate()
+
+    def freeInstance(self):
+        self.slave.freeInstance()
 
 
 def load(path, name):
     md = read_model_description(path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    args = dict(guid=md.guid, unzipDirectory=extract(path),
+                modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    fmu = Fmu3(FMU3Slave(**args)) if md.fmiVersion.startswith("3") else FMU2Slave(**args)
     return fmu, {v.name: v.valueReference for v in md.modelVariables}
 
 
@@ -60,18 +106,23 @@ def main():
     p.add_argument("--stop", type=float, default=60.0)
     p.add_argument("--step", type=float, default=1e-3)
     p.add_argument("--out", help="CSV file for time, a_s, a_1, r")
+    p.add_argument("--fmi", type=int, default=2, choices=[2, 3],
+                   help="the FMI version of the FMUs: 3 takes them from <fmu-dir>3")
+    p.add_argument("--held", action="store_true",
+                   help="hold the inputs over each step (no input derivatives), as FMI 3.0 does")
     a = p.parse_args()
     if a.fmu_defaults and a.ssp:
         p.error("--ssp and --fmu-defaults exclude each other")
     ssp = None if a.fmu_defaults else (a.ssp or os.path.join(a.fmu_dir, a.kind + ".ssp"))
 
-    floor, fv = load(os.path.join(a.fmu_dir, "SeatExcitation.fmu"), "floor")
-    seat, sv = load(os.path.join(a.fmu_dir, "SeatPlant.fmu"), "seat")
+    fmu_dir = os.path.normpath(a.fmu_dir) + ("3" if a.fmi == 3 else "")
+    floor, fv = load(os.path.join(fmu_dir, "SeatExcitation.fmu"), "floor")
+    seat, sv = load(os.path.join(fmu_dir, "SeatPlant.fmu"), "seat")
     fmus = {"floor": (floor, fv), "seat": (seat, sv)}
     measured, signals = [], []
     if a.kind != "passive":
         name = "SemiActiveController" if a.kind == "semi-active" else "ActiveController"
-        fmus["control"] = load(os.path.join(a.fmu_dir, name + ".fmu"), "control")
+        fmus["control"] = load(os.path.join(fmu_dir, name + ".fmu"), "control")
         measured = ["r", "r_dot", "v_1", "a_1", "seatKind"] + (["p_as"] if a.kind == "active" else [])
         signals = ["u_mr"] if a.kind == "semi-active" else ["u_I", "u_E"]
     for fmu, _ in fmus.values():
@@ -113,7 +164,7 @@ def main():
     for k in range(n):
         t = k * a.step
         h = (k + 1) * a.step - t
-        exchange(derivatives=True)
+        exchange(derivatives=not (a.held or a.fmi == 3))
         for fmu, _ in fmus.values():
             fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         rows[k + 1] = probe(t + h)

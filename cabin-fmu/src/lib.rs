@@ -308,7 +308,7 @@ impl Model for Cabin {
 // The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
 // seat FMUs) exports its own, and two definitions of one symbol do not link.
 #[cfg(feature = "export")]
-fmu_src::export_fmi2!(crate::Cabin);
+fmu_src::export_fmi!(crate::Cabin);
 
 #[cfg(test)]
 mod tests {

@@ -190,7 +190,7 @@ impl Model for SeatExcitation {
 // The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
 // seat FMUs) exports its own, and two definitions of one symbol do not link.
 #[cfg(feature = "export")]
-fmu_src::export_fmi2!(crate::SeatExcitation);
+fmu_src::export_fmi!(crate::SeatExcitation);
 
 #[cfg(test)]
 mod tests {

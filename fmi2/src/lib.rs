@@ -1,10 +1,11 @@
 //! The FMI 2.0 C types and function signatures, as in `fmi2TypesPlatform.h` and
-//! `fmi2FunctionTypes.h`, the closed attribute sets of `modelDescription.xml` ([`schema`]) and
+//! `fmi2FunctionTypes.h` (and FMI 3.0's in [`fmi3`]), the closed attribute sets of `modelDescription.xml` ([`schema`]) and
 //! its elements ([`description`]): one declaration for the exporter (`fmu-src`) and the
 //! importer (`fmi-master`).
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
 pub mod description;
+pub mod fmi3;
 pub mod schema;
 
 pub use schema::{Causality, Initial, Variability};

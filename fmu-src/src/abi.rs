@@ -17,9 +17,9 @@ use crate::state::{allowed, Allowed, CallResult, Fail};
 use crate::variables::{Value, VarType};
 use crate::xml;
 
-const STATE_MAGIC: u64 = 0x464d_5553_5441_5445;
+pub(crate) const STATE_MAGIC: u64 = 0x464d_5553_5441_5445;
 
-struct StateBox<M> {
+pub(crate) struct StateBox<M> {
     magic: u64,
     snapshot: Snapshot<M>,
 }
@@ -51,9 +51,9 @@ pub(crate) fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
 /// The live instances and FMU states of this library, by address: a stale or double free is
 /// refused without touching the memory. Consulted when instances and states are made, freed and
 /// (for states) used; never on the step path.
-static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+pub(crate) static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
-fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+pub(crate) fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
     LIVE.lock().unwrap_or_else(|e| e.into_inner())
 }
 
@@ -67,7 +67,7 @@ static FREED: Mutex<std::collections::VecDeque<(usize, Dropper)>> =
     Mutex::new(std::collections::VecDeque::new());
 
 /// Retires a pointer that was just removed from the live set.
-fn retire(p: usize, drop_it: Dropper) {
+pub(crate) fn retire(p: usize, drop_it: Dropper) {
     let oldest = {
         let mut freed = FREED.lock().unwrap_or_else(|e| e.into_inner());
         freed.push_back((p, drop_it));
@@ -86,7 +86,7 @@ fn retire(p: usize, drop_it: Dropper) {
 
 /// # Safety
 /// `p` came from `Box::into_raw` of a `T` and is dropped once.
-unsafe fn drop_box<T>(p: usize) {
+pub(crate) unsafe fn drop_box<T>(p: usize) {
     // SAFETY: as documented.
     drop(unsafe { Box::from_raw(p as *mut T) });
 }
@@ -103,7 +103,7 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 
 /// # Safety
 /// `c` is null or a pointer returned by [`instantiate`] for the same model.
-unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+pub(crate) unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
@@ -114,7 +114,7 @@ unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>
 }
 
 /// Runs one FMI call: instance lookup, state check, panic barrier, logging, error latch.
-fn call<M: Model>(
+pub(crate) fn call<M: Model>(
     c: fmi2Component,
     function: &'static str,
     allowed: Allowed,
@@ -157,7 +157,7 @@ fn call<M: Model>(
 
 /// # Safety
 /// `ptr` is null or points to `n` valid elements.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
@@ -170,7 +170,11 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T
 
 /// # Safety
 /// `ptr` is null or points to `n` writable elements.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    what: &str,
+) -> CallResult<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
@@ -183,7 +187,7 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a 
 
 /// # Safety
 /// `s` is null or a NUL-terminated string.
-unsafe fn string<'a>(s: fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn string<'a>(s: fmi2String) -> Option<&'a str> {
     if s.is_null() {
         None
     } else {
@@ -192,11 +196,15 @@ unsafe fn string<'a>(s: fmi2String) -> Option<&'a str> {
     }
 }
 
-fn ok(_: ()) -> fmi2Status {
+pub(crate) fn ok(_: ()) -> fmi2Status {
     fmi2OK
 }
 
-fn unsupported<M: Model>(c: fmi2Component, function: &'static str, why: &str) -> fmi2Status {
+pub(crate) fn unsupported<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    why: &str,
+) -> fmi2Status {
     let why = why.to_owned();
     call::<M>(c, function, allowed::ANY, move |_| {
         Err(Fail::Refused(format!("{function} is not supported: {why}")))
@@ -292,7 +300,28 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2SetDebugLogging", allowed::ANY, |inst| {
+    // SAFETY: as documented.
+    unsafe {
+        set_debug_logging_as::<M>(
+            c,
+            logging_on != fmi2False,
+            n,
+            categories,
+            "fmi2SetDebugLogging",
+        )
+    }
+}
+
+/// # Safety
+/// As [`set_debug_logging`]; `f` names the function in messages.
+pub(crate) unsafe fn set_debug_logging_as<M: Model>(
+    c: fmi2Component,
+    logging_on: bool,
+    n: usize,
+    categories: *const fmi2String,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |inst| {
         // SAFETY: n category pointers, per FMI.
         let cats = unsafe { slice(categories, n, "categories") }?;
         let mut names = Vec::with_capacity(n);
@@ -303,8 +332,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                 None => return Err(Fail::Failed("a log category is null or not UTF-8".into())),
             }
         }
-        inst.set_debug_logging(logging_on != fmi2False, &names)
-            .map(ok)
+        inst.set_debug_logging(logging_on, &names).map(ok)
     })
 }
 
@@ -417,14 +445,26 @@ pub unsafe fn get_string<M: Model>(
     n: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetString";
-    call::<M>(c, F, allowed::GET, |inst| {
+    // SAFETY: as documented.
+    unsafe { get_string_as::<M>(c, vr, n, value, "fmi2GetString") }
+}
+
+/// # Safety
+/// As [`get_string`]; `f` names the function in messages.
+pub(crate) unsafe fn get_string_as<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::GET, |inst| {
         // SAFETY: n elements each, per FMI.
         let vrs = unsafe { slice(vr, n, "vr") }?;
         // SAFETY: as above.
         let out = unsafe { slice_mut(value, n, "value") }?;
         let mut strings = vec![String::new(); n];
-        inst.get(F, VarType::String, vrs, &mut strings, |v| match v {
+        inst.get(f, VarType::String, vrs, &mut strings, |v| match v {
             Value::String(s) => s.clone(),
             _ => String::new(),
         })?;
@@ -490,8 +530,20 @@ pub unsafe fn set_string<M: Model>(
     n: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetString";
-    call::<M>(c, F, allowed::SET, |inst| {
+    // SAFETY: as documented.
+    unsafe { set_string_as::<M>(c, vr, n, value, "fmi2SetString") }
+}
+
+/// # Safety
+/// As [`set_string`]; `f` names the function in messages.
+pub(crate) unsafe fn set_string_as<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::SET, |inst| {
         // SAFETY: n elements each, per FMI.
         let vrs = unsafe { slice(vr, n, "vr") }?;
         // SAFETY: as above.
@@ -501,10 +553,10 @@ pub unsafe fn set_string<M: Model>(
             // SAFETY: NUL-terminated strings, per FMI.
             match unsafe { string(p) } {
                 Some(s) => strings.push(s.to_owned()),
-                None => return Err(Fail::Failed(format!("{F}: a value is null or not UTF-8"))),
+                None => return Err(Fail::Failed(format!("{f}: a value is null or not UTF-8"))),
             }
         }
-        inst.set(F, VarType::String, vrs, |i| {
+        inst.set(f, VarType::String, vrs, |i| {
             Value::String(strings[i].clone())
         })
         .map(ok)
@@ -515,7 +567,7 @@ pub unsafe fn set_string<M: Model>(
 
 /// # Safety
 /// `p` is null or a state from this model's [`get_fmu_state`] / [`deserialize_fmu_state`].
-unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBox<M>> {
+pub(crate) unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBox<M>> {
     if p.is_null() {
         return Err(Fail::Failed("FMUstate is a null pointer".into()));
     }
@@ -538,7 +590,10 @@ unsafe fn state_box<'a, M: Model>(p: fmi2FMUstate) -> CallResult<&'a mut StateBo
 ///
 /// # Safety
 /// `out` points to null or to a state of this model.
-unsafe fn put_state<M: Model>(out: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> CallResult {
+pub(crate) unsafe fn put_state<M: Model>(
+    out: *mut fmi2FMUstate,
+    snapshot: Snapshot<M>,
+) -> CallResult {
     if out.is_null() {
         return Err(Fail::Failed("FMUstate is a null pointer".into()));
     }
@@ -563,7 +618,18 @@ unsafe fn put_state<M: Model>(out: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> 
 /// # Safety
 /// Arguments as in FMI 2.0 `fmi2GetFMUstate`.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    call::<M>(c, "fmi2GetFMUstate", allowed::ANY, |inst| {
+    // SAFETY: as documented.
+    unsafe { get_fmu_state_as::<M>(c, state, "fmi2GetFMUstate") }
+}
+
+/// # Safety
+/// As [`get_fmu_state`]; `f` names the function in messages.
+pub(crate) unsafe fn get_fmu_state_as<M: Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |inst| {
         // SAFETY: as documented.
         unsafe { put_state(state, inst.snapshot()) }.map(ok)
     })
@@ -572,7 +638,18 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// # Safety
 /// Arguments as in FMI 2.0 `fmi2SetFMUstate`.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    call::<M>(c, "fmi2SetFMUstate", allowed::ANY, |inst| {
+    // SAFETY: as documented.
+    unsafe { set_fmu_state_as::<M>(c, state, "fmi2SetFMUstate") }
+}
+
+/// # Safety
+/// As [`set_fmu_state`].
+pub(crate) unsafe fn set_fmu_state_as<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |inst| {
         // SAFETY: as documented.
         let b = unsafe { state_box::<M>(state) }?;
         inst.restore(&b.snapshot).map(ok)
@@ -582,7 +659,18 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// # Safety
 /// Arguments as in FMI 2.0 `fmi2FreeFMUstate`.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    call::<M>(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
+    // SAFETY: as documented.
+    unsafe { free_fmu_state_as::<M>(c, state, "fmi2FreeFMUstate") }
+}
+
+/// # Safety
+/// As [`free_fmu_state`].
+pub(crate) unsafe fn free_fmu_state_as<M: Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |_| {
         // SAFETY: checked for null before each dereference.
         if state.is_null() || unsafe { *state }.is_null() {
             return Ok(fmi2OK);
@@ -592,8 +680,8 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
         // A pointer that is not a live state is the host's error and leaves this instance as
         // it was: refused, no Error latch.
         // SAFETY: checks the registry and the magic before any use.
-        let b = unsafe { state_box::<M>(p) }.map_err(|f| match f {
-            Fail::Failed(m) | Fail::Refused(m) => Fail::Refused(format!("fmi2FreeFMUstate: {m}")),
+        let b = unsafe { state_box::<M>(p) }.map_err(|e| match e {
+            Fail::Failed(m) | Fail::Refused(m) => Fail::Refused(format!("{f}: {m}")),
         })?;
         b.magic = 0;
         live().remove(&(p as usize));
@@ -612,7 +700,19 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
+    // SAFETY: as documented.
+    unsafe { serialized_fmu_state_size_as::<M>(c, state, size, "fmi2SerializedFMUstateSize") }
+}
+
+/// # Safety
+/// As [`serialized_fmu_state_size`].
+pub(crate) unsafe fn serialized_fmu_state_size_as<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |_| {
         // SAFETY: as documented.
         let b = unsafe { state_box::<M>(state) }?;
         let bytes = b.snapshot.to_bytes()?;
@@ -631,18 +731,31 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     data: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
+    // SAFETY: as documented.
+    unsafe { serialize_fmu_state_as::<M>(c, state, data as *mut u8, size, "fmi2SerializeFMUstate") }
+}
+
+/// # Safety
+/// As [`serialize_fmu_state`].
+pub(crate) unsafe fn serialize_fmu_state_as<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    data: *mut u8,
+    size: usize,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |_| {
         // SAFETY: as documented.
         let b = unsafe { state_box::<M>(state) }?;
         let bytes = b.snapshot.to_bytes()?;
         if size < bytes.len() {
             return Err(Fail::Failed(format!(
-                "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
+                "{f}: buffer of {size} bytes is smaller than the {} needed",
                 bytes.len()
             )));
         }
         // SAFETY: `size` writable bytes, per FMI.
-        let out = unsafe { slice_mut(data as *mut u8, size, "serializedState") }?;
+        let out = unsafe { slice_mut(data, size, "serializedState") }?;
         out[..bytes.len()].copy_from_slice(&bytes);
         Ok(fmi2OK)
     })
@@ -656,10 +769,25 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
+    // SAFETY: as documented.
+    unsafe {
+        deserialize_fmu_state_as::<M>(c, data as *const u8, size, state, "fmi2DeSerializeFMUstate")
+    }
+}
+
+/// # Safety
+/// As [`deserialize_fmu_state`].
+pub(crate) unsafe fn deserialize_fmu_state_as<M: Model>(
+    c: fmi2Component,
+    data: *const u8,
+    size: usize,
+    state: *mut fmi2FMUstate,
+    f: &'static str,
+) -> fmi2Status {
+    call::<M>(c, f, allowed::ANY, |_| {
         // SAFETY: `size` readable bytes, per FMI.
-        let bytes = unsafe { slice(data as *const u8, size, "serializedState") }?;
-        let snapshot = Snapshot::<M>::from_bytes(bytes)?;
+        let bytes = unsafe { slice(data, size, "serializedState") }?;
+        let snapshot = Snapshot::<M>::from_bytes(bytes, f)?;
         // SAFETY: as documented.
         unsafe { put_state(state, snapshot) }.map(ok)
     })

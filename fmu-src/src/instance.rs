@@ -5,7 +5,7 @@ use std::ffi::CString;
 
 use crate::ffi::*;
 use crate::identity::guid_tag;
-use crate::logging::{Logger, CAT_ERROR, CAT_WARNING};
+use crate::logging::{Logger, Sink, CAT_ERROR, CAT_WARNING};
 use crate::model::{short, Model};
 use crate::snapshot::Snapshot;
 use crate::state::{failed, Allowed, CallResult, State, State::*};
@@ -39,12 +39,53 @@ impl Meta {
     }
 }
 
+/// Which FMI a host drives an instance through: the messages name its functions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Api {
+    Fmi2,
+    Fmi3,
+}
+
+impl Api {
+    /// The C name of function `base` (e.g. "DoStep") in this API.
+    pub fn name(self, base: &str) -> String {
+        match self {
+            Api::Fmi2 => format!("fmi2{base}"),
+            Api::Fmi3 => format!("fmi3{base}"),
+        }
+    }
+
+    /// A variable type as this API names it.
+    pub fn type_name(self, ty: VarType) -> &'static str {
+        match self {
+            Api::Fmi2 => ty.xml_name(),
+            Api::Fmi3 => ty.fmi3_name(),
+        }
+    }
+
+    fn do_step(self) -> &'static str {
+        match self {
+            Api::Fmi2 => "fmi2DoStep",
+            Api::Fmi3 => "fmi3DoStep",
+        }
+    }
+
+    /// The function that sets the start and stop times.
+    fn experiment(self) -> &'static str {
+        match self {
+            Api::Fmi2 => "fmi2SetupExperiment",
+            Api::Fmi3 => "fmi3EnterInitializationMode",
+        }
+    }
+}
+
 /// Relative tolerance on the communication point a master passes to fmi2DoStep.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     logger: Logger,
+    api: Api,
     pub(crate) state: State,
     time: f64,
     start_time: f64,
@@ -75,11 +116,20 @@ pub(crate) const INSTANCE_MAGIC: u64 = 0x5345_4154_5349_4d31;
 
 impl<M: Model> Instance<M> {
     pub fn new(name: &str, callbacks: fmi2CallbackFunctions, logging_on: bool) -> Self {
+        Self::with_sink(name, Sink::Fmi2(callbacks), logging_on)
+    }
+
+    /// An instance whose messages go to `sink` (FMI 2.0 callbacks or FMI 3.0's log callback).
+    pub fn with_sink(name: &str, sink: Sink, logging_on: bool) -> Self {
         let store = Store::from_table(M::variables());
         let model = M::new(&store);
         Instance {
             magic: INSTANCE_MAGIC,
-            logger: Logger::new(name, callbacks, logging_on),
+            api: match sink {
+                Sink::Fmi2(_) => Api::Fmi2,
+                Sink::Fmi3 { .. } => Api::Fmi3,
+            },
+            logger: Logger::new(name, sink, logging_on),
             state: Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -110,6 +160,9 @@ impl<M: Model> Instance<M> {
 
     pub fn state(&self) -> State {
         self.state
+    }
+    pub fn api(&self) -> Api {
+        self.api
     }
     pub fn time(&self) -> f64 {
         self.time
@@ -163,13 +216,14 @@ impl<M: Model> Instance<M> {
         let (first, last) = M::START_TIMES;
         if !(first..=last).contains(&start) {
             return failed(format!(
-                "fmi2SetupExperiment: startTime {} s is outside the start times this FMU \
-                 serves, {first} to {last} s",
+                "{}: startTime {} s is outside the start times this FMU serves, {first} to \
+                 {last} s",
+                self.api.experiment(),
                 short(start)
             ));
         }
         M::check_experiment(start, stop)
-            .or_else(|e| failed(format!("fmi2SetupExperiment: {e}")))?;
+            .or_else(|e| failed(format!("{}: {e}", self.api.experiment())))?;
         self.start_time = start;
         self.time = start;
         self.stop_time = stop;
@@ -259,8 +313,8 @@ impl<M: Model> Instance<M> {
             Some(v) => failed(format!(
                 "{function}: value reference {vr} is {} of type {}, not {}",
                 v.name,
-                v.ty.xml_name(),
-                ty.xml_name()
+                self.api.type_name(v.ty),
+                self.api.type_name(ty)
             )),
             None => failed(format!(
                 "{function}: unknown value reference {vr} (this model has 0..{})",
@@ -427,15 +481,18 @@ impl<M: Model> Instance<M> {
         orders: &[i32],
         out: &mut [f64],
     ) -> CallResult {
-        const F: &str = "fmi2GetRealOutputDerivatives";
+        let f = match self.api {
+            Api::Fmi2 => "fmi2GetRealOutputDerivatives",
+            Api::Fmi3 => "fmi3GetOutputDerivatives",
+        };
         for (&vr, &order) in vrs.iter().zip(orders) {
-            let v = self.variable(F, vr, VarType::Real)?;
+            let v = self.variable(f, vr, VarType::Real)?;
             if v.causality != Causality::Output {
-                return failed(format!("{F}: {} is not an output", v.name));
+                return failed(format!("{f}: {} is not an output", v.name));
             }
             if order < 1 || order as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
                 return failed(format!(
-                    "{F}: derivative order {order} of {} is not available (1..{})",
+                    "{f}: derivative order {order} of {} is not available (1..{})",
                     v.name,
                     M::MAX_OUTPUT_DERIVATIVE_ORDER
                 ));
@@ -445,7 +502,7 @@ impl<M: Model> Instance<M> {
             *o = self
                 .model
                 .output_derivative(&self.store, Vr(vr), order as u32)
-                .or_else(|e| failed(format!("{F}: {e}")))?;
+                .or_else(|e| failed(format!("{f}: {e}")))?;
         }
         Ok(())
     }
@@ -454,15 +511,18 @@ impl<M: Model> Instance<M> {
 
     /// A step; a model's warning is logged with status fmi2Warning (the step returns fmi2OK).
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let f = self.api.do_step();
         if !(h > 0.0 && h.is_finite()) {
             return failed(format!(
-                "fmi2DoStep: communicationStepSize {h} must be positive and finite"
+                "{}: communicationStepSize {h} must be positive and finite",
+                f
             ));
         }
         if h > M::MAX_STEP {
             return failed(format!(
-                "fmi2DoStep: communicationStepSize {} s: at most {} s per step (a bound on the \
-                 work of one call)",
+                "{}: communicationStepSize {} s: at most {} s per step (a bound on the work of \
+                 one call)",
+                f,
                 short(h),
                 M::MAX_STEP
             ));
@@ -470,23 +530,25 @@ impl<M: Model> Instance<M> {
         let tol = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tol {
             return failed(format!(
-                "fmi2DoStep: currentCommunicationPoint {t} differs from the instance's time {}",
-                self.time
+                "{}: currentCommunicationPoint {t} differs from the instance's time {}",
+                f, self.time
             ));
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + tol {
                 return failed(format!(
-                    "fmi2DoStep: a step to {} would pass the stopTime {stop} set in fmi2SetupExperiment",
-                    t + h
+                    "{}: a step to {} would pass the stopTime {stop} set in {}",
+                    f,
+                    t + h,
+                    self.api.experiment()
                 ));
             }
         }
-        self.calculate_if_stale("fmi2DoStep")?;
+        self.calculate_if_stale(f)?;
         self.model
             .do_step(&mut self.store, t, h)
-            .or_else(|e| failed(format!("fmi2DoStep from t = {t} s over {h} s failed: {e}")))?;
-        self.check_outputs(|| format!("fmi2DoStep to t = {}", t + h))?;
+            .or_else(|e| failed(format!("{} from t = {t} s over {h} s failed: {e}", f)))?;
+        self.check_outputs(|| format!("{} to t = {}", f, t + h))?;
         self.outputs_stale = true;
         if self.derivatives_set {
             for &vr in &self.real_inputs {
@@ -496,7 +558,7 @@ impl<M: Model> Instance<M> {
         }
         self.time = t + h;
         if let Some(w) = self.model.take_warning() {
-            self.log_warning(&format!("fmi2DoStep to t = {}: {w}", t + h));
+            self.log_warning(&format!("{} to t = {}: {w}", f, t + h));
         }
         Ok(())
     }
@@ -519,7 +581,13 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn restore(&mut self, s: &Snapshot<M>) -> CallResult {
         if !s.is_of_this_model() {
-            return failed("fmi2SetFMUstate: the state belongs to another model or version");
+            return failed(format!(
+                "{}: the state belongs to another model or version",
+                match self.api {
+                    Api::Fmi2 => "fmi2SetFMUstate",
+                    Api::Fmi3 => "fmi3SetFMUState",
+                }
+            ));
         }
         self.state = s.state;
         self.time = s.time;

@@ -19,46 +19,73 @@ pub(crate) const CAT_WARNING: usize = 0;
 pub(crate) const CAT_ERROR: usize = 1;
 pub(crate) const CAT_CALLS: usize = 2;
 
+/// Where an instance's messages go: the FMI 2.0 callbacks, or FMI 3.0's log callback and the
+/// environment it is called with.
+#[derive(Clone, Copy)]
+pub enum Sink {
+    Fmi2(fmi2CallbackFunctions),
+    Fmi3 {
+        environment: fmi3::fmi3InstanceEnvironment,
+        log: fmi3::fmi3LogMessageCallback,
+    },
+}
+
 /// One instance's logger: the master's callback, the instance name and the debug settings.
 pub struct Logger {
     name: CString,
-    callbacks: fmi2CallbackFunctions,
+    sink: Sink,
     on: bool,
     categories: [bool; LOG_CATEGORIES.len()],
 }
 
 impl Logger {
-    pub fn new(name: &str, callbacks: fmi2CallbackFunctions, on: bool) -> Self {
+    pub fn new(name: &str, sink: Sink, on: bool) -> Self {
         Logger {
             name: CString::new(name.replace('\0', "")).unwrap_or_default(),
-            callbacks,
+            sink,
             on,
             categories: [on; LOG_CATEGORIES.len()],
         }
     }
 
     /// Sends a message to the master's logger: errors and warnings always, the rest only when
-    /// debug logging is on for its category. `%` is escaped: the logger is printf-like.
+    /// debug logging is on for its category. The statuses of FMI 2.0 and 3.0 share their values
+    /// (OK to Fatal).
     pub fn log(&self, status: fmi2Status, category: usize, msg: &str) {
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
         let always = status >= fmi2Warning;
         if !(always || self.on && self.categories[category]) {
             return;
         }
-        let text = CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
         let cat = CString::new(LOG_CATEGORIES[category].0).unwrap_or_default();
-        // SAFETY: the master gave us this logger for this environment; all strings are valid,
-        // NUL-terminated and outlive the call, and the message has no format directives left.
-        unsafe {
-            logger(
-                self.callbacks.componentEnvironment,
-                self.name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                text.as_ptr(),
-            )
+        match self.sink {
+            Sink::Fmi2(callbacks) => {
+                let Some(logger) = callbacks.logger else {
+                    return;
+                };
+                // `%` is escaped: FMI 2.0's logger is printf-like.
+                let text =
+                    CString::new(msg.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+                // SAFETY: the master gave us this logger for this environment; all strings are
+                // valid, NUL-terminated and outlive the call, and no format directives are left.
+                unsafe {
+                    logger(
+                        callbacks.componentEnvironment,
+                        self.name.as_ptr(),
+                        status,
+                        cat.as_ptr(),
+                        text.as_ptr(),
+                    )
+                }
+            }
+            Sink::Fmi3 { environment, log } => {
+                let Some(log) = log else {
+                    return;
+                };
+                let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+                // SAFETY: the master gave us this callback for this environment; the strings
+                // are valid, NUL-terminated and outlive the call.
+                unsafe { log(environment, status, cat.as_ptr(), text.as_ptr()) }
+            }
         }
     }
 

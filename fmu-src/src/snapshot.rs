@@ -47,39 +47,39 @@ impl<M: Model> Snapshot<M> {
 
     /// Reads a serialized state, rejecting anything but an intact state of this model (header,
     /// length, checksum), and validates every value before it can be used.
-    pub(crate) fn from_bytes(bytes: &[u8]) -> CallResult<Snapshot<M>> {
-        const F: &str = "fmi2DeSerializeFMUstate";
+    /// `f` names the function in messages.
+    pub(crate) fn from_bytes(bytes: &[u8], f: &str) -> CallResult<Snapshot<M>> {
         let word = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
         if bytes.len() < SNAPSHOT_HEADER || &bytes[..8] != SNAPSHOT_MAGIC {
             return failed(format!(
-                "{F}: not a serialized state of this FMU's format (bad header)"
+                "{f}: not a serialized state of this FMU's format (bad header)"
             ));
         }
         if word(8) != guid_tag::<M>() {
             return failed(format!(
-                "{F}: the state belongs to another model or version"
+                "{f}: the state belongs to another model or version"
             ));
         }
         let body = &bytes[SNAPSHOT_HEADER..];
         if word(16) != body.len() as u64 {
             return failed(format!(
-                "{F}: the state is {} bytes long, its header says {} (truncated or with trailing bytes)",
+                "{f}: the state is {} bytes long, its header says {} (truncated or with trailing bytes)",
                 body.len(),
                 word(16)
             ));
         }
         if word(24) != Fnv1a::of(body) {
             return failed(format!(
-                "{F}: the state's checksum does not match (corrupted)"
+                "{f}: the state's checksum does not match (corrupted)"
             ));
         }
         let (s, rest): (Snapshot<M>, &[u8]) = postcard::take_from_bytes(body)
-            .or_else(|e| failed(format!("{F}: corrupt state: {e}")))?;
+            .or_else(|e| failed(format!("{f}: corrupt state: {e}")))?;
         if !rest.is_empty() || !s.is_of_this_model() {
-            return failed(format!("{F}: corrupt state"));
+            return failed(format!("{f}: corrupt state"));
         }
         s.validate()
-            .or_else(|e| failed(format!("{F}: invalid state: {e}")))?;
+            .or_else(|e| failed(format!("{f}: invalid state: {e}")))?;
         Ok(s)
     }
 

@@ -30,6 +30,16 @@ impl VarType {
             VarType::String => "String",
         }
     }
+
+    /// The FMI 3.0 name of the type (its element in modelDescription.xml, its get/set suffix).
+    pub const fn fmi3_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Float64",
+            VarType::Integer => "Int32",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
 }
 
 pub use fmi2::{Causality, Initial, Variability};

@@ -165,6 +165,11 @@ fn html_escape(s: &str) -> String {
 
 /// The model's `documentation/index.html`: its description and the table of its variables.
 pub fn documentation_html<M: Model>() -> String {
+    documentation_html_as::<M>(crate::instance::Api::Fmi2)
+}
+
+/// [`documentation_html`] for the FMU of one FMI version (its name, its type names).
+pub fn documentation_html_as<M: Model>(api: crate::instance::Api) -> String {
     let info = M::INFO;
     let mut rows = String::new();
     for v in M::variables() {
@@ -174,7 +179,7 @@ pub fn documentation_html<M: Model>() -> String {
              <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             html_escape(v.name),
             v.vr.0,
-            v.ty.xml_name(),
+            api.type_name(v.ty),
             v.causality.xml_name(),
             v.variability.xml_name(),
             html_escape(v.unit.unwrap_or("")),
@@ -188,7 +193,7 @@ pub fn documentation_html<M: Model>() -> String {
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}\
          td,th{{border-bottom:1px solid #ccc;padding:.2em .5em;text-align:left}}\
          table{{border-collapse:collapse}}</style></head>\n<body>\n<h1>{id}</h1>\n<p>{desc}</p>\n\
-         {doc}\n<p>FMI 2.0 Co-Simulation, version {version}, GUID <code>{guid}</code>, made by \
+         {doc}\n<p>FMI {fmi} Co-Simulation, version {version}, {token} <code>{guid}</code>, made by \
          {tool}. All quantities are SI. It serves start times of {first} to {last} s and \
          communication steps of at most {max_step} s; a value outside a variable's range below \
          is refused, naming it.</p>\n<h2>Variables</h2>\n<table>\n<tr><th>name</th>\
@@ -198,6 +203,14 @@ pub fn documentation_html<M: Model>() -> String {
         desc = html_escape(info.description),
         doc = info.documentation_html,
         version = info.version,
+        fmi = match api {
+            crate::instance::Api::Fmi2 => "2.0",
+            crate::instance::Api::Fmi3 => "3.0",
+        },
+        token = match api {
+            crate::instance::Api::Fmi2 => "GUID",
+            crate::instance::Api::Fmi3 => "instantiation token",
+        },
         guid = guid::<M>(),
         tool = generation_tool(),
         first = M::START_TIMES.0,

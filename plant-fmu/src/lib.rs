@@ -594,7 +594,7 @@ fn step_error(e: StepError, rule: &seat_physics::StepRule, h: f64, t: f64) -> St
 // The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
 // seat FMUs) exports its own, and two definitions of one symbol do not link.
 #[cfg(feature = "export")]
-fmu_src::export_fmi2!(crate::SeatPlant);
+fmu_src::export_fmi!(crate::SeatPlant);
 
 #[cfg(test)]
 mod tests {

@@ -22,6 +22,13 @@ pub fn fmu_path(model_identifier: &str) -> PathBuf {
     xtask::default_out_dir().join(format!("{model_identifier}.fmu"))
 }
 
+/// The FMI 3.0 FMU of a model, `target/fmu3/<id>.fmu` (packaging them first).
+pub fn fmu3_path(model_identifier: &str) -> PathBuf {
+    let two = fmu_path(model_identifier);
+    xtask::fmi3_dir(two.parent().expect("the FMUs sit in a directory"))
+        .join(format!("{model_identifier}.fmu"))
+}
+
 /// The directory of the packaged FMUs and seat systems (packaging them first).
 /// The model identifiers of the packaged FMUs (`cargo xtask fmu`'s list).
 pub fn models() -> impl Iterator<Item = &'static str> {

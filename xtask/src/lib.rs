@@ -99,6 +99,48 @@ pub fn committed_description(id: &str) -> PathBuf {
         .join(format!("{id}.xml"))
 }
 
+/// The FMI version of an archive: one binary serves both (the functions are named apart).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+impl Fmi {
+    /// The packaging exports of the binary for this version.
+    fn symbols(self) -> (&'static [u8], &'static [u8]) {
+        match self {
+            Fmi::V2 => (b"fmuSrcModelDescription", b"fmuSrcDocumentation"),
+            Fmi::V3 => (b"fmuSrcModelDescription3", b"fmuSrcDocumentation3"),
+        }
+    }
+
+    fn platform_folder(self) -> &'static str {
+        match self {
+            Fmi::V2 => platform_folder(),
+            Fmi::V3 => fmi2::fmi3::platform_folder(),
+        }
+    }
+}
+
+/// The committed FMI 3.0 `modelDescription/fmi3/<id>.xml`.
+pub fn committed_description3(id: &str) -> PathBuf {
+    workspace_root()
+        .join("modelDescription")
+        .join("fmi3")
+        .join(format!("{id}.xml"))
+}
+
+/// Where the FMI 3.0 FMUs go beside the FMI 2.0 ones in `out_dir`: `target/fmu3` beside
+/// `target/fmu`.
+pub fn fmi3_dir(out_dir: &Path) -> PathBuf {
+    let name = out_dir
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "fmu".into());
+    out_dir.with_file_name(format!("{name}3"))
+}
+
 /// Builds every FMU crate in release mode: the standalone FMUs with their FMI functions (the
 /// `export` feature), then the seat FMUs, which link those models without them (a second
 /// build: cargo would unify the feature into the seat FMUs' dependencies, and two definitions
@@ -230,6 +272,11 @@ pub fn library_path(build_dir: &Path, f: &FmuCrate) -> PathBuf {
 
 /// The model description and documentation that the binary generates.
 pub fn generated_texts(lib: &Path) -> Result<(String, String), String> {
+    generated_texts_of(lib, Fmi::V2)
+}
+
+/// [`generated_texts`] of the FMU of version `fmi`.
+pub fn generated_texts_of(lib: &Path, fmi: Fmi) -> Result<(String, String), String> {
     // SAFETY: our own FMU binary; loading it runs no code beyond Rust's static initializers.
     let lib =
         unsafe { libloading::Library::new(lib) }.map_err(|e| format!("{}: {e}", lib.display()))?;
@@ -245,10 +292,8 @@ pub fn generated_texts(lib: &Path) -> Result<(String, String), String> {
         // SAFETY: non-null, NUL-terminated, static.
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
-    Ok((
-        text(b"fmuSrcModelDescription")?,
-        text(b"fmuSrcDocumentation")?,
-    ))
+    let (xml, html) = fmi.symbols();
+    Ok((text(xml)?, text(html)?))
 }
 
 fn platform_folder() -> &'static str {
@@ -261,8 +306,18 @@ fn platform_folder() -> &'static str {
 
 /// Writes `<out_dir>/<id>.fmu` (atomically: readers never see a half-written archive).
 pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<PathBuf, String> {
+    package_one_of(build_dir, out_dir, f, Fmi::V2)
+}
+
+/// [`package_one`] as the FMU of version `fmi`: its description, its binaries folder.
+pub fn package_one_of(
+    build_dir: &Path,
+    out_dir: &Path,
+    f: &FmuCrate,
+    fmi: Fmi,
+) -> Result<PathBuf, String> {
     let lib = library_path(build_dir, f);
-    let (xml, html) = generated_texts(&lib)?;
+    let (xml, html) = generated_texts_of(&lib, fmi)?;
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", f.model_identifier));
@@ -296,7 +351,7 @@ pub fn package_one(build_dir: &Path, out_dir: &Path, f: &FmuCrate) -> Result<Pat
         (
             format!(
                 "binaries/{}/{}{}",
-                platform_folder(),
+                fmi.platform_folder(),
                 f.model_identifier,
                 std::env::consts::DLL_SUFFIX
             ),
@@ -622,7 +677,8 @@ pub fn package_system(out_dir: &Path, name: &str) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// Builds and packages every FMU and then every seat system; returns the archive paths.
+/// Builds and packages every FMU and then every seat system, and every FMU as FMI 3.0 into
+/// [`fmi3_dir`]; returns the archive paths.
 pub fn package(build_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     build(build_dir)?;
     let mut paths = FMUS
@@ -631,6 +687,10 @@ pub fn package(build_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String>
         .collect::<Result<Vec<_>, _>>()?;
     for s in SYSTEMS {
         paths.push(package_system(out_dir, s)?);
+    }
+    let fmu3 = fmi3_dir(out_dir);
+    for f in FMUS {
+        paths.push(package_one_of(build_dir, &fmu3, f, Fmi::V3)?);
     }
     Ok(paths)
 }
@@ -714,10 +774,18 @@ pub fn update_descriptions(build_dir: &Path) -> Result<Vec<PathBuf>, String> {
     build(build_dir)?;
     let mut written = Vec::new();
     for f in FMUS {
-        let (xml, _) = generated_texts(&library_path(build_dir, f))?;
-        let path = committed_description(f.model_identifier);
-        std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
-        written.push(path);
+        for fmi in [Fmi::V2, Fmi::V3] {
+            let (xml, _) = generated_texts_of(&library_path(build_dir, f), fmi)?;
+            let path = match fmi {
+                Fmi::V2 => committed_description(f.model_identifier),
+                Fmi::V3 => committed_description3(f.model_identifier),
+            };
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            }
+            std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+            written.push(path);
+        }
     }
     Ok(written)
 }

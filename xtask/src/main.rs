@@ -18,14 +18,21 @@ fn main() -> ExitCode {
                 println!("wrote {}", p.display());
             }
             for f in xtask::FMUS {
-                let committed = std::fs::read_to_string(xtask::committed_description(f.model_identifier)).ok();
-                let (generated, _) = xtask::generated_texts(&xtask::library_path(&build_dir, f))
-                    .unwrap_or_default();
-                if committed.as_deref() != Some(generated.as_str()) {
-                    eprintln!(
-                        "warning: modelDescription/{}.xml differs from the code; run `cargo xtask model-descriptions` and commit it",
-                        f.model_identifier
-                    );
+                for fmi in [xtask::Fmi::V2, xtask::Fmi::V3] {
+                    let path = match fmi {
+                        xtask::Fmi::V2 => xtask::committed_description(f.model_identifier),
+                        xtask::Fmi::V3 => xtask::committed_description3(f.model_identifier),
+                    };
+                    let committed = std::fs::read_to_string(&path).ok();
+                    let (generated, _) =
+                        xtask::generated_texts_of(&xtask::library_path(&build_dir, f), fmi)
+                            .unwrap_or_default();
+                    if committed.as_deref() != Some(generated.as_str()) {
+                        eprintln!(
+                            "warning: {} differs from the code; run `cargo xtask model-descriptions` and commit it",
+                            path.display()
+                        );
+                    }
                 }
             }
         }),

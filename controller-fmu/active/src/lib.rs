@@ -292,7 +292,7 @@ fn publish(store: &mut Store, [f_az, a_i, a_e, u_i, u_e]: [f64; 5]) {
 // The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
 // seat FMUs) exports its own, and two definitions of one symbol do not link.
 #[cfg(feature = "export")]
-fmu_src::export_fmi2!(crate::ActiveController);
+fmu_src::export_fmi!(crate::ActiveController);
 
 #[cfg(test)]
 mod tests {

@@ -165,7 +165,7 @@ fn publish(store: &mut Store, (f_az, i_ref, u): (f64, f64, f64)) {
 // The FMI functions, in the FMU's binary only: a composite FMU that links this model (the
 // seat FMUs) exports its own, and two definitions of one symbol do not link.
 #[cfg(feature = "export")]
-fmu_src::export_fmi2!(crate::SemiActiveController);
+fmu_src::export_fmi!(crate::SemiActiveController);
 
 #[cfg(test)]
 mod tests {

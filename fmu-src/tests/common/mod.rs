@@ -2,6 +2,9 @@
 
 use fmu_src::{DefaultExperiment, ModelInfo};
 
+#[allow(dead_code)]
+pub mod lag;
+
 /// A test model's `Model::INFO`: its name, what it is for, its default step.
 pub const fn info(name: &'static str, description: &'static str, step_size: f64) -> ModelInfo {
     ModelInfo {

@@ -1,3 +1,3 @@
 //! `PassiveSeat`: the calibrated passive seat with the seated operator as one FMU (the model is `seat_fmu::PassiveSeat`).
 
-fmu_src::export_fmi2!(seat_fmu::PassiveSeat);
+fmu_src::export_fmi!(seat_fmu::PassiveSeat);

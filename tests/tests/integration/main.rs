@@ -14,6 +14,7 @@ mod controllers;
 mod defaults;
 mod excitation;
 mod extreme_values;
+mod fmi3;
 mod fmi_crate;
 mod fmi_plant;
 mod fmpy_interop;
