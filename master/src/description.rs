@@ -1,4 +1,5 @@
-//! What the master reads of a `modelDescription.xml`: enough to drive any FMI 2.0 CS FMU.
+//! What the master reads of a `modelDescription.xml`: enough to drive any FMI 2.0 CS FMU, and the
+//! FMI 3.0 CS FMUs of Float64, Int32, Boolean and String variables ([`crate::description3`]).
 
 use fmi2::description::{FmiModelDescription, TypeAttributes};
 use fmi2::{Causality, Initial, Variability};
@@ -66,16 +67,21 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
+    /// Reads an FMI 2.0 or FMI 3.0 description ([`crate::description3`]).
     pub fn parse(xml: &str) -> Result<Self, Error> {
         check_xml(xml).map_err(Error::Description)?;
+        match crate::description3::fmi_version(xml) {
+            Ok(v) if v.starts_with("3.") => return crate::description3::parse3(xml),
+            Ok(v) if v != "2.0" => {
+                return Err(Error::Description(format!(
+                    "fmiVersion is {}, this master drives FMI 2.0 and 3.0",
+                    crate::archive::short_text(&v)
+                )))
+            }
+            _ => {}
+        }
         let raw = FmiModelDescription::from_xml(xml)
             .map_err(|e| Error::Description(crate::archive::clip(&e.to_string(), 300)))?;
-        if raw.fmi_version != "2.0" {
-            return Err(Error::Description(format!(
-                "fmiVersion is {}, this master drives FMI 2.0",
-                raw.fmi_version
-            )));
-        }
         let cs = raw.co_simulation.ok_or_else(|| {
             Error::Description("no <CoSimulation> element: not a co-simulation FMU".into())
         })?;

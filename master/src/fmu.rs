@@ -1,5 +1,5 @@
-//! Loading an FMU and calling it: the unpacked archive, the resolved FMI 2.0 functions, and a
-//! safe instance type whose calls return `Result`.
+//! Loading an FMU and calling it: the unpacked archive, the resolved FMI 2.0 or FMI 3.0
+//! functions, and a safe instance type whose calls return `Result`, the same for both versions.
 
 use std::ffi::{c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
@@ -8,7 +8,10 @@ use std::sync::{Arc, Mutex};
 use crate::description::ModelDescription;
 use crate::Error;
 
+use fmi2::fmi3;
 use fmi2::*;
+
+use crate::api3::Api3;
 
 pub use fmi2::status_name;
 pub type FmuStatePtr = fmi2FMUstate;
@@ -26,18 +29,20 @@ extern "C" {
     );
 }
 
-macro_rules! api {
-    ($( $field:ident : $sym:literal => $ty:ty ; )*) => {
-        /// Every FMI 2.0 common and co-simulation function, resolved from the binary.
+/// A table of an FMI version's functions, resolved from a binary: `$name` with one field per
+/// function, and `$name::load`.
+macro_rules! fmi_api {
+    ($(#[$doc:meta])* $name:ident { $( $field:ident : $sym:literal => $ty:ty ; )* }) => {
+        $(#[$doc])*
         #[allow(non_snake_case)]
-        pub struct Api {
+        pub struct $name {
             $( pub $field: $ty, )*
             _lib: libloading::Library,
         }
 
-        impl Api {
+        impl $name {
             /// Resolves all functions; names every one that is missing.
-            fn load(path: &Path, label: &str) -> Result<Api, Error> {
+            pub(crate) fn load(path: &Path, label: &str) -> Result<$name, Error> {
                 // SAFETY: loading an FMU binary runs its initializers; that is what importing
                 // an FMU means, and the archive was chosen by the caller.
                 let lib = unsafe { libloading::Library::new(path) }
@@ -53,13 +58,16 @@ macro_rules! api {
                 if !missing.is_empty() {
                     return Err(Error::MissingFunctions(missing));
                 }
-                Ok(Api { $( $field: $field.expect("checked above"), )* _lib: lib })
+                Ok($name { $( $field: $field.expect("checked above"), )* _lib: lib })
             }
         }
     };
 }
+pub(crate) use fmi_api;
 
-api! {
+fmi_api! {
+    /// Every FMI 2.0 common and co-simulation function, resolved from the binary.
+    Api {
     get_types_platform: "fmi2GetTypesPlatform" => fmi2GetTypesPlatformTYPE;
     get_version: "fmi2GetVersion" => fmi2GetVersionTYPE;
     set_debug_logging: "fmi2SetDebugLogging" => fmi2SetDebugLoggingTYPE;
@@ -95,6 +103,7 @@ api! {
     get_boolean_status: "fmi2GetBooleanStatus" => fmi2GetBooleanStatusTYPE;
     get_string_status: "fmi2GetStringStatus" => fmi2GetStringStatusTYPE;
 }
+}
 
 /// The first problems of a description, joined, with how many more there are: a hostile
 /// description can have thousands, and a message must stay readable.
@@ -112,12 +121,18 @@ fn first(problems: &[String]) -> String {
     text
 }
 
+/// The functions of an FMU's binary: FMI 2.0's or FMI 3.0's, as its description says.
+pub enum Binding {
+    Fmi2(Api),
+    Fmi3(Api3),
+}
+
 /// An unpacked FMU with its binary loaded.
 pub struct Fmu {
     pub description: ModelDescription,
     /// What [`crate::validate`] found in the model description (empty when not checked).
     pub problems: Vec<String>,
-    pub api: Api,
+    pub binding: Binding,
     dir: crate::archive::Unpacked,
 }
 
@@ -193,9 +208,12 @@ impl Fmu {
         let label = format!("{}: modelDescription.xml", path.display());
         let xml = crate::archive::read_text(&md_path, DESCRIPTION_LIMIT)
             .map_err(|e| Error::Description(format!("{label}: {e}")))?;
-        // The nesting is checked by `validate` and `ModelDescription::parse` themselves.
-        let problems = match o.validation {
+        // The nesting is checked by `validate` and `ModelDescription::parse` themselves. An
+        // FMI 3.0 description is checked once read (`validate3`).
+        let fmi3 = crate::description3::fmi_version(&xml).is_ok_and(|v| v.starts_with("3."));
+        let mut problems = match o.validation {
             crate::Validation::Off => Vec::new(),
+            _ if fmi3 => Vec::new(),
             _ => crate::validate(&xml).map_err(|e| match e {
                 Error::Description(m) => Error::Description(format!("{label}: {m}")),
                 e => e,
@@ -216,6 +234,17 @@ impl Fmu {
             Error::Description(m) => Error::Description(format!("{label}: {m}")),
             e => e,
         })?;
+        if fmi3 && o.validation != crate::Validation::Off {
+            problems = crate::validate::validate3(&description);
+            if !problems.is_empty() {
+                if o.validation == crate::Validation::Refuse {
+                    return Err(Error::Description(format!("{label}: {}", first(&problems))));
+                }
+                for p in &problems {
+                    log::warn!("{label}: {p}");
+                }
+            }
+        }
         let id = &description.model_identifier;
         if !is_c_identifier(id) {
             return Err(Error::Description(format!(
@@ -231,9 +260,14 @@ impl Fmu {
     pub fn open_opts(path: impl AsRef<Path>, o: &OpenOptions) -> Result<Arc<Fmu>, Error> {
         let path = path.as_ref();
         let (dir, description, problems) = Self::inspect(path, o)?;
+        let fmi3 = description.fmi_version.starts_with("3.");
         let rel = format!(
             "binaries/{}/{}{}",
-            platform_folder(),
+            if fmi3 {
+                fmi3::platform_folder()
+            } else {
+                platform_folder()
+            },
             description.model_identifier,
             std::env::consts::DLL_SUFFIX
         );
@@ -245,13 +279,30 @@ impl Fmu {
         })?;
         let label = format!("{}: {rel}", path.display());
         check_binary(&lib).map_err(|e| Error::Library(format!("{label}: {e}")))?;
-        let api = Api::load(&lib, &label)?;
+        let binding = if fmi3 {
+            Binding::Fmi3(Api3::load(&lib, &label)?)
+        } else {
+            Binding::Fmi2(Api::load(&lib, &label)?)
+        };
         Ok(Arc::new(Fmu {
             description,
             problems,
-            api,
+            binding,
             dir,
         }))
+    }
+
+    /// The FMI 2.0 functions, if it is an FMI 2.0 FMU.
+    pub fn api(&self) -> Option<&Api> {
+        match &self.binding {
+            Binding::Fmi2(a) => Some(a),
+            Binding::Fmi3(_) => None,
+        }
+    }
+
+    /// Whether it is an FMI 3.0 FMU.
+    pub fn is_fmi3(&self) -> bool {
+        matches!(self.binding, Binding::Fmi3(_))
     }
 
     /// The `resources` directory as a file URI (RFC 3986, RFC 8089): `file:///...`, every byte
@@ -311,7 +362,7 @@ pub fn file_uri(path: &Path) -> String {
 
 /// An error with its sources, as `outer: inner: ...` (libloading says only "dlopen failed" and
 /// keeps the loader's reason in its source).
-fn chain(e: &dyn std::error::Error) -> String {
+pub(crate) fn chain(e: &dyn std::error::Error) -> String {
     let mut text = e.to_string();
     let mut source = e.source();
     while let Some(s) = source {
@@ -347,6 +398,8 @@ pub struct LogMessage {
 /// Collects an instance's messages and forwards them to the `log` crate.
 #[derive(Default)]
 struct LogSink {
+    /// The instance's name, for FMI 3.0's messages (which do not carry it).
+    name: String,
     messages: Mutex<Vec<LogMessage>>,
     /// The number of messages, read on every call without taking the lock.
     count: std::sync::atomic::AtomicUsize,
@@ -393,6 +446,29 @@ unsafe extern "C" fn fmi_master_log(
                     .store(v.len(), std::sync::atomic::Ordering::Release);
             }
         }
+    });
+}
+
+/// FMI 3.0's log callback: not printf-like, no instance name (the sink has it).
+///
+/// # Safety
+/// Called by the FMU with the environment pointer we registered and valid C strings.
+unsafe extern "C" fn fmi3_log(
+    env: fmi3::fmi3InstanceEnvironment,
+    status: fmi3::fmi3Status,
+    cat: fmi3::fmi3String,
+    msg: fmi3::fmi3String,
+) {
+    let _ = std::panic::catch_unwind(|| {
+        let name = if env.is_null() {
+            CString::default()
+        } else {
+            // SAFETY: env is the LogSink owned by the Instance, alive as long as the instance.
+            let sink = unsafe { &*(env as *const LogSink) };
+            CString::new(sink.name.replace('\0', "")).unwrap_or_default()
+        };
+        // SAFETY: as documented; the statuses of FMI 2.0 and 3.0 share their values.
+        unsafe { fmi_master_log(env, name.as_ptr(), status, cat, msg) }
     });
 }
 
@@ -484,13 +560,16 @@ impl Value {
     }
 }
 
-/// A co-simulation instance. Its methods check the status of every call: fmi2OK and fmi2Warning
-/// are `Ok`, anything else an [`Error::Call`] with the messages the FMU logged during the call.
+/// A co-simulation instance. Its methods check the status of every call: OK and Warning are
+/// `Ok`, anything else an [`Error::Call`] with the messages the FMU logged during the call. One
+/// type for FMI 2.0 and FMI 3.0 FMUs: each call goes to the API its binary has.
 pub struct Instance {
     fmu: Arc<Fmu>,
     c: fmi2Component,
     sink: Box<LogSink>,
-    _callbacks: Box<fmi2CallbackFunctions>,
+    _callbacks: Option<Box<fmi2CallbackFunctions>>,
+    /// FMI 3.0 takes the experiment's times on entering initialization mode.
+    experiment: (f64, Option<f64>),
     pub name: String,
 }
 
@@ -498,7 +577,8 @@ pub struct Instance {
 unsafe impl Send for Instance {}
 
 impl Instance {
-    /// Instantiates a co-simulation slave with the GUID of the model description.
+    /// Instantiates a co-simulation slave with the GUID (instantiation token) of the model
+    /// description.
     pub fn new(fmu: &Arc<Fmu>, name: &str, logging_on: bool) -> Result<Instance, Error> {
         let guid = fmu.description.guid.clone();
         Self::with_guid(fmu, name, &guid, logging_on)
@@ -514,7 +594,8 @@ impl Instance {
         Self::instantiate_as(fmu, name, guid, 1, logging_on)
     }
 
-    /// Instantiates with an explicit GUID and fmuType (0 model exchange, 1 co-simulation).
+    /// Instantiates with an explicit GUID and fmuType (0 model exchange, 1 co-simulation; an
+    /// FMI 3.0 FMU is instantiated for Co-Simulation, whatever `fmu_type` says).
     pub fn instantiate_as(
         fmu: &Arc<Fmu>,
         name: &str,
@@ -522,29 +603,62 @@ impl Instance {
         fmu_type: i32,
         logging_on: bool,
     ) -> Result<Instance, Error> {
-        let sink = Box::new(LogSink::default());
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: Some(fmi_master_logger),
-            allocateMemory: Some(allocate),
-            freeMemory: Some(release),
-            stepFinished: None,
-            componentEnvironment: &*sink as *const LogSink as fmi2ComponentEnvironment,
+        let sink = Box::new(LogSink {
+            name: name.to_owned(),
+            ..LogSink::default()
         });
+        let env = &*sink as *const LogSink as fmi2ComponentEnvironment;
         let cname = cstring(name)?;
         let cguid = cstring(guid)?;
-        let uri = cstring(&fmu.resource_uri())?;
-        // SAFETY: all strings are valid for the call; the callbacks and sink are boxed and live
-        // as long as the instance.
-        let c = unsafe {
-            (fmu.api.instantiate)(
-                cname.as_ptr(),
-                fmu_type,
-                cguid.as_ptr(),
-                uri.as_ptr(),
-                &*callbacks,
-                0,
-                logging_on as fmi2Boolean,
-            )
+        let (c, callbacks) = match &fmu.binding {
+            Binding::Fmi2(api) => {
+                let callbacks = Box::new(fmi2CallbackFunctions {
+                    logger: Some(fmi_master_logger),
+                    allocateMemory: Some(allocate),
+                    freeMemory: Some(release),
+                    stepFinished: None,
+                    componentEnvironment: env,
+                });
+                let uri = cstring(&fmu.resource_uri())?;
+                // SAFETY: all strings are valid for the call; the callbacks and sink are boxed
+                // and live as long as the instance.
+                let c = unsafe {
+                    (api.instantiate)(
+                        cname.as_ptr(),
+                        fmu_type,
+                        cguid.as_ptr(),
+                        uri.as_ptr(),
+                        &*callbacks,
+                        0,
+                        logging_on as fmi2Boolean,
+                    )
+                };
+                (c, Some(callbacks))
+            }
+            Binding::Fmi3(api) => {
+                // FMI 3.0 passes the resources as a path ending in a separator.
+                let mut path = fmu.unpacked_dir().join("resources").display().to_string();
+                path.push(std::path::MAIN_SEPARATOR);
+                let path = cstring(&path)?;
+                // SAFETY: as above; no event mode, no early return, no intermediate update.
+                let c = unsafe {
+                    (api.instantiate)(
+                        cname.as_ptr(),
+                        cguid.as_ptr(),
+                        path.as_ptr(),
+                        fmi3::fmi3False,
+                        logging_on as fmi3::fmi3Boolean,
+                        fmi3::fmi3False,
+                        fmi3::fmi3False,
+                        std::ptr::null(),
+                        0,
+                        env,
+                        Some(fmi3_log),
+                        None,
+                    )
+                };
+                (c, None)
+            }
         };
         if c.is_null() {
             let messages = sink.messages.lock().map(|m| m.clone()).unwrap_or_default();
@@ -558,6 +672,7 @@ impl Instance {
             c,
             sink,
             _callbacks: callbacks,
+            experiment: (0.0, None),
             name: name.to_owned(),
         })
     }
@@ -570,10 +685,23 @@ impl Instance {
         &self.fmu.description
     }
 
-    /// The raw component and functions, for calls this type does not wrap (e.g. to test an FMU's
-    /// handling of illegal calls).
+    /// The raw component and FMI 2.0 functions, for calls this type does not wrap (e.g. to test
+    /// an FMU's handling of illegal calls). Panics for an FMI 3.0 FMU (see [`Instance::raw3`]).
     pub fn raw(&self) -> (&Api, fmi2Component) {
-        (&self.fmu.api, self.c)
+        (
+            self.fmu
+                .api()
+                .expect("Instance::raw of an FMI 3.0 FMU: use raw3"),
+            self.c,
+        )
+    }
+
+    /// The raw instance and FMI 3.0 functions, if it is an FMI 3.0 FMU.
+    pub fn raw3(&self) -> Option<(&Api3, fmi3::fmi3Instance)> {
+        match &self.fmu.binding {
+            Binding::Fmi3(a) => Some((a, self.c)),
+            Binding::Fmi2(_) => None,
+        }
     }
 
     /// Every message logged so far.
@@ -608,14 +736,44 @@ impl Instance {
         })
     }
 
+    /// An FMI 2.0 call (an FMI 3.0 FMU has none: an error naming it).
     fn call(
         &self,
         function: &str,
         f: impl FnOnce(&Api, fmi2Component) -> fmi2Status,
     ) -> Result<(), Error> {
+        let Some(api) = self.fmu.api() else {
+            return Err(self.not_in_fmi3(function));
+        };
         let mark = self.message_count();
-        let status = f(&self.fmu.api, self.c);
+        let status = f(api, self.c);
         self.check(function, status, mark)
+    }
+
+    /// An FMI 3.0 call; `Some` for an FMI 3.0 FMU.
+    fn call3(
+        &self,
+        function: &str,
+        f: impl FnOnce(&Api3, fmi3::fmi3Instance) -> fmi3::fmi3Status,
+    ) -> Option<Result<(), Error>> {
+        let Binding::Fmi3(api) = &self.fmu.binding else {
+            return None;
+        };
+        let mark = self.message_count();
+        let status = f(api, self.c);
+        Some(self.check(function, status, mark))
+    }
+
+    fn not_in_fmi3(&self, function: &str) -> Error {
+        Error::Call {
+            instance: self.name.clone(),
+            function: function.to_owned(),
+            status: fmi2Error,
+            messages: vec![format!(
+                "{} is an FMI 3.0 FMU, which has no {function}",
+                self.fmu.description.model_identifier
+            )],
+        }
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
@@ -625,12 +783,23 @@ impl Instance {
             .collect::<Result<_, _>>()?;
         let ptrs: Vec<Str> = cats.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: `ptrs` holds `len` valid strings for the duration of the call.
+        if let Some(r) = self.call3("fmi3SetDebugLogging", |a, c| unsafe {
+            (a.set_debug_logging)(c, on as fmi3::fmi3Boolean, ptrs.len(), ptrs.as_ptr())
+        }) {
+            return r;
+        }
+        // SAFETY: as above.
         self.call("fmi2SetDebugLogging", |a, c| unsafe {
             (a.set_debug_logging)(c, on as fmi2Boolean, ptrs.len(), ptrs.as_ptr())
         })
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        if self.fmu.is_fmi3() {
+            // Given to fmi3EnterInitializationMode.
+            self.experiment = (start, stop);
+            return Ok(());
+        }
         // SAFETY: a live component.
         self.call("fmi2SetupExperiment", |a, c| unsafe {
             (a.setup_experiment)(
@@ -645,6 +814,20 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        let (start, stop) = self.experiment;
+        // SAFETY: a live instance.
+        if let Some(r) = self.call3("fmi3EnterInitializationMode", |a, c| unsafe {
+            (a.enter_initialization_mode)(
+                c,
+                fmi3::fmi3False,
+                0.0,
+                start,
+                stop.is_some() as fmi3::fmi3Boolean,
+                stop.unwrap_or(0.0),
+            )
+        }) {
+            return r;
+        }
         // SAFETY: a live component.
         self.call("fmi2EnterInitializationMode", |a, c| unsafe {
             (a.enter_initialization_mode)(c)
@@ -652,6 +835,12 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        // SAFETY: a live instance.
+        if let Some(r) = self.call3("fmi3ExitInitializationMode", |a, c| unsafe {
+            (a.exit_initialization_mode)(c)
+        }) {
+            return r;
+        }
         // SAFETY: a live component.
         self.call("fmi2ExitInitializationMode", |a, c| unsafe {
             (a.exit_initialization_mode)(c)
@@ -659,17 +848,36 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {
+        // SAFETY: a live instance.
+        if let Some(r) = self.call3("fmi3Terminate", |a, c| unsafe { (a.terminate)(c) }) {
+            return r;
+        }
         // SAFETY: a live component.
         self.call("fmi2Terminate", |a, c| unsafe { (a.terminate)(c) })
     }
 
     pub fn reset(&mut self) -> Result<(), Error> {
+        // SAFETY: a live instance.
+        if let Some(r) = self.call3("fmi3Reset", |a, c| unsafe { (a.reset)(c) }) {
+            return r;
+        }
         // SAFETY: a live component.
         self.call("fmi2Reset", |a, c| unsafe { (a.reset)(c) })
     }
 
     /// A step; fmi2Discard is an error here (see [`Instance::do_step_status`]).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        if self.fmu.is_fmi3() {
+            return match self.do_step_status(t, h)? {
+                Step::Done => Ok(()),
+                Step::Discarded { messages, .. } => Err(Error::Call {
+                    instance: self.name.clone(),
+                    function: "fmi3DoStep".into(),
+                    status: fmi2Discard,
+                    messages,
+                }),
+            };
+        }
         // SAFETY: a live component.
         self.call("fmi2DoStep", |a, c| unsafe { (a.do_step)(c, t, h, 1) })
     }
@@ -679,14 +887,57 @@ impl Instance {
     /// fmi2Terminated), the last time it reached (fmi2GetRealStatus fmi2LastSuccessfulTime, if
     /// it says) and its messages; anything else an error.
     pub fn do_step_status(&mut self, t: f64, h: f64) -> Result<Step, Error> {
+        if let Binding::Fmi3(api) = &self.fmu.binding {
+            let mark = self.message_count();
+            let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, t);
+            // SAFETY: a live instance and writable flags.
+            let status = unsafe {
+                (api.do_step)(
+                    self.c,
+                    t,
+                    h,
+                    fmi3::fmi3True,
+                    &mut event,
+                    &mut terminate,
+                    &mut early,
+                    &mut last,
+                )
+            };
+            // FMI 3.0 ends a simulation with terminateSimulation, on OK as on Discard; without
+            // early return allowed, a step either completes or is discarded.
+            if status != fmi3::fmi3Discard && terminate == 0 {
+                return self.check("fmi3DoStep", status, mark).map(|_| Step::Done);
+            }
+            if status != fmi3::fmi3Discard {
+                self.check("fmi3DoStep", status, mark)?;
+            }
+            return Ok(Step::Discarded {
+                terminated: terminate != 0,
+                last_successful_time: Some(last),
+                messages: self.messages_since(mark),
+            });
+        }
         let mark = self.message_count();
+        let api = self
+            .fmu
+            .api()
+            .expect("an FMI 2.0 FMU: FMI 3.0 returned above");
         // SAFETY: a live component.
-        let status = unsafe { (self.fmu.api.do_step)(self.c, t, h, 1) };
+        let status = unsafe { (api.do_step)(self.c, t, h, 1) };
         if status != fmi2Discard {
             return self.check("fmi2DoStep", status, mark).map(|_| Step::Done);
         }
-        let messages = self
-            .sink
+        let messages = self.messages_since(mark);
+        Ok(Step::Discarded {
+            terminated: self.get_boolean_status(TERMINATED).unwrap_or(false),
+            last_successful_time: self.get_real_status(LAST_SUCCESSFUL_TIME).ok(),
+            messages,
+        })
+    }
+
+    /// The messages logged since `mark`.
+    fn messages_since(&self, mark: usize) -> Vec<String> {
+        self.sink
             .messages
             .lock()
             .map(|m| {
@@ -695,12 +946,7 @@ impl Instance {
                     .map(|m| m.message.clone())
                     .collect()
             })
-            .unwrap_or_default();
-        Ok(Step::Discarded {
-            terminated: self.get_boolean_status(TERMINATED).unwrap_or(false),
-            last_successful_time: self.get_real_status(LAST_SUCCESSFUL_TIME).ok(),
-            messages,
-        })
+            .unwrap_or_default()
     }
 
     /// fmi2GetBooleanStatus of `kind` (fmi2StatusKind: 3 is fmi2Terminated).
@@ -844,6 +1090,12 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {
+        // SAFETY: both slices hold `len` elements.
+        if let Some(r) = self.call3("fmi3GetFloat64", |a, c| unsafe {
+            (a.get_float64)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+        }) {
+            return r;
+        }
         assert_eq!(vrs.len(), out.len());
         // SAFETY: both slices hold `len` elements.
         self.call("fmi2GetReal", |a, c| unsafe {
@@ -852,6 +1104,12 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        // SAFETY: both slices hold `len` elements.
+        if let Some(r) = self.call3("fmi3SetFloat64", |a, c| unsafe {
+            (a.set_float64)(c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+        }) {
+            return r;
+        }
         assert_eq!(vrs.len(), values.len());
         // SAFETY: both slices hold `len` elements.
         self.call("fmi2SetReal", |a, c| unsafe {
@@ -860,6 +1118,12 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), Error> {
+        // SAFETY: both slices hold `len` elements.
+        if let Some(r) = self.call3("fmi3GetInt32", |a, c| unsafe {
+            (a.get_int32)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+        }) {
+            return r;
+        }
         assert_eq!(vrs.len(), out.len());
         // SAFETY: both slices hold `len` elements.
         self.call("fmi2GetInteger", |a, c| unsafe {
@@ -868,6 +1132,12 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        // SAFETY: both slices hold `len` elements.
+        if let Some(r) = self.call3("fmi3SetInt32", |a, c| unsafe {
+            (a.set_int32)(c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+        }) {
+            return r;
+        }
         assert_eq!(vrs.len(), values.len());
         // SAFETY: both slices hold `len` elements.
         self.call("fmi2SetInteger", |a, c| unsafe {
@@ -876,6 +1146,19 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), Error> {
+        if self.fmu.is_fmi3() {
+            let mut raw = vec![0 as fmi3::fmi3Boolean; vrs.len()];
+            // SAFETY: both buffers hold `len` elements.
+            if let Some(r) = self.call3("fmi3GetBoolean", |a, c| unsafe {
+                (a.get_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr(), raw.len())
+            }) {
+                r?;
+            }
+            for (o, r) in out.iter_mut().zip(raw) {
+                *o = r != 0;
+            }
+            return Ok(());
+        }
         let mut raw = vec![0 as fmi2Boolean; vrs.len()];
         // SAFETY: both buffers hold `len` elements.
         self.call("fmi2GetBoolean", |a, c| unsafe {
@@ -888,6 +1171,15 @@ impl Instance {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+        if self.fmu.is_fmi3() {
+            let raw: Vec<fmi3::fmi3Boolean> = values.iter().map(|&b| b as u8).collect();
+            // SAFETY: both buffers hold `len` elements.
+            return self
+                .call3("fmi3SetBoolean", |a, c| unsafe {
+                    (a.set_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr(), raw.len())
+                })
+                .unwrap_or(Ok(()));
+        }
         let raw: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         // SAFETY: both buffers hold `len` elements.
         self.call("fmi2SetBoolean", |a, c| unsafe {
@@ -898,9 +1190,15 @@ impl Instance {
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Error> {
         let mut raw: Vec<Str> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: both buffers hold `len` elements.
-        self.call("fmi2GetString", |a, c| unsafe {
-            (a.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
-        })?;
+        match self.call3("fmi3GetString", |a, c| unsafe {
+            (a.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr(), raw.len())
+        }) {
+            Some(r) => r?,
+            // SAFETY: as above.
+            None => self.call("fmi2GetString", |a, c| unsafe {
+                (a.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
+            })?,
+        }
         Ok(raw
             .into_iter()
             .map(|p| {
@@ -921,6 +1219,12 @@ impl Instance {
             .collect::<Result<_, _>>()?;
         let ptrs: Vec<Str> = owned.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: both buffers hold `len` elements; the strings outlive the call.
+        if let Some(r) = self.call3("fmi3SetString", |a, c| unsafe {
+            (a.set_string)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr(), ptrs.len())
+        }) {
+            return r;
+        }
+        // SAFETY: as above.
         self.call("fmi2SetString", |a, c| unsafe {
             (a.set_string)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
         })
@@ -951,6 +1255,20 @@ impl Instance {
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<(), Error> {
+        assert!(vrs.len() == orders.len() && vrs.len() == out.len());
+        // SAFETY: all slices hold `len` elements.
+        if let Some(r) = self.call3("fmi3GetOutputDerivatives", |a, c| unsafe {
+            (a.get_output_derivatives)(
+                c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
+        }) {
+            return r;
+        }
         assert!(vrs.len() == orders.len() && vrs.len() == out.len());
         // SAFETY: all slices hold `len` elements.
         self.call("fmi2GetRealOutputDerivatives", |a, c| unsafe {
@@ -995,6 +1313,16 @@ impl Instance {
     }
 
     pub fn get_state(&mut self) -> Result<FmuState, Error> {
+        if self.fmu.is_fmi3() {
+            let mut s: FmuStatePtr = std::ptr::null_mut();
+            // SAFETY: a live instance and a writable state pointer.
+            if let Some(r) = self.call3("fmi3GetFMUState", |a, c| unsafe {
+                (a.get_fmu_state)(c, &mut s)
+            }) {
+                r?;
+            }
+            return Ok(FmuState(s));
+        }
         let mut s: FmuStatePtr = std::ptr::null_mut();
         // SAFETY: a live component and a writable state pointer.
         self.call("fmi2GetFMUstate", |a, c| unsafe {
@@ -1005,6 +1333,12 @@ impl Instance {
 
     /// Overwrites an existing state with the current one.
     pub fn update_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
+        // SAFETY: a live instance and a state it made.
+        if let Some(r) = self.call3("fmi3GetFMUState", |a, c| unsafe {
+            (a.get_fmu_state)(c, &mut state.0)
+        }) {
+            return r;
+        }
         // SAFETY: a live component and a state it made.
         self.call("fmi2GetFMUstate", |a, c| unsafe {
             (a.get_fmu_state)(c, &mut state.0)
@@ -1012,6 +1346,12 @@ impl Instance {
     }
 
     pub fn set_state(&mut self, state: &FmuState) -> Result<(), Error> {
+        // SAFETY: a live instance and a state it made.
+        if let Some(r) = self.call3("fmi3SetFMUState", |a, c| unsafe {
+            (a.set_fmu_state)(c, state.0)
+        }) {
+            return r;
+        }
         // SAFETY: a live component and a state it made.
         self.call("fmi2SetFMUstate", |a, c| unsafe {
             (a.set_fmu_state)(c, state.0)
@@ -1019,6 +1359,12 @@ impl Instance {
     }
 
     pub fn free_state(&mut self, mut state: FmuState) -> Result<(), Error> {
+        // SAFETY: a live instance and a state it made.
+        if let Some(r) = self.call3("fmi3FreeFMUState", |a, c| unsafe {
+            (a.free_fmu_state)(c, &mut state.0)
+        }) {
+            return r;
+        }
         // SAFETY: a live component and a state it made.
         self.call("fmi2FreeFMUstate", |a, c| unsafe {
             (a.free_fmu_state)(c, &mut state.0)
@@ -1026,6 +1372,23 @@ impl Instance {
     }
 
     pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
+        if self.fmu.is_fmi3() {
+            let mut size = 0usize;
+            // SAFETY: a live instance and a state it made.
+            if let Some(r) = self.call3("fmi3SerializedFMUStateSize", |a, c| unsafe {
+                (a.serialized_fmu_state_size)(c, state.0, &mut size)
+            }) {
+                r?;
+            }
+            let mut bytes = vec![0u8; size];
+            // SAFETY: the buffer holds `size` bytes.
+            if let Some(r) = self.call3("fmi3SerializeFMUState", |a, c| unsafe {
+                (a.serialize_fmu_state)(c, state.0, bytes.as_mut_ptr(), size)
+            }) {
+                r?;
+            }
+            return Ok(bytes);
+        }
         let mut size = 0usize;
         // SAFETY: a live component and a state it made.
         self.call("fmi2SerializedFMUstateSize", |a, c| unsafe {
@@ -1040,6 +1403,16 @@ impl Instance {
     }
 
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, Error> {
+        if self.fmu.is_fmi3() {
+            let mut s: FmuStatePtr = std::ptr::null_mut();
+            // SAFETY: the buffer holds `len` bytes.
+            if let Some(r) = self.call3("fmi3DeserializeFMUState", |a, c| unsafe {
+                (a.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), &mut s)
+            }) {
+                r?;
+            }
+            return Ok(FmuState(s));
+        }
         let mut s: FmuStatePtr = std::ptr::null_mut();
         // SAFETY: the buffer holds `len` bytes.
         self.call("fmi2DeSerializeFMUstate", |a, c| unsafe {
@@ -1051,8 +1424,12 @@ impl Instance {
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        // SAFETY: the component is live and freed exactly once, here.
-        unsafe { (self.fmu.api.free_instance)(self.c) }
+        match &self.fmu.binding {
+            // SAFETY: the component is live and freed exactly once, here.
+            Binding::Fmi2(a) => unsafe { (a.free_instance)(self.c) },
+            // SAFETY: as above.
+            Binding::Fmi3(a) => unsafe { (a.free_instance)(self.c) },
+        }
     }
 }
 

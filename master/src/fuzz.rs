@@ -250,7 +250,7 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
         label: format!("sequence {n}"),
         ranges,
     };
-    let api = &fmu.api;
+    let api = fmu.api().expect("the fuzzer drives FMI 2.0 FMUs");
     let c = s.inst.raw().1;
     let errors_on = CString::new("logStatusError").expect("no NUL");
     let cats = [errors_on.as_ptr()];

@@ -2,8 +2,10 @@
 //! models: it unpacks any `.fmu`, resolves every FMI function, instantiates with a logger that
 //! forwards to the `log` crate, sets variables by name, steps and records.
 
+pub mod api3;
 pub mod archive;
 pub mod description;
+pub mod description3;
 pub mod fmu;
 #[cfg(feature = "fuzz")]
 pub mod fuzz;

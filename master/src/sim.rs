@@ -393,6 +393,7 @@ impl Experiment {
                     terminated,
                     last_successful_time,
                     &messages,
+                    inst.fmu().is_fmi3(),
                 ));
                 // After terminateSimulation the outputs at the end of the step are valid.
                 if terminated && last_successful_time.is_some_and(|l| l > t) {
@@ -626,18 +627,27 @@ impl Ended {
         }
     }
 
+    /// A step that ended the run; `fmi3` names FMI 3.0's step (which may also ask to end the
+    /// run with fmi3OK and terminateSimulation).
     pub fn discarded(
         time: f64,
         terminated: bool,
         last_successful_time: Option<f64>,
         messages: &[String],
+        fmi3: bool,
     ) -> Ended {
         Ended {
             time,
             terminated,
             last_successful_time,
             reason: format!(
-                "fmi2DoStep from t = {time} returned fmi2Discard ({}){}",
+                "{} from t = {time} {} ({}){}",
+                if fmi3 { "fmi3DoStep" } else { "fmi2DoStep" },
+                if fmi3 {
+                    "set terminateSimulation or returned fmi3Discard"
+                } else {
+                    "returned fmi2Discard"
+                },
                 if terminated {
                     "the FMU terminated the simulation"
                 } else {

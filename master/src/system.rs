@@ -824,7 +824,8 @@ impl System {
                 last_successful_time,
                 messages,
             } => {
-                let mut e = Ended::discarded(t, terminated, last_successful_time, &messages);
+                let fmi3 = c.instance.fmu().is_fmi3();
+                let mut e = Ended::discarded(t, terminated, last_successful_time, &messages, fmi3);
                 e.reason = format!("{}: {}", c.name, e.reason);
                 Some(e)
             }

@@ -49,16 +49,7 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
         }
     }
     if let Some(d) = &md.default_experiment {
-        if let (Some(a), Some(b)) = (d.start_time, d.stop_time) {
-            if b < a {
-                p.push(format!(
-                    "DefaultExperiment: stopTime {b} is before startTime {a}"
-                ));
-            }
-        }
-        if d.step_size.is_some_and(|h| h.is_nan() || h <= 0.0) {
-            p.push("DefaultExperiment: stepSize must be positive".into());
-        }
+        check_experiment(d, &mut p);
         for (what, x) in [
             ("startTime", d.start_time),
             ("stopTime", d.stop_time),
@@ -128,6 +119,20 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
 }
 
 /// `initial`'s default for the variable's causality and variability (FMI 2.0, 2.2.7).
+/// The DefaultExperiment's order of times and its step.
+fn check_experiment(d: &fmi2::description::DefaultExperiment, p: &mut Vec<String>) {
+    if let (Some(a), Some(b)) = (d.start_time, d.stop_time) {
+        if b < a {
+            p.push(format!(
+                "DefaultExperiment: stopTime {b} is before startTime {a}"
+            ));
+        }
+    }
+    if d.step_size.is_some_and(|h| h.is_nan() || h <= 0.0) {
+        p.push("DefaultExperiment: stepSize must be positive".into());
+    }
+}
+
 fn default_initial(v: &ScalarVariable) -> Option<Initial> {
     Initial::default_for(
         v.causality.unwrap_or_default(),
@@ -354,4 +359,84 @@ fn check_aliases(vars: &[ScalarVariable], p: &mut Vec<String>) {
             ));
         }
     }
+}
+/// The problems of an FMI 3.0 description already read ([`crate::description::parse3`]): the
+/// rules of the standard the master relies on, as [`validate`] checks FMI 2.0's.
+pub fn validate3(md: &crate::ModelDescription) -> Vec<String> {
+    let mut p = Vec::new();
+    if !crate::fmu::is_c_identifier(&md.model_identifier) {
+        p.push(format!(
+            "modelIdentifier {:?} is not a valid C identifier",
+            md.model_identifier
+        ));
+    }
+    if let Some(d) = &md.default_experiment {
+        check_experiment(d, &mut p);
+    }
+    let (mut names, mut vrs) = (HashSet::new(), HashSet::new());
+    let mut independent = 0;
+    for v in &md.variables {
+        if !names.insert(v.name.as_str()) {
+            p.push(format!("variable name {:?} is not unique", v.name));
+        }
+        if !vrs.insert(v.value_reference) {
+            p.push(format!(
+                "{}: valueReference {} is another variable's too (FMI 3.0 has no aliases)",
+                v.name, v.value_reference
+            ));
+        }
+        independent += (v.causality == Causality::Independent) as usize;
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            if lo > hi {
+                p.push(format!("{}: min {lo} is above max {hi}", v.name));
+            }
+        }
+        match (&v.start, v.causality, v.initial) {
+            (Some(s), ..) => {
+                if let Err(e) = crate::Value::parse(v.ty, s) {
+                    p.push(format!("{}: start {e}", v.name));
+                } else if let Ok(x) = s.trim().parse::<f64>() {
+                    if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+                        p.push(format!("{}: start {x} is outside [min, max]", v.name));
+                    }
+                }
+            }
+            (None, Causality::Input | Causality::Parameter, _) => p.push(format!(
+                "{}: an input or parameter needs a start value",
+                v.name
+            )),
+            (None, _, Some(Initial::Exact | Initial::Approx)) => p.push(format!(
+                "{}: initial exact or approx needs a start value",
+                v.name
+            )),
+            _ => {}
+        }
+        if v.variability == Variability::Continuous && v.ty != crate::VarType::Real {
+            p.push(format!("{}: only a Float64 can be continuous", v.name));
+        }
+    }
+    if independent != 1 {
+        p.push(format!(
+            "{independent} independent variables: exactly one must be defined"
+        ));
+    }
+    for v in md.outputs() {
+        if !md
+            .output_dependencies
+            .iter()
+            .any(|(o, _)| *o == v.value_reference)
+        {
+            p.push(format!("output {} is not in ModelStructure", v.name));
+        }
+    }
+    for (o, deps) in &md.output_dependencies {
+        for d in deps.iter().flatten() {
+            if !vrs.contains(d) {
+                p.push(format!(
+                    "ModelStructure: output {o} depends on value reference {d}, which is no variable"
+                ));
+            }
+        }
+    }
+    p
 }

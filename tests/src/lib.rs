@@ -254,6 +254,22 @@ pub fn scratch_dir(name: &str) -> PathBuf {
 /// the specification's (the FMUs' defaults apart from SeatPlant's calibrated passive values),
 /// not a calibrated one: these systems test the stepping, not the calibration.
 pub fn seat_system(kind: &str, body_mass: f64, class: i32, seed: i32) -> fmi_master::System {
+    seat_system_of(kind, body_mass, class, seed, open)
+}
+
+/// The packaged FMI 3.0 FMU `target/fmu3/<id>.fmu`, opened.
+pub fn open3(model_identifier: &str) -> std::sync::Arc<Fmu> {
+    Fmu::open(fmu3_path(model_identifier)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`seat_system`] of the FMUs `open` gives (by model identifier): FMI 2.0, 3.0, or mixed.
+pub fn seat_system_of(
+    kind: &str,
+    body_mass: f64,
+    class: i32,
+    seed: i32,
+    open: impl Fn(&str) -> std::sync::Arc<Fmu>,
+) -> fmi_master::System {
     use fmi_master::{System, Value};
     let mut sys = System::new();
     sys.add("floor", instance(&open("SeatExcitation"), "floor"))

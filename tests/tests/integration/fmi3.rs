@@ -1,14 +1,15 @@
 //! The FMI 3.0 FMUs (issue 31): the same binaries as the FMI 2.0 ones with the FMI 3.0
 //! description, valid in fmpy, and computing what the FMI 2.0 FMUs compute, to the bit, alone
 //! (`simulate_fmu`) and in the closed loops through fmpy's FMI 3.0 API (Table 1's cases,
-//! shortened). These tests need fmpy; they fail, never skip, without it.
+//! shortened); and the Rust master driving them (`seatsim simulate`, systems of FMI 3.0 and of
+//! mixed versions). These tests need fmpy; they fail, never skip, without it.
 
 use std::io::Read;
 use std::process::Command;
 
 use integration_tests::{
     fmpy_seat_example, fmu3_path, fmu_dir, fmu_path, models, python, python_script, run_command,
-    scratch_dir,
+    scratch_dir, seatsim,
 };
 
 fn entry(path: &std::path::Path, name: &str) -> Vec<u8> {
@@ -138,4 +139,149 @@ fn table_1_through_fmpy_s_fmi3_api_equals_the_fmi2_fmus_to_the_bit() {
             }
         }
     }
+}
+
+// ---------------------------------------------------------------- the Rust master
+
+/// `seatsim simulate` of one FMU with `args`: its CSV.
+fn simulate(fmu: &std::path::Path, args: &[&str], out: &std::path::Path) -> String {
+    run_command(
+        Command::new(seatsim())
+            .arg("simulate")
+            .arg(fmu)
+            .args(args)
+            .arg("--out")
+            .arg(out),
+    );
+    std::fs::read_to_string(out).unwrap()
+}
+
+#[test]
+fn seatsim_simulate_runs_each_fmi3_fmu_as_its_fmi2_twin_to_the_bit() {
+    let dir = scratch_dir("fmi3_simulate");
+    for id in models() {
+        // Its DefaultExperiment, then a stop time off the step grid (the last step shortened)
+        // with a parameter set by name.
+        let set: &[&str] = match id {
+            "SeatExcitation" => &["--set", "spectralClass=3"],
+            "SeatPlant" | "PassiveSeat" | "SemiActiveSeat" | "ActiveSeat" => {
+                &["--set", "bodyMass=98"]
+            }
+            _ => &[],
+        };
+        for args in [
+            &[][..],
+            &[&["--stop", "0.7505", "--step", "0.001"][..], set].concat(),
+        ] {
+            let three = simulate(&fmu3_path(id), args, &dir.join(format!("{id}_3.csv")));
+            let two = simulate(&fmu_path(id), args, &dir.join(format!("{id}_2.csv")));
+            assert!(three == two, "{id} {args:?}: FMI 3.0 differs from FMI 2.0");
+            assert!(three.lines().count() > 700, "{id}");
+        }
+        let last = std::fs::read_to_string(dir.join(format!("{id}_3.csv"))).unwrap();
+        let t: f64 = last
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert_eq!(t, 0.7505, "{id}: the run ends at the stop time exactly");
+    }
+}
+
+#[test]
+fn the_master_s_seat_systems_of_fmi3_fmus_and_of_mixed_versions_equal_fmi2_s() {
+    use fmi_master::Coupling;
+    let _ = fmu3_path("SeatPlant");
+    let signals = ["floor.a_s", "seat.a_1", "seat.r", "seat.F_base"];
+    for kind in ["passive", "semi-active", "active"] {
+        for coupling in [Coupling::Plain, Coupling::PlainStepFirst] {
+            let run = |open: &dyn Fn(&str) -> std::sync::Arc<fmi_master::Fmu>| {
+                let mut sys = integration_tests::seat_system_of(kind, 75.0, 5, 1, open);
+                sys.coupling = coupling;
+                sys.run(0.0, 5.0, 1e-3, &signals).unwrap()
+            };
+            let two = run(&|id| integration_tests::open(id));
+            let three = run(&|id| integration_tests::open3(id));
+            // The plant FMI 3.0, the floor and the controller FMI 2.0.
+            let mixed = run(&|id| {
+                if id == "SeatPlant" {
+                    integration_tests::open3(id)
+                } else {
+                    integration_tests::open(id)
+                }
+            });
+            for s in signals {
+                assert_eq!(two.column(s), three.column(s), "{kind} {coupling:?} {s}");
+                assert_eq!(
+                    two.column(s),
+                    mixed.column(s),
+                    "{kind} {coupling:?} {s} mixed"
+                );
+            }
+            let (tfe, _) = integration_tests::criteria(&three);
+            assert!(tfe > 0.1 && tfe < 1.2, "{kind}: TFE_z {tfe}");
+        }
+    }
+}
+
+#[test]
+fn the_master_keeps_its_guarantees_on_fmi3_fmus() {
+    use fmi_master::{Instance, Value};
+    let fmu = integration_tests::open3("SeatPlant");
+    assert!(
+        fmu.is_fmi3() && fmu.problems.is_empty(),
+        "{:?}",
+        fmu.problems
+    );
+    let mut inst = Instance::new(&fmu, "seat", false).unwrap();
+    inst.setup_experiment(0.0, Some(1.0)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_by_name("bodyMass", &Value::Real(98.0)).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    for k in 0..100 {
+        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    // The FMU state through the master: a restored state steps as before.
+    let state = inst.get_state().unwrap();
+    let bytes = inst.serialize_state(&state).unwrap();
+    inst.do_step(0.1, 1e-3).unwrap();
+    let r = inst.real_by_name("r").unwrap();
+    let back = inst.deserialize_state(&bytes).unwrap();
+    inst.set_state(&back).unwrap();
+    inst.do_step(0.1, 1e-3).unwrap();
+    assert_eq!(inst.real_by_name("r").unwrap(), r);
+    inst.free_state(state).unwrap();
+    inst.free_state(back).unwrap();
+    // A value out of range fails with the FMU's message, naming the variable.
+    let e = inst
+        .set_by_name("bodyMass", &Value::Real(-1.0))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("fmi3SetFloat64") && e.contains("bodyMass"),
+        "{e}"
+    );
+    // A step past the stop time fails and says so.
+    let mut late = Instance::new(&fmu, "late", false).unwrap();
+    late.setup_experiment(0.0, Some(0.01)).unwrap();
+    late.enter_initialization_mode().unwrap();
+    late.exit_initialization_mode().unwrap();
+    let e = late.do_step(0.0, 0.1).unwrap_err().to_string();
+    assert!(e.contains("would pass the stopTime 0.01"), "{e}");
+    // FMI 2.0's status functions do not exist in FMI 3.0.
+    let e = late.get_real_status(2).unwrap_err().to_string();
+    assert!(
+        e.contains("an FMI 3.0 FMU, which has no fmi2GetRealStatus"),
+        "{e}"
+    );
+    // A wrong instantiation token is refused by the FMU, with its message.
+    let e = Instance::with_guid(&fmu, "x", "{0}", false)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("instantiationToken"), "{e}");
 }

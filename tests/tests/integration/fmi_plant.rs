@@ -147,7 +147,8 @@ fn wrong_guid_or_model_exchange_gives_null() {
     let name = CString::new("me").unwrap();
     let guid = CString::new(fmu.description.guid.clone()).unwrap();
     // SAFETY: valid strings; a null functions pointer must be refused, not dereferenced.
-    let c = unsafe { (fmu.api.instantiate)(name.as_ptr(), 1, guid.as_ptr(), null(), null(), 0, 0) };
+    let api = fmu.api().expect("an FMI 2.0 FMU");
+    let c = unsafe { (api.instantiate)(name.as_ptr(), 1, guid.as_ptr(), null(), null(), 0, 0) };
     assert!(c.is_null());
     let inst = instance(&fmu, "ok");
     drop(inst);

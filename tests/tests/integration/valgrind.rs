@@ -1,6 +1,7 @@
-//! Memcheck of a C host (tests/c/host.c) driving every FMU's shared library through
-//! instantiate / step / FMU state / corrupted state / reset / free cycles, with a stale state
-//! and a double free of the instance: valgrind must report no error. Needs `cc` and `valgrind`
+//! Memcheck of a C host (tests/c/host.c, and tests/c/host3.c through the FMI 3.0 functions of
+//! the same binary) driving every FMU's shared library through instantiate / step / FMU state /
+//! corrupted state / reset / free cycles, with a stale state and a double free of the instance
+//! (and, in FMI 3.0, refused calls): valgrind must report no error. Needs `cc` and `valgrind`
 //! (CI installs them); fails, never skips, without them.
 
 use std::process::Command;
@@ -9,19 +10,24 @@ use integration_tests::{fmu_path, run_command, scratch_dir};
 
 #[test]
 fn valgrind_finds_no_memory_error_in_a_c_host() {
+    memcheck("host.c", "valgrind");
+}
+
+#[test]
+fn valgrind_finds_no_memory_error_in_an_fmi3_c_host() {
+    memcheck("host3.c", "valgrind3");
+}
+
+/// Builds `tests/c/<source>` and runs it under memcheck on every FMU's library.
+fn memcheck(source: &str, scratch: &str) {
     fmu_path("SeatPlant");
-    let dir = scratch_dir("valgrind");
+    let dir = scratch_dir(scratch);
     let host = dir.join("host");
     run_command(
         Command::new("cc")
             .args(["-O1", "-g", "-o"])
             .arg(&host)
-            .arg(
-                xtask::workspace_root()
-                    .join("tests")
-                    .join("c")
-                    .join("host.c"),
-            )
+            .arg(xtask::workspace_root().join("tests").join("c").join(source))
             .arg("-ldl"),
     );
     for f in xtask::FMUS {
