@@ -36,6 +36,9 @@ fmi_api! {
     serialize_fmu_state: "fmi3SerializeFMUState" => unsafe extern "C" fn(Inst, fmi3FMUState, *mut fmi3Byte, usize) -> fmi3Status;
     deserialize_fmu_state: "fmi3DeserializeFMUState" => unsafe extern "C" fn(Inst, *const fmi3Byte, usize, *mut fmi3FMUState) -> fmi3Status;
     get_output_derivatives: "fmi3GetOutputDerivatives" => unsafe extern "C" fn(Inst, Vrs, usize, *const i32, *mut f64, usize) -> fmi3Status;
+    enter_event_mode: "fmi3EnterEventMode" => unsafe extern "C" fn(Inst) -> fmi3Status;
+    enter_step_mode: "fmi3EnterStepMode" => unsafe extern "C" fn(Inst) -> fmi3Status;
+    get_float32: "fmi3GetFloat32" => unsafe extern "C" fn(Inst, Vrs, usize, *mut f32, usize) -> fmi3Status;
     do_step: "fmi3DoStep" => unsafe extern "C" fn(Inst, f64, f64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut f64) -> fmi3Status;
 }
 }

@@ -696,6 +696,11 @@ impl Instance {
         )
     }
 
+    /// The raw component (FMI 2.0) or instance (FMI 3.0) pointer.
+    pub fn handle(&self) -> *mut c_void {
+        self.c
+    }
+
     /// The raw instance and FMI 3.0 functions, if it is an FMI 3.0 FMU.
     pub fn raw3(&self) -> Option<(&Api3, fmi3::fmi3Instance)> {
         match &self.fmu.binding {

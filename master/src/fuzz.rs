@@ -1,4 +1,4 @@
-//! Random FMI 2.0 call sequences against any co-simulation FMU, judged by an oracle.
+//! Random FMI 2.0 or FMI 3.0 call sequences against any co-simulation FMU, judged by an oracle.
 //!
 //! Each sequence instantiates the FMU and makes up to [`CALLS`] calls drawn from every
 //! exported function, in every state, with good and hostile arguments: value references in and
@@ -24,7 +24,7 @@ use std::ptr::null_mut;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::fmu::{Fmu, FmuStatePtr, Instance};
+use crate::fmu::{Binding, Fmu, FmuStatePtr, Instance};
 use crate::Error;
 
 /// The most calls in one sequence.
@@ -202,6 +202,304 @@ const GET: &[St] = &[Init, Step, Terminated, Error];
 const SET: &[St] = &[Instantiated, Init, Step];
 const DERIV: &[St] = &[Init, Step];
 
+/// The raw functions a sequence calls: FMI 2.0's, or FMI 3.0's in their place (FMI 3.0 sets
+/// the experiment on entering initialization mode; its unsupported functions stand where FMI
+/// 2.0's are).
+#[derive(Clone, Copy)]
+enum Raw<'a> {
+    V2(&'a crate::fmu::Api),
+    V3(&'a crate::api3::Api3),
+}
+
+type C = *mut std::ffi::c_void;
+
+impl Raw<'_> {
+    fn name(self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        match self {
+            Raw::V2(_) => fmi2,
+            Raw::V3(_) => fmi3,
+        }
+    }
+
+    /// # Safety
+    /// `c` is a live instance of this API; `cats` valid strings.
+    unsafe fn set_debug_logging(self, c: C, cats: &[*const c_char]) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.set_debug_logging)(c, 1, cats.len(), cats.as_ptr()),
+                Raw::V3(a) => (a.set_debug_logging)(c, 1, cats.len(), cats.as_ptr()),
+            }
+        }
+    }
+
+    /// FMI 2.0's fmi2SetupExperiment; FMI 3.0's fmi3EnterInitializationMode with the times.
+    ///
+    /// # Safety
+    /// `c` is a live instance of this API.
+    unsafe fn setup(self, c: C, start: f64, has_stop: bool, stop: f64) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.setup_experiment)(c, 0, 0.0, start, has_stop as c_int, stop),
+                Raw::V3(a) => (a.enter_initialization_mode)(c, 0, 0.0, start, has_stop as u8, stop),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn enter(self, c: C) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.enter_initialization_mode)(c),
+                Raw::V3(a) => (a.enter_initialization_mode)(c, 0, 0.0, 0.0, 0, 0.0),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn exit(self, c: C) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.exit_initialization_mode)(c),
+                Raw::V3(a) => (a.exit_initialization_mode)(c),
+            }
+        }
+    }
+
+    /// A step; FMI 3.0's flags must say no event, no termination, no early return.
+    ///
+    /// # Safety
+    /// As above.
+    unsafe fn do_step(self, c: C, t: f64, h: f64, flags: &mut (u8, u8, u8, f64)) -> c_int {
+        // SAFETY: as documented; writable flags.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.do_step)(c, t, h, TRUE),
+                Raw::V3(a) => (a.do_step)(
+                    c,
+                    t,
+                    h,
+                    1,
+                    &mut flags.0,
+                    &mut flags.1,
+                    &mut flags.2,
+                    &mut flags.3,
+                ),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above; `vr` and `out` of one length.
+    unsafe fn get_real(self, c: C, vr: &[u32], out: &mut [f64]) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.get_real)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr()),
+                Raw::V3(a) => {
+                    (a.get_float64)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+                }
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn set_real(self, c: C, vr: &[u32], x: &[f64]) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.set_real)(c, vr.as_ptr(), vr.len(), x.as_ptr()),
+                Raw::V3(a) => (a.set_float64)(c, vr.as_ptr(), vr.len(), x.as_ptr(), x.len()),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn set_integer(self, c: C, vr: &[u32], x: &[c_int]) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.set_integer)(c, vr.as_ptr(), vr.len(), x.as_ptr()),
+                Raw::V3(a) => (a.set_int32)(c, vr.as_ptr(), vr.len(), x.as_ptr(), x.len()),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn get_integer(self, c: C, vr: &[u32], out: &mut [c_int]) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.get_integer)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr()),
+                Raw::V3(a) => (a.get_int32)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn get_state(self, c: C, p: &mut FmuStatePtr) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.get_fmu_state)(c, p),
+                Raw::V3(a) => (a.get_fmu_state)(c, p),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above; `p` a state (live or stale).
+    unsafe fn set_state(self, c: C, p: FmuStatePtr) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.set_fmu_state)(c, p),
+                Raw::V3(a) => (a.set_fmu_state)(c, p),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn free_state(self, c: C, p: &mut FmuStatePtr) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.free_fmu_state)(c, p),
+                Raw::V3(a) => (a.free_fmu_state)(c, p),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn state_size(self, c: C, p: FmuStatePtr, size: &mut usize) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.serialized_fmu_state_size)(c, p, size),
+                Raw::V3(a) => (a.serialized_fmu_state_size)(c, p, size),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above; `buf` writable.
+    unsafe fn serialize(self, c: C, p: FmuStatePtr, buf: &mut [c_char]) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.serialize_fmu_state)(c, p, buf.as_mut_ptr(), buf.len()),
+                Raw::V3(a) => (a.serialize_fmu_state)(c, p, buf.as_mut_ptr() as *mut u8, buf.len()),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn deserialize(self, c: C, buf: &[c_char], p: &mut FmuStatePtr) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.deserialize_fmu_state)(c, buf.as_ptr(), buf.len(), p),
+                Raw::V3(a) => (a.deserialize_fmu_state)(c, buf.as_ptr() as *const u8, buf.len(), p),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn terminate(self, c: C) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.terminate)(c),
+                Raw::V3(a) => (a.terminate)(c),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As above.
+    unsafe fn reset(self, c: C) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.reset)(c),
+                Raw::V3(a) => (a.reset)(c),
+            }
+        }
+    }
+
+    /// A function the FMU does not support in its place: FMI 2.0's fmi2CancelStep
+    /// (`which` 0) or fmi2GetStatus (1); FMI 3.0's fmi3EnterEventMode or fmi3EnterStepMode.
+    ///
+    /// # Safety
+    /// As above.
+    unsafe fn unsupported(self, c: C, which: usize) -> c_int {
+        // SAFETY: as documented; fmi2GetStatus's value is not given.
+        unsafe {
+            match (self, which) {
+                (Raw::V2(a), 0) => (a.cancel_step)(c),
+                (Raw::V2(a), _) => (a.get_status)(c, 0, null_mut()),
+                (Raw::V3(a), 0) => (a.enter_event_mode)(c),
+                (Raw::V3(a), _) => (a.enter_step_mode)(c),
+            }
+        }
+    }
+
+    /// FMI 2.0's fmi2SetRealInputDerivatives; FMI 3.0 has none, and fmi3GetFloat32 of a
+    /// Float64 variable stands in its place (a wrong type: it must fail).
+    ///
+    /// # Safety
+    /// As above.
+    unsafe fn derivative_or_wrong_type(
+        self,
+        c: C,
+        vr: &[u32],
+        order: &[c_int],
+        x: &[f64],
+    ) -> c_int {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.set_real_input_derivatives)(
+                    c,
+                    vr.as_ptr(),
+                    vr.len(),
+                    order.as_ptr(),
+                    x.as_ptr(),
+                ),
+                Raw::V3(a) => {
+                    let mut out = vec![0f32; vr.len()];
+                    (a.get_float32)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+                }
+            }
+        }
+    }
+
+    /// # Safety
+    /// `c` is a live instance (or one freed already: the FMU must recognize it).
+    unsafe fn free_instance(self, c: C) {
+        // SAFETY: as documented.
+        unsafe {
+            match self {
+                Raw::V2(a) => (a.free_instance)(c),
+                Raw::V3(a) => (a.free_instance)(c),
+            }
+        }
+    }
+}
+
 fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Result<(), Error> {
     let inst = Instance::new(fmu, "fuzz", false)?;
     let md = fmu.description.clone();
@@ -250,14 +548,21 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
         label: format!("sequence {n}"),
         ranges,
     };
-    let api = fmu.api().expect("the fuzzer drives FMI 2.0 FMUs");
-    let c = s.inst.raw().1;
+    let raw = match &fmu.binding {
+        Binding::Fmi2(a) => Raw::V2(a),
+        Binding::Fmi3(a) => Raw::V3(a),
+    };
+    let fmi3 = matches!(raw, Raw::V3(_));
+    let c = s.inst.handle();
     let errors_on = CString::new("logStatusError").expect("no NUL");
     let cats = [errors_on.as_ptr()];
     // SAFETY: a live component and one valid category string.
-    s.call("fmi2SetDebugLogging", ANY, None, || unsafe {
-        (api.set_debug_logging)(c, 1, 1, cats.as_ptr())
-    });
+    s.call(
+        raw.name("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+        ANY,
+        None,
+        || unsafe { raw.set_debug_logging(c, &cats) },
+    );
     let values = [
         0.0,
         1e-3,
@@ -294,23 +599,25 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
     if rng.chance(0.7) {
         // Most sequences start as a master would, to reach step mode with something to break.
         s.label = format!("sequence {n}, start");
-        // SAFETY: a live component.
-        s.call("fmi2SetupExperiment", &[Instantiated], None, || unsafe {
-            (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0)
-        });
+        if !fmi3 {
+            // SAFETY: a live component.
+            s.call("fmi2SetupExperiment", &[Instantiated], None, || unsafe {
+                raw.setup(c, 0.0, false, 0.0)
+            });
+        }
         // SAFETY: a live component.
         s.call(
-            "fmi2EnterInitializationMode",
+            raw.name("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
             &[Instantiated],
             Some(Init),
-            || unsafe { (api.enter_initialization_mode)(c) },
+            || unsafe { raw.enter(c) },
         );
         // SAFETY: a live component.
         s.call(
-            "fmi2ExitInitializationMode",
+            raw.name("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
             &[Init],
             Some(Step),
-            || unsafe { (api.exit_initialization_mode)(c) },
+            || unsafe { raw.exit(c) },
         );
     }
     for k in 0..CALLS {
@@ -326,11 +633,13 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
             0 => {
                 let start = rng.pick(&[0.0, 0.0, 0.0, 1.0, -1.0, 1e300, f64::NAN]);
                 let stop = rng.pick(&[0.0, 10.0, 1e9, -5.0]);
-                let has_stop = rng.chance(0.5) as c_int;
-                let ok = (s.st == Instantiated).then_some(Instantiated);
-                let status = s.call("fmi2SetupExperiment", &[Instantiated], ok, || unsafe {
+                let has_stop = rng.chance(0.5);
+                // FMI 3.0 sets the experiment on entering initialization mode.
+                let ok = (s.st == Instantiated).then_some(if fmi3 { Init } else { Instantiated });
+                let name = raw.name("fmi2SetupExperiment", "fmi3EnterInitializationMode");
+                let status = s.call(name, &[Instantiated], ok, || unsafe {
                     // SAFETY: a live component; plain values.
-                    (api.setup_experiment)(c, 0, 0.0, start, has_stop, stop)
+                    raw.setup(c, start, has_stop, stop)
                 });
                 if status == OK {
                     s.time = start;
@@ -338,20 +647,23 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
             }
             1 => {
                 // SAFETY: a live component.
-                s.call(
-                    "fmi2EnterInitializationMode",
+                let status = s.call(
+                    raw.name("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
                     &[Instantiated],
                     Some(Init),
-                    || unsafe { (api.enter_initialization_mode)(c) },
+                    || unsafe { raw.enter(c) },
                 );
+                if fmi3 && status == OK {
+                    s.time = 0.0;
+                }
             }
             2 | 3 => {
                 // SAFETY: a live component.
                 s.call(
-                    "fmi2ExitInitializationMode",
+                    raw.name("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
                     &[Init],
                     Some(Step),
-                    || unsafe { (api.exit_initialization_mode)(c) },
+                    || unsafe { raw.exit(c) },
                 );
             }
             4..=7 => {
@@ -365,12 +677,27 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 } else {
                     s.time + 0.5
                 };
-                let status = s.call("fmi2DoStep", &[Step], Some(Step), || unsafe {
-                    // SAFETY: a live component.
-                    (api.do_step)(c, t, h, TRUE)
+                let mut flags = (9, 9, 9, f64::NAN);
+                let was = s.st;
+                let name = raw.name("fmi2DoStep", "fmi3DoStep");
+                let status = s.call(name, &[Step], Some(Step), || unsafe {
+                    // SAFETY: a live component and writable flags.
+                    raw.do_step(c, t, h, &mut flags)
                 });
                 if status == OK {
                     s.time = t + h;
+                }
+                if fmi3 && was == Step {
+                    // Never an event, an end or an early return; the time reached, if any.
+                    let reached = if status == OK { t + h } else { s.time };
+                    if flags.0 != 0 || flags.1 != 0 || flags.2 != 0 {
+                        s.violation(format!("fmi3DoStep set the flags {flags:?}"));
+                    } else if status == OK && flags.3 != reached {
+                        s.violation(format!(
+                            "fmi3DoStep to {reached} gave lastSuccessfulTime {}",
+                            flags.3
+                        ));
+                    }
                 }
             }
             8 | 9 => {
@@ -378,15 +705,16 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 let vr = [reference(rng, pool), reference(rng, pool)];
                 let mut out = [0.0; 2];
                 // SAFETY: two value references and two writable values.
-                let status = s.call("fmi2GetReal", GET, None, || unsafe {
-                    (api.get_real)(c, vr.as_ptr(), 2, out.as_mut_ptr())
+                let name = raw.name("fmi2GetReal", "fmi3GetFloat64");
+                let status = s.call(name, GET, None, || unsafe {
+                    raw.get_real(c, &vr, &mut out)
                 });
                 if status == OK && out.iter().any(|x| !x.is_finite()) {
                     s.report.nonfinite_with_ok += 1;
-                    s.violation(format!("fmi2GetReal {vr:?} returned {out:?} with fmi2OK"));
+                    s.violation(format!("{name} {vr:?} returned {out:?} with OK"));
                 }
                 if status == OK {
-                    s.check_ranges("fmi2GetReal", crate::VarType::Real, &vr, &out);
+                    s.check_ranges(name, crate::VarType::Real, &vr, &out);
                 }
             }
             10 | 11 => {
@@ -398,34 +726,47 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                     0.0
                 }];
                 // SAFETY: one value reference and one value.
-                s.call("fmi2SetReal", SET, None, || unsafe {
-                    (api.set_real)(c, vr.as_ptr(), 1, x.as_ptr())
-                });
+                s.call(
+                    raw.name("fmi2SetReal", "fmi3SetFloat64"),
+                    SET,
+                    None,
+                    || unsafe { raw.set_real(c, &vr, &x) },
+                );
             }
             12 => {
                 let vr = [reference(rng, &integers)];
                 let x = [rng.pick(&[1, 2, 3, 5, 9, 0, -1, 1000, c_int::MAX])];
                 // SAFETY: one value reference and one value.
-                s.call("fmi2SetInteger", SET, None, || unsafe {
-                    (api.set_integer)(c, vr.as_ptr(), 1, x.as_ptr())
-                });
+                s.call(
+                    raw.name("fmi2SetInteger", "fmi3SetInt32"),
+                    SET,
+                    None,
+                    || unsafe { raw.set_integer(c, &vr, &x) },
+                );
             }
             13 => {
-                let vr = [reference(rng, &inputs)];
+                let vr = [reference(rng, if fmi3 { &reals } else { &inputs })];
                 let order = [rng.pick(&[1, 2, 3, 0])];
                 let x = [rng.pick(&values)];
+                let (name, states) = if fmi3 {
+                    ("fmi3GetFloat32", GET)
+                } else {
+                    ("fmi2SetRealInputDerivatives", DERIV)
+                };
                 // SAFETY: one of each.
-                s.call("fmi2SetRealInputDerivatives", DERIV, None, || unsafe {
-                    (api.set_real_input_derivatives)(c, vr.as_ptr(), 1, order.as_ptr(), x.as_ptr())
+                let status = s.call(name, states, None, || unsafe {
+                    raw.derivative_or_wrong_type(c, &vr, &order, &x)
                 });
+                if fmi3 && status != ERROR {
+                    s.violation(format!("fmi3GetFloat32 of {vr:?} returned {status}"));
+                }
             }
             14 => {
                 let mut p: FmuStatePtr = null_mut();
                 let (st, time) = (s.st, s.time);
                 // SAFETY: a writable state pointer.
-                let status = s.call("fmi2GetFMUstate", ANY, None, || unsafe {
-                    (api.get_fmu_state)(c, &mut p)
-                });
+                let name = raw.name("fmi2GetFMUstate", "fmi3GetFMUState");
+                let status = s.call(name, ANY, None, || unsafe { raw.get_state(c, &mut p) });
                 if status == OK && !p.is_null() {
                     s.states.push((p, st, time));
                 }
@@ -436,9 +777,8 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 }
                 let (p, st, time) = s.states[rng.below(s.states.len())];
                 // SAFETY: a live state of this instance.
-                let status = s.call("fmi2SetFMUstate", ANY, None, || unsafe {
-                    (api.set_fmu_state)(c, p)
-                });
+                let name = raw.name("fmi2SetFMUstate", "fmi3SetFMUState");
+                let status = s.call(name, ANY, None, || unsafe { raw.set_state(c, p) });
                 if status == OK {
                     s.st = st;
                     s.time = time;
@@ -457,9 +797,8 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 let keep = p;
                 let before = s.st;
                 // SAFETY: a live state, or a stale pointer the FMU must recognize.
-                let status = s.call("fmi2FreeFMUstate", ANY, None, || unsafe {
-                    (api.free_fmu_state)(c, &mut p)
-                });
+                let name = raw.name("fmi2FreeFMUstate", "fmi3FreeFMUState");
+                let status = s.call(name, ANY, None, || unsafe { raw.free_state(c, &mut p) });
                 if stale {
                     if status != ERROR {
                         s.violation("a stale FMU state was freed again".into());
@@ -478,17 +817,17 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 };
                 let mut size = 0usize;
                 // SAFETY: a live state and a writable size.
-                let status = s.call("fmi2SerializedFMUstateSize", ANY, None, || unsafe {
-                    (api.serialized_fmu_state_size)(c, p, &mut size)
+                let name = raw.name("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize");
+                let status = s.call(name, ANY, None, || unsafe {
+                    raw.state_size(c, p, &mut size)
                 });
                 if status != OK || size > 1 << 24 {
                     continue;
                 }
                 let mut buf = vec![0 as c_char; size];
                 // SAFETY: `size` writable bytes.
-                let status = s.call("fmi2SerializeFMUstate", ANY, None, || unsafe {
-                    (api.serialize_fmu_state)(c, p, buf.as_mut_ptr(), size)
-                });
+                let name = raw.name("fmi2SerializeFMUstate", "fmi3SerializeFMUState");
+                let status = s.call(name, ANY, None, || unsafe { raw.serialize(c, p, &mut buf) });
                 if status == OK {
                     s.serialized = Some((buf, st, time));
                 }
@@ -509,8 +848,9 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 }
                 let mut p: FmuStatePtr = null_mut();
                 // SAFETY: `buf` is valid for its length; a writable state pointer.
-                let status = s.call("fmi2DeSerializeFMUstate", ANY, None, || unsafe {
-                    (api.deserialize_fmu_state)(c, buf.as_ptr(), buf.len(), &mut p)
+                let name = raw.name("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState");
+                let status = s.call(name, ANY, None, || unsafe {
+                    raw.deserialize(c, &buf, &mut p)
                 });
                 if corrupt {
                     s.report.corrupted_tried += 1;
@@ -526,35 +866,35 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
             _ => match if choice == 21 { 1 } else { rng.below(5) } {
                 0 => {
                     // SAFETY: a live component.
-                    s.call("fmi2Terminate", &[Step], Some(Terminated), || unsafe {
-                        (api.terminate)(c)
+                    let name = raw.name("fmi2Terminate", "fmi3Terminate");
+                    s.call(name, &[Step], Some(Terminated), || unsafe {
+                        raw.terminate(c)
                     });
                 }
                 1 => {
                     // SAFETY: a live component.
-                    let status = s.call("fmi2Reset", ANY, Some(Instantiated), || unsafe {
-                        (api.reset)(c)
-                    });
+                    let name = raw.name("fmi2Reset", "fmi3Reset");
+                    let status = s.call(name, ANY, Some(Instantiated), || unsafe { raw.reset(c) });
                     if status == OK {
                         s.time = 0.0;
                     }
                 }
                 2 => {
                     // SAFETY: a live component.
-                    let status = unsafe { (api.cancel_step)(c) };
+                    let status = unsafe { raw.unsupported(c, 0) };
                     s.report.calls += 1;
+                    let name = raw.name("fmi2CancelStep", "fmi3EnterEventMode");
                     if status != ERROR {
-                        s.violation(
-                            "fmi2CancelStep is unsupported but did not return fmi2Error".into(),
-                        );
+                        s.violation(format!("{name} is unsupported but did not return Error"));
                     }
                 }
                 3 => {
-                    // SAFETY: a live component; the status is not given.
-                    let status = unsafe { (api.get_status)(c, 0, null_mut()) };
+                    // SAFETY: a live component.
+                    let status = unsafe { raw.unsupported(c, 1) };
                     s.report.calls += 1;
-                    if status != DISCARD && status != ERROR {
-                        s.violation(format!("fmi2GetStatus returned {status}"));
+                    let name = raw.name("fmi2GetStatus", "fmi3EnterStepMode");
+                    if status != ERROR && (fmi3 || status != DISCARD) {
+                        s.violation(format!("{name} returned {status}"));
                     }
                 }
                 _ => {
@@ -562,12 +902,13 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                     let vr = [reference(rng, pool)];
                     let mut out = [0 as c_int];
                     // SAFETY: one of each.
-                    let status = s.call("fmi2GetInteger", GET, None, || unsafe {
-                        (api.get_integer)(c, vr.as_ptr(), 1, out.as_mut_ptr())
+                    let name = raw.name("fmi2GetInteger", "fmi3GetInt32");
+                    let status = s.call(name, GET, None, || unsafe {
+                        raw.get_integer(c, &vr, &mut out)
                     });
                     if status == OK {
                         let x = [out[0] as f64];
-                        s.check_ranges("fmi2GetInteger", crate::VarType::Integer, &vr, &x);
+                        s.check_ranges(name, crate::VarType::Integer, &vr, &x);
                     }
                 }
             },
@@ -575,7 +916,7 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
     }
     for (mut p, _, _) in std::mem::take(&mut s.states) {
         // SAFETY: live states of this instance, freed once.
-        unsafe { (api.free_fmu_state)(c, &mut p) };
+        unsafe { raw.free_state(c, &mut p) };
     }
     s.report.panics += s
         .inst
@@ -586,7 +927,7 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
     if rng.chance(0.2) {
         // A double free: here, and again when the Instance is dropped.
         // SAFETY: the FMU must recognize the second free of the same pointer.
-        unsafe { (api.free_instance)(c) };
+        unsafe { raw.free_instance(c) };
     }
     Ok(())
 }

@@ -1,6 +1,6 @@
-//! Random FMI call sequences against every packaged FMU (`fmi_master::fuzz`): in all states,
-//! with hostile arguments, corrupted FMU states and double frees, judged by the FMI 2.0 state
-//! machine and the error policy of `fmu-src`; and the fuzzer's negative controls (FuzzProbe,
+//! Random FMI call sequences against every packaged FMU (`fmi_master::fuzz`), FMI 2.0 and FMI
+//! 3.0: in all states, with hostile arguments, corrupted FMU states and double frees, judged by
+//! the state machine and the error policy of `fmu-src`; and the fuzzer's negative controls (FuzzProbe,
 //! one fault each). More: `cargo run -p fmi-master --release --bin
 //! fmi-fuzz --features fuzz -- fuzz 100000 target/fmu/*.fmu`.
 
@@ -11,11 +11,14 @@ use fmi_master::Fmu;
 use integration_tests::{fuzz_probe_fmu, open};
 
 fn fuzz(id: &str) {
-    let fmu = open(id);
+    fuzz_fmu(id, &open(id));
+}
+
+fn fuzz_fmu(id: &str, fmu: &std::sync::Arc<Fmu>) {
     let start = std::time::Instant::now();
     // Every call under 1 s (README). Slowest measured here on 2 loaded cores: SeatExcitation
     // 60-425 ms (a 1000 s step: 17-32 ms of work), SeatPlant 25-43 ms, the others 8-20 ms.
-    let r = fuzz::fuzz(&fmu, 20261213, 10_000, fuzz::SLOW).unwrap();
+    let r = fuzz::fuzz(fmu, 20261213, 10_000, fuzz::SLOW).unwrap();
     println!(
         "{id}: {} sequences, {} calls in {:.1} s, slowest call {:?} ({}), {} of {} corrupted states accepted",
         r.sequences,
@@ -39,6 +42,18 @@ fn fuzz(id: &str) {
     assert_eq!(r.out_of_range_with_ok, 0, "{id}");
     assert!(r.slowest < fuzz::SLOW, "{id}: {:?}", r.slowest);
     assert_eq!(r.panics, 0, "{id}");
+}
+
+#[test]
+fn every_fmi3_fmu_survives_random_fmi3_call_sequences() {
+    // The same oracle through the FMI 3.0 functions: fmi3EnterInitializationMode with the
+    // times, fmi3DoStep's flags (never an event, an end or an early return; lastSuccessfulTime
+    // the time reached), the unsupported functions refused, a wrong type failing.
+    for id in integration_tests::models() {
+        let fmu = integration_tests::open3(id);
+        assert!(fmu.is_fmi3());
+        fuzz_fmu(&format!("{id} (FMI 3.0)"), &fmu);
+    }
 }
 
 #[test]
