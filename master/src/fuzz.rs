@@ -711,7 +711,8 @@ fn sequence(fmu: &Arc<Fmu>, rng: &mut Rng, n: usize, report: &mut Report) -> Res
                 });
                 if status == OK && out.iter().any(|x| !x.is_finite()) {
                     s.report.nonfinite_with_ok += 1;
-                    s.violation(format!("{name} {vr:?} returned {out:?} with OK"));
+                    let ok = raw.name("fmi2OK", "fmi3OK");
+                    s.violation(format!("{name} {vr:?} returned {out:?} with {ok}"));
                 }
                 if status == OK {
                     s.check_ranges(name, crate::VarType::Real, &vr, &out);

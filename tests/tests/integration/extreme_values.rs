@@ -3,7 +3,8 @@
 //! finite number (and their negatives, and 0). Each call sequence must end within a bound (a
 //! hang is a failure; speed is not asserted) and either run with every output finite and
 //! within its declared range, or fail with a message naming the variable. Also: the
-//! controllers' input ranges, start-time and step bounds, and a stale FMU-state free.
+//! controllers' input ranges, start-time and step bounds, and a stale FMU-state free. The
+//! extreme values run through FMI 2.0 and, on the same binaries, through FMI 3.0.
 
 use std::collections::HashMap;
 use std::sync::{mpsc, Arc};
@@ -193,6 +194,16 @@ fn sequence(
 
 #[test]
 fn every_extreme_value_runs_in_range_or_fails_by_name() {
+    extreme_values(open);
+}
+
+#[test]
+fn every_extreme_value_through_fmi3_runs_in_range_or_fails_by_name() {
+    // The same FMUs as FMI 3.0: the guarantees are the layer's, whichever API calls it.
+    extreme_values(integration_tests::open3);
+}
+
+fn extreme_values(open: fn(&str) -> Arc<Fmu>) {
     let clock = Instant::now();
     let (mut cases, mut accepted, mut vars_tried) = (0usize, 0usize, 0usize);
     let mut refused: HashMap<&'static str, usize> = HashMap::new();
