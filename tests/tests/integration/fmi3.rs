@@ -285,3 +285,46 @@ fn the_master_keeps_its_guarantees_on_fmi3_fmus() {
         .to_string();
     assert!(e.contains("instantiationToken"), "{e}");
 }
+
+#[test]
+fn the_seat_systems_with_fmi3_fmus_inside_run_as_the_fmi2_ones() {
+    // Each packaged .ssp with its FMUs swapped for their FMI 3.0 archives: the same system in
+    // SspSystem, plain and plain-step-first, sample by sample.
+    let dir = scratch_dir("fmi3_ssp");
+    for kind in ["passive", "semi-active", "active"] {
+        let two = fmu_dir().join(format!("{kind}.ssp"));
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(&two).unwrap()).unwrap();
+        let mut entries = Vec::new();
+        for i in 0..zip.len() {
+            let mut e = zip.by_index(i).unwrap();
+            let name = e.name().to_owned();
+            let mut data = Vec::new();
+            e.read_to_end(&mut data).unwrap();
+            if let Some(id) = name
+                .strip_prefix("resources/")
+                .and_then(|n| n.strip_suffix(".fmu"))
+            {
+                data = std::fs::read(fmu3_path(id)).unwrap();
+            }
+            entries.push((name, data));
+        }
+        let three = dir.join(format!("{kind}.ssp"));
+        integration_tests::write_zip(&three, entries);
+        for coupling in [
+            fmi_master::Coupling::Plain,
+            fmi_master::Coupling::PlainStepFirst,
+        ] {
+            let run = |path: &std::path::Path| {
+                let mut ssp = fmi_master::SspSystem::open(path).unwrap();
+                ssp.system.coupling = coupling;
+                ssp.system
+                    .run(0.0, 4.0, 1e-3, &["floor.a_s", "seat.a_1", "seat.r"])
+                    .unwrap()
+            };
+            let (a, b) = (run(&two), run(&three));
+            for s in ["floor.a_s", "seat.a_1", "seat.r"] {
+                assert_eq!(a.column(s), b.column(s), "{kind} {coupling:?} {s}");
+            }
+        }
+    }
+}
