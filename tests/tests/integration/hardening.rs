@@ -1,10 +1,16 @@
 //! What a hostile master finds (issue 10), on the packaged FMUs: bounded work per call,
-//! corrupted FMU states refused, values beyond physics refused or failing by name.
+//! corrupted FMU states refused, values beyond physics refused or failing by name; the last two
+//! through FMI 2.0 and through FMI 3.0.
 
 use std::time::{Duration, Instant};
 
-use fmi_master::{Instance, Value};
-use integration_tests::{instance, open};
+use std::sync::Arc;
+
+use fmi_master::{Fmu, Instance, Value};
+use integration_tests::{instance, open, open3};
+
+/// How a test opens an FMU by model identifier: its FMI 2.0 or its FMI 3.0 archive.
+type Open = fn(&str) -> Arc<Fmu>;
 
 fn started(id: &str, parameters: &[(&str, Value)]) -> Instance {
     started_from(&open(id), parameters)
@@ -100,6 +106,15 @@ fn every_call_finishes_in_bounded_work() {
 
 #[test]
 fn corrupted_states_of_every_fmu_are_refused() {
+    corrupted_states_are_refused(open);
+}
+
+#[test]
+fn corrupted_states_of_every_fmi3_fmu_are_refused() {
+    corrupted_states_are_refused(open3);
+}
+
+fn corrupted_states_are_refused(open: Open) {
     for id in integration_tests::models() {
         let fmu = open(id);
         // The active controller alone has no plant pressure to take p_as0 from.
@@ -144,6 +159,16 @@ fn corrupted_states_of_every_fmu_are_refused() {
 
 #[test]
 fn values_beyond_physics_are_refused_or_fail_by_name() {
+    beyond_physics(open);
+}
+
+#[test]
+fn values_beyond_physics_through_fmi3_are_refused_or_fail_by_name() {
+    beyond_physics(open3);
+}
+
+fn beyond_physics(open: Open) {
+    let started = |id: &str, p: &[(&str, Value)]| started_from(&open(id), p);
     // Inputs and parameters beyond any seat or cabin are refused where they are set.
     let fmu = open("SeatPlant");
     let mut inst = instance(&fmu, "ranges");
