@@ -81,8 +81,14 @@ pub fn weighted_pairs<const N: usize>(
     planner.plan_fft_forward(n).process(&mut spectrum);
     let inverse = planner.plan_fft_inverse(n);
     let scale = 1.0 / n as f64;
-    weightings.map(|weighting| {
-        let mut buf = spectrum.clone();
+    std::array::from_fn(|i| {
+        let weighting = weightings[i];
+        // The last weighting takes the spectrum itself: one pair copies nothing.
+        let mut buf = if i + 1 == N {
+            std::mem::take(&mut spectrum)
+        } else {
+            spectrum.clone()
+        };
         for k in 0..=n / 2 {
             // Bin k is +k fs/n; bin n - k its negative frequency, weighted by the conjugate.
             let w = weighting.at(k as f64 * fs / n as f64);

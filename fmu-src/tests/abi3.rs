@@ -105,6 +105,12 @@ impl Inst {
             assert_eq!(fmi3ExitInitializationMode(self.c), fmi3OK);
         }
     }
+    /// Back to a fresh instance (out of the error state), initialized.
+    fn restart(&self) {
+        // SAFETY: a live instance.
+        assert_eq!(unsafe { fmi3Reset(self.c) }, fmi3OK);
+        self.init(None);
+    }
     fn set(&self, vr: u32, x: f64) -> fmi3Status {
         // SAFETY: one value.
         unsafe { fmi3SetFloat64(self.c, &vr, 1, &x, 1) }
@@ -317,9 +323,7 @@ fn a_step_that_fails_says_why_and_keeps_the_last_successful_time() {
         "{}",
         last(4)
     );
-    // SAFETY: a live instance.
-    assert_eq!(unsafe { fmi3Reset(inst.c) }, fmi3OK);
-    inst.init(None);
+    inst.restart();
     assert_eq!(inst.step(0.0, 0.1).0, fmi3OK);
 }
 
@@ -439,23 +443,20 @@ fn types_no_variable_has_and_array_sizes_fail_naming_the_variable() {
             "{}",
             last(7)
         );
-        assert_eq!(fmi3Reset(inst.c), fmi3OK);
-        inst.init(None);
+        inst.restart();
         assert_eq!(fmi3SetUInt64(inst.c, &8, 1, &1, 1), fmi3Error);
         assert!(
             last(7).contains("value reference 8 is time, of type Float64, not UInt64"),
             "{}",
             last(7)
         );
-        assert_eq!(fmi3Reset(inst.c), fmi3OK);
-        inst.init(None);
+        inst.restart();
         // No value references: nothing to do.
         assert_eq!(fmi3GetInt8(inst.c, null(), 0, null_mut(), 0), fmi3OK);
         let mut y = [0.0; 2];
         assert_eq!(fmi3GetFloat64(inst.c, &u, 1, y.as_mut_ptr(), 2), fmi3Error);
         assert!(last(7).contains("nValues 2 differs from nValueReferences 1"));
-        assert_eq!(fmi3Reset(inst.c), fmi3OK);
-        inst.init(None);
+        inst.restart();
         let mut k = 0;
         assert_eq!(fmi3GetInt32(inst.c, &u, 1, &mut k, 1), fmi3Error);
         assert!(
@@ -571,8 +572,7 @@ fn null_pointers_fail_by_name() {
             "{}",
             last(10)
         );
-        assert_eq!(fmi3Reset(inst.c), fmi3OK);
-        inst.init(None);
+        inst.restart();
         assert_eq!(fmi3GetFloat64(inst.c, null(), 1, &mut t, 1), fmi3Error);
         assert!(last(10).contains("valueReferences is a null pointer"));
         assert_eq!(fmi3SetDebugLogging(null_mut(), 1, 0, null()), fmi3Error);

@@ -399,7 +399,7 @@ pub struct LogMessage {
 #[derive(Default)]
 struct LogSink {
     /// The instance's name, for FMI 3.0's messages (which do not carry it).
-    name: String,
+    name: CString,
     messages: Mutex<Vec<LogMessage>>,
     /// The number of messages, read on every call without taking the lock.
     count: std::sync::atomic::AtomicUsize,
@@ -461,14 +461,13 @@ unsafe extern "C" fn fmi3_log(
 ) {
     let _ = std::panic::catch_unwind(|| {
         let name = if env.is_null() {
-            CString::default()
+            c"".as_ptr()
         } else {
             // SAFETY: env is the LogSink owned by the Instance, alive as long as the instance.
-            let sink = unsafe { &*(env as *const LogSink) };
-            CString::new(sink.name.replace('\0', "")).unwrap_or_default()
+            unsafe { &*(env as *const LogSink) }.name.as_ptr()
         };
         // SAFETY: as documented; the statuses of FMI 2.0 and 3.0 share their values.
-        unsafe { fmi_master_log(env, name.as_ptr(), status, cat, msg) }
+        unsafe { fmi_master_log(env, name, status, cat, msg) }
     });
 }
 
@@ -603,12 +602,12 @@ impl Instance {
         fmu_type: i32,
         logging_on: bool,
     ) -> Result<Instance, Error> {
+        let cname = cstring(name)?;
         let sink = Box::new(LogSink {
-            name: name.to_owned(),
+            name: cname.clone(),
             ..LogSink::default()
         });
         let env = &*sink as *const LogSink as fmi2ComponentEnvironment;
-        let cname = cstring(name)?;
         let cguid = cstring(guid)?;
         let (c, callbacks) = match &fmu.binding {
             Binding::Fmi2(api) => {

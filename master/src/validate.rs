@@ -36,12 +36,7 @@ pub fn validate(xml: &str) -> Result<Vec<String>, Error> {
         None => p.push("no <CoSimulation> element".into()),
         Some(cs) => {
             let id = &cs.model_identifier;
-            let valid = id
-                .chars()
-                .next()
-                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-                && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-            if !valid {
+            if !crate::fmu::is_c_identifier(id) {
                 p.push(format!(
                     "modelIdentifier {id:?} is not a valid C identifier"
                 ));

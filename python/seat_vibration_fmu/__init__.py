@@ -13,7 +13,7 @@ import atexit
 import dataclasses
 import math
 import os
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -286,8 +286,6 @@ def sweep(cases: Sequence[Case], client: Any = None, batch_size: Optional[int] =
         workers = os.cpu_count() or 1
         with ThreadPoolExecutor(max_workers=workers) as pool:
             futures = {pool.submit(lambda c: run(c).criteria, c): i for i, c in enumerate(cases)}
-            from concurrent.futures import as_completed
-
             for done, f in enumerate(as_completed(futures), 1):
                 results[futures[f]] = f.result()
                 if progress:

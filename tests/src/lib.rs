@@ -204,17 +204,20 @@ fn choose_python() -> Result<String, String> {
     };
     run(Command::new("python3").args(["-m", "venv"]).arg(&venv))?;
     run(Command::new(&py)
-        .args([
-            "-m",
-            "pip",
-            "install",
-            "--quiet",
-            "--disable-pip-version-check",
-            "-r",
-        ])
+        .args(PIP_INSTALL)
+        .arg("-r")
         .arg(&requirements))?;
     Ok(py_text)
 }
+
+/// `python -m pip install`, quietly, as the tests install packages.
+pub const PIP_INSTALL: [&str; 5] = [
+    "-m",
+    "pip",
+    "install",
+    "--quiet",
+    "--disable-pip-version-check",
+];
 
 pub fn python_script(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

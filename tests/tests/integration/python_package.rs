@@ -36,13 +36,7 @@ fn the_python_package_s_tests_pass_on_its_installed_wheel() {
     let py = venv.join("bin").join("python");
     run_command(
         Command::new(&py)
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-            ])
+            .args(integration_tests::PIP_INSTALL)
             .args(["--no-deps", "--force-reinstall"])
             .arg(&wheel),
     );
